@@ -109,7 +109,7 @@
     <!-- 13 -->
     <ScalarVariable name="state_reference" valueReference="12" causality="parameter" variability="fixed"
                     description="0: the gait states X_d; 1: the single-rigid-body rollout of the gait forces from the gait state now (zero correction at zero deviation)">
-      <Integer start="1" min="0" max="1"/>
+      <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="max_iterations" valueReference="13" causality="parameter" variability="fixed"
@@ -128,8 +128,8 @@
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="resolve_on_event" valueReference="16" causality="parameter" variability="fixed"
-                    description="Also solve at a communication point between samples where gait_seq changed (touchdown): effective when stepped faster than its period">
-      <Boolean start="true"/>
+                    description="Also solve at a communication point between samples where gait_seq changed (touchdown): effective when stepped faster than its period; off by default (measured: it makes Case I fail under a 1 ms master, see fmu-controller docs)">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="base_x" valueReference="17" causality="input" variability="continuous"

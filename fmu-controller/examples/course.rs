@@ -1,7 +1,8 @@
 //! Runs the paper's courses in-process (plant physics + tracker + MPC, no
 //! FMI) and prints landing errors, tracking errors, torque and friction
 //! figures: `cargo run --release -p fmu-controller --example course -- [1|2|3]
-//! [--no-mpc] [--no-retime] [--resolve] [--single]`.
+//! [--no-mpc] [--no-retime] [--resolve] [--ms-grid] [--rollout] [--single] [--sweep [--validate]]
+//! [--trace]`.
 
 #[path = "../tests/closed_loop/mod.rs"]
 mod closed_loop;
@@ -26,8 +27,11 @@ fn main() {
         cfg.course.heights_m.truncate(1);
         cfg.stop_time_s = 2.0;
     }
-    if args.iter().any(|a| a == "--gait-ref") {
-        cfg.mpc.state_reference = fmu_controller::gait_mpc::StateReference::Gait;
+    if args.iter().any(|a| a == "--ms-grid") {
+        cfg.mpc_timing = closed_loop::MpcTiming::MillisecondGrid;
+    }
+    if args.iter().any(|a| a == "--rollout") {
+        cfg.mpc.state_reference = fmu_controller::gait_mpc::StateReference::Rollout;
     }
     // Tuning overrides from the environment (names as in the FMU parameters).
     let env = |name: &str| std::env::var(name).ok().and_then(|v| v.parse::<f64>().ok());

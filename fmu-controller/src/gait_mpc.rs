@@ -30,6 +30,11 @@
 //!   predicts for the reference itself; the optimum then depends on the
 //!   measured deviation `x_t − x_d(t)` only (zero deviation, zero correction),
 //!   which is exactly an MPC of the error dynamics linearised along the gait.
+//!   Which one lands better is measured, not assumed: with the first library
+//!   (backward-Euler gaits) the rollout did, with the current one
+//!   (central-difference gaits with acceleration and force-rate
+//!   regularization, whose SRB mismatch is smaller) the gait's `X_d` does —
+//!   see [`GaitMpcSettings::default`].
 
 use std::sync::Arc;
 
@@ -100,10 +105,13 @@ impl Default for GaitMpcSettings {
     /// whole stance of a jump); Bryson weights accepting 2 cm of CoM position, 0.2 rad of
     /// pitch, 0.1 m/s, 0.5 rad/s and 72 N of force deviation, three times heavier on the last
     /// stage; `μ = 0.6`, `0 ≤ f_z ≤ 700 N` per sagittal foot pair (about 6 body weights, the
-    /// gait optimizer's bound (2j)); the rollout state reference. The weights were tuned in
-    /// closed loop with the plant (`examples/course.rs --sweep`): velocity errors at take-off
-    /// decide where a jump lands, so they dominate; a loose pitch weight lets the MPC trade a
-    /// little pitch for the CoM velocity rather than saturate the legs fighting both.
+    /// gait optimizer's bound (2j)); the gait's own states as `X_d`. The weights were tuned
+    /// in closed loop with the plant (`examples/course.rs --sweep`, 36 runs of Cases I–III
+    /// under friction 0.7–1.0, +0.3 kg of payload and ±2 cm of start position): velocity
+    /// errors at take-off decide where a jump lands, so they dominate; a loose pitch weight
+    /// lets the MPC trade a little pitch for the CoM velocity rather than saturate the legs
+    /// fighting both. With the current library, `X_d` completes 31 of the 36 runs, the
+    /// rollout 24 (it completed 33 with the first library).
     fn default() -> Self {
         let w = StageWeights::bryson(0.02, 0.2, 0.1, 0.5, 72.0);
         let plan = HorizonPlan {
@@ -116,7 +124,7 @@ impl Default for GaitMpcSettings {
         Self {
             plan,
             solver: MpcSettings::default(),
-            state_reference: StateReference::Rollout,
+            state_reference: StateReference::Gait,
         }
     }
 }

@@ -53,11 +53,15 @@
 //!
 //! * **State reference** — the gait's states come from the full 7-DoF model
 //!   (legs are 40 % of the mass), so the SRB model of (5) fed `F_d` drifts off
-//!   `X_d`; the MPC tracks the SRB rollout of the gait's forces from the gait's
-//!   state now ([`gait_mpc::StateReference::Rollout`]): zero deviation, zero
-//!   correction. With the literal `X_d` (and the same gains) Case I ends in a
-//!   knee collision after 5 jumps (RMS pitch error 5.9° over the contact
-//!   phases); with the rollout all three cases succeed (2.2° in Case I).
+//!   `X_d`. Two references are implemented ([`gait_mpc::StateReference`]):
+//!   the paper's `X_d`, and the SRB rollout of the gait's forces from the
+//!   gait's state now (zero deviation, zero correction). Which lands better
+//!   was measured on the sweep of `examples/course.rs --sweep` (36 runs of
+//!   Cases I–III under varied friction, payload and start): with the current
+//!   library (central-difference gaits, `gaits` format 2) `X_d` completes 31,
+//!   the rollout 24 and fails nominal Case II; with the first library
+//!   (backward-Euler gaits) the rollout completed 33 and `X_d` 3. `X_d` is the
+//!   default.
 //! * **Anchoring** — each gait is placed at the measured foothold (x and z), so
 //!   an unknown stone height is learned at touchdown; each jump is aimed from
 //!   there at the next target, so landing errors do not accumulate.
@@ -65,8 +69,12 @@
 //!   contact" when all legs have landed. The tracker re-times the reference to
 //!   the actual rear touchdown (early: jump to double contact; late: hold, at
 //!   most 30 ms) and increments `gait_seq`; the MPC sees the contact change and
-//!   the re-timed reference at its next tick, and also re-solves at once on a
-//!   new `gait_seq` when the master steps it faster than its period.
+//!   the re-timed reference at its next tick. The MPC FMU can also re-solve
+//!   at once on a new `gait_seq` when the master steps it faster than its
+//!   period (`resolve_on_event`); measured with the MPC stepped every 1 ms, it
+//!   does not help: Case I ends in a knee collision at jump 8 with it
+//!   (`course -- 1 --ms-grid --resolve`), succeeds without it (front landing
+//!   errors within 3.1 cm), so it is off by default.
 //! * **Landing legs** — Cartesian PD to the target along x on the gait's own
 //!   foot trajectory shifted onto the target; along z the reference posture on
 //!   the measured trunk (a world-z target would retract the leg above a lower

@@ -4,13 +4,31 @@
 //!
 //! # Time grid
 //!
-//! The library's knots `t_k = k dt` (`dt` = 10 ms) carry `q`, `q̇` and the foot
-//! positions; step `k` (`[t_k, t_{k+1})`) carries the torque `τ_k`, the ground
-//! forces `f_k` and the stance (see `gaits::gait`). Between knots, `q`, `q̇`
-//! and everything derived from them (CoM, feet) are interpolated linearly;
-//! `τ`, `f` and the stance are those of the step containing `t` (zero-order
-//! hold, the transcription's own assumption). Times outside `[0, T]` are
-//! clamped: before the gait it is at its first knot, after it at its last.
+//! The library's gaits satisfy central differences on knots `t_k = k dt`
+//! (`dt` = 10 ms, format version 2, see `gaits::gait`): knot `k` carries `q_k`
+//! and the foot positions, `q̇_k` is the mean velocity of the step *before*
+//! it (the velocity at `t_k − dt/2`), and the torque `τ_k`, the ground forces
+//! `f_k` and the stance of knot `k` act over its window
+//! `[t_k − dt/2, t_k + dt/2)`. Playback samples exactly that, as the gaits'
+//! own plant replay does (`gaits::replay`):
+//!
+//! * `q(t)` is linear between the knots, `q_k + (t − t_k) q̇_{k+1}`;
+//! * `q̇(t)` is linear between the second-order knot velocities
+//!   `q̂̇_k = (q̇_k + q̇_{k+1})/2` (the last knot extrapolates,
+//!   `(3 q̇_N − q̇_{N−1})/2`); the step mean `q̇_{k+1}` as a rate reference is
+//!   off by `a dt/2` inside a step, 5 rad/s at a take-off's 1000 rad/s², which
+//!   the joint PD's D term would turn into 20 N m of spurious torque. The CoM
+//!   and foot velocities are those of `q̂̇_k`;
+//! * `τ`, `f` and the stance are those of the knot whose window holds `t`
+//!   (zero-order hold centred on the knots: holding `τ_k` over
+//!   `[t_k, t_{k+1})` instead delays every torque by half a step).
+//!
+//! Before the first knot the gait continues its step-mean velocity `q̇_0`
+//! (rest for the start gait, the flight for periodic and stop gaits) for half
+//! a step: at `t = −dt/2` it is at `(q_0 − (dt/2) q̇_0, q̇_0)`, and `q̇(t)`
+//! ramps from `q̇_0` to `q̂̇_0` over `[−dt/2, 0]`; a standing robot holding the
+//! start gait before its `t = 0` is at rest in the reference too. Earlier
+//! times are clamped to `t = −dt/2`, later ones to the last knot.
 //!
 //! # Frames
 //!
@@ -60,7 +78,8 @@ pub enum PlaybackError {
 pub struct Knot {
     /// Generalized coordinates (gait frame).
     pub q: QVec,
-    /// Generalized velocities.
+    /// Generalized velocities at the knot, `(q̇_k + q̇_{k+1})/2` (see the
+    /// module docs).
     pub v: QVec,
     /// Whole-body CoM, nominal model (m, gait frame).
     pub com_m: Vector2<f64>,
@@ -92,7 +111,7 @@ impl Knot {
     }
 }
 
-/// One step of the grid.
+/// What acts over one knot's window `[t_k − dt/2, t_k + dt/2)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Step {
     tau: JointVec,
@@ -122,6 +141,8 @@ pub struct GaitPlayback {
     distance_m: f64,
     dt_s: f64,
     prelanding_knots: usize,
+    /// The state half a step before the first knot (see the module docs).
+    before: Knot,
     knots: Vec<Knot>,
     steps: Vec<Step>,
 }
@@ -154,27 +175,35 @@ impl GaitPlayback {
         if !(reference.dt_s.is_finite() && reference.dt_s > 0.0) {
             return Err(bad("knot spacing is not positive"));
         }
-        let knots =
-            tr.q.iter()
-                .zip(&tr.v)
-                .map(|(q, v)| {
-                    let q = QVec::from(*q);
-                    let v = QVec::from(*v);
-                    let poses = Poses::new(model, &q);
-                    let twists = Twists::new(model, &poses, &v);
-                    let c = Centroidal::new(model, &poses, &twists, &v);
-                    let foot = |leg| FootState::new(model, &poses, &twists, leg);
-                    let (f, r) = (foot(Leg::Front), foot(Leg::Rear));
-                    Knot {
-                        q,
-                        v,
-                        com_m: c.com_m,
-                        com_vel_m_s: c.com_vel_m_s,
-                        foot_m: [f.position, r.position],
-                        foot_vel_m_s: [f.velocity, r.velocity],
-                    }
-                })
-                .collect();
+        // Second-order velocity at each knot from the step means around it.
+        let step_mean = |k: usize| QVec::from(tr.v[k]);
+        let knot_velocity = |k: usize| {
+            if k < n {
+                (step_mean(k) + step_mean(k + 1)) * 0.5
+            } else {
+                (step_mean(n) * 3.0 - step_mean(n - 1)) * 0.5
+            }
+        };
+        let derive = |q: QVec, v: QVec| {
+            let poses = Poses::new(model, &q);
+            let twists = Twists::new(model, &poses, &v);
+            let c = Centroidal::new(model, &poses, &twists, &v);
+            let foot = |leg| FootState::new(model, &poses, &twists, leg);
+            let (f, r) = (foot(Leg::Front), foot(Leg::Rear));
+            Knot {
+                q,
+                v,
+                com_m: c.com_m,
+                com_vel_m_s: c.com_vel_m_s,
+                foot_m: [f.position, r.position],
+                foot_vel_m_s: [f.velocity, r.velocity],
+            }
+        };
+        let knots = (0..=n)
+            .map(|k| derive(QVec::from(tr.q[k]), knot_velocity(k)))
+            .collect();
+        let v0 = step_mean(0);
+        let before = derive(QVec::from(tr.q[0]) - v0 * (0.5 * reference.dt_s), v0);
         let steps = (0..n)
             .map(|k| {
                 let f = tr.force[k];
@@ -190,6 +219,7 @@ impl GaitPlayback {
             distance_m: reference.distance_m,
             dt_s: reference.dt_s,
             prelanding_knots,
+            before,
             knots,
             steps,
         })
@@ -233,8 +263,8 @@ impl GaitPlayback {
             .is_some_and(|s| s.stance == [false, false])
     }
 
-    /// Take-off: the end of the last step with a foot on the ground, for a
-    /// gait that ends in flight (s).
+    /// Take-off: the end of the last stance knot's window, `(k + 1/2) dt`,
+    /// for a gait that ends in flight (s).
     pub fn takeoff_s(&self) -> Option<f64> {
         if !self.ends_in_flight() {
             return None;
@@ -243,7 +273,7 @@ impl GaitPlayback {
             .steps
             .iter()
             .rposition(|s| s.stance != [false, false])?;
-        Some((last + 1) as f64 * self.dt_s)
+        Some((last as f64 + 0.5) * self.dt_s)
     }
 
     /// Start of the pre-landing configuration (2f): the last
@@ -257,9 +287,10 @@ impl GaitPlayback {
         Some(k as f64 * self.dt_s)
     }
 
-    /// Start of the first double-contact step, if the gait begins without
-    /// the rear foot on the ground (periodic and stop gaits: the rear
-    /// touchdown of the landing, 80 ms after the front one) (s).
+    /// The first knot with the rear foot on the ground, if the gait begins
+    /// without it (periodic and stop gaits: the rear touchdown of the
+    /// landing, 80 ms after the front one) (s). Its foot is on the stone at
+    /// that knot; the landing impulse is spread over the knot's window.
     pub fn rear_landing_s(&self) -> Option<f64> {
         if self.steps[0].stance[1] {
             return None;
@@ -268,9 +299,10 @@ impl GaitPlayback {
         Some(k as f64 * self.dt_s)
     }
 
-    /// Index of the step containing `t` (clamped to the grid).
+    /// Index of the knot whose window `[t_k − dt/2, t_k + dt/2)` holds `t`
+    /// (clamped to the grid).
     fn step_index(&self, t_s: f64) -> usize {
-        let s = t_s / self.dt_s + GRID_SLACK;
+        let s = t_s / self.dt_s + 0.5 + GRID_SLACK;
         if s.is_nan() || s <= 0.0 {
             return 0;
         }
@@ -283,12 +315,16 @@ impl GaitPlayback {
         self.steps[self.step_index(t_s)].stance
     }
 
-    /// Knot quantities interpolated linearly at `t` (clamped to `[0, T]`).
+    /// Knot quantities interpolated linearly at `t` (clamped to
+    /// `[−dt/2, T]`, see the module docs).
     pub fn knot_at(&self, t_s: f64) -> Knot {
         let n = self.steps.len();
-        let s = (t_s / self.dt_s).clamp(0.0, n as f64);
+        let s = (t_s / self.dt_s).clamp(-0.5, n as f64);
         if s.is_nan() {
             return self.knots[0];
+        }
+        if s < 0.0 {
+            return self.before.lerp(&self.knots[0], 2.0 * (s + 0.5));
         }
         let i = (s.floor() as usize).min(n - 1);
         let w = s - i as f64;
@@ -340,7 +376,8 @@ impl GaitPlayback {
     }
 
     /// Mean of the reference force over `[t0, t1]` (N), exact for the
-    /// piecewise-constant steps; the force at `t0` if the interval is empty.
+    /// piecewise-constant windows (the first and last extend beyond the
+    /// grid); the force at `t0` if the interval is empty.
     pub fn mean_force(&self, t0_s: f64, t1_s: f64) -> LegForces {
         let first = self.step_index(t0_s);
         // Also an empty interval for NaN times.
@@ -350,8 +387,13 @@ impl GaitPlayback {
         let last = self.step_index(t1_s);
         let mut sum = LegForces::zeros();
         for k in first..=last {
-            let a = (k as f64 * self.dt_s).max(t0_s);
-            let b = ((k + 1) as f64 * self.dt_s).min(t1_s);
+            // The first window also covers everything before the grid.
+            let a = if k == 0 {
+                t0_s
+            } else {
+                ((k as f64 - 0.5) * self.dt_s).max(t0_s)
+            };
+            let b = ((k as f64 + 0.5) * self.dt_s).min(t1_s);
             if k == self.steps.len() - 1 {
                 // The last step also covers everything after the grid (clamp).
                 let b = t1_s;
@@ -382,13 +424,16 @@ mod tests {
             .expect("playable");
         // Front 80 ms, double 150 ms, rear 100 ms, flight 300 ms (gaits README).
         assert!((g.duration_s() - 0.63).abs() < 1e-12);
-        assert!((g.takeoff_s().expect("flight") - 0.33).abs() < 1e-12);
+        // Take-off at the end of the last stance knot's window (knot 32).
+        assert!((g.takeoff_s().expect("flight") - 0.325).abs() < 1e-12);
         assert!((g.prelanding_s().expect("flight") - 0.53).abs() < 1e-12);
         assert!((g.rear_landing_s().expect("rear lands") - 0.08).abs() < 1e-12);
         assert_eq!(g.stance_at(0.0), [true, false]);
-        // A time computed in 1 ms ticks lands in the step it names.
-        assert_eq!(g.stance_at(80.0 * 1e-3), [true, true]);
-        assert_eq!(g.stance_at(79.0 * 1e-3), [true, false]);
+        // A time computed in 1 ms ticks lands in the window it names: the
+        // rear foot's first stance knot is t = 80 ms, its window starts 5 ms
+        // earlier.
+        assert_eq!(g.stance_at(75.0 * 1e-3), [true, true]);
+        assert_eq!(g.stance_at(74.0 * 1e-3), [true, false]);
         assert_eq!(g.stance_at(0.3), [false, true]);
         assert_eq!(g.stance_at(0.5), [false, false]);
         // Periodicity (2a): the last knot is the first one moved by D.
@@ -411,13 +456,28 @@ mod tests {
         let mid = g.knot_at(0.035);
         assert!((mid.q - (k3.q + k4.q) * 0.5).amax() < 1e-12);
         // Clamped outside the grid.
-        assert_eq!(g.knot_at(-1.0), *g.first_knot());
+        // Before the grid: at rest in the first configuration (the start
+        // gait's step-mean velocity before its first knot is zero), ramping
+        // to the first knot's velocity over the last half step.
+        let early = g.knot_at(-1.0);
+        assert!((early.q - g.first_knot().q).amax() < 1e-15);
+        assert!(early.v.amax() < 1e-15);
+        assert_eq!(g.knot_at(-0.005), early);
+        let ramp = g.knot_at(-0.0025);
+        assert!((ramp.v - g.first_knot().v * 0.5).amax() < 1e-12);
         assert_eq!(g.knot_at(5.0), *g.last_knot());
-        // The mean force over whole steps is their average.
-        let m = g.mean_force(0.0, 0.02);
-        let f0 = g.joint_reference(0.005).force_n;
-        let f1 = g.joint_reference(0.015).force_n;
+        // The mean force over whole windows is their average; the first
+        // window extends before the grid.
+        let m = g.mean_force(-0.005, 0.015);
+        let f0 = g.joint_reference(0.0).force_n;
+        let f1 = g.joint_reference(0.01).force_n;
         assert!((m - (f0 + f1) * 0.5).amax() < 1e-9);
+        let m = g.mean_force(-0.1, 0.005);
+        assert!((m - f0).amax() < 1e-9);
+        // Knot velocities are the mean of the step velocities around them.
+        let tr = &lib.start(0.7).expect("in range").trajectory;
+        let v3 = (QVec::from(tr.v[3]) + QVec::from(tr.v[4])) * 0.5;
+        assert!((k3.v - v3).amax() < 1e-12);
         // SRB sample placed in the world.
         let o = Vector2::new(2.0, 0.05);
         let s = g.srb_sample(0.0, o, 0.02, 9.81);

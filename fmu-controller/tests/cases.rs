@@ -6,8 +6,11 @@
 //! What is asserted is what a user of the controller depends on:
 //! * the run succeeds by the orchestrator's rules (every stone landed by both feet, the
 //!   right stone each time, no knee/hip/trunk collision, no fall, standing still at the end);
-//! * every foot centre lands within the stone: at most `0.25 − 0.183 = 0.067 m` from its
-//!   target, the distance from a target to the nearer stone edge of a 0.5 m stone;
+//! * every foot centre lands within its 0.5 m stone, whose edges are `0.25 − 0.183 =
+//!   0.067 m` beyond the front target and behind the rear target and `0.25 + 0.183 =
+//!   0.433 m` on the other side of each (both foot pairs stand on one stone): a front foot
+//!   may land short and a rear foot long by more than 0.067 m and still be on the stone
+//!   (a jump onto a stone 10 cm higher than the controller knows lands about 7 cm short);
 //! * motor commands within ±33.5 N m (exact: they are clipped), MPC forces inside the 0.6
 //!   cone (exact up to round-off: the MPC clips its output onto (7c));
 //! * the run is deterministic (bit-identical repeated).
@@ -20,8 +23,11 @@ mod closed_loop;
 
 use closed_loop::{library, report, run, RunConfig, RunResult};
 
-/// Distance from a foot target to the nearer edge of a 0.5 m stone (m).
-const ON_STONE_M: f64 = 0.25 - 0.183;
+/// Distance from a foot target to the nearer edge of a 0.5 m stone (m): beyond the front
+/// target, behind the rear target.
+const NEAR_EDGE_M: f64 = 0.25 - 0.183;
+/// Distance from a foot target to the farther edge (m).
+const FAR_EDGE_M: f64 = 0.25 + 0.183;
 
 fn check(name: &str, r: &RunResult) {
     println!("{}", report(name, r));
@@ -29,7 +35,8 @@ fn check(name: &str, r: &RunResult) {
     assert_eq!(r.landings.len(), 10, "{name}: ten landings");
     for (j, l) in r.landings.iter().enumerate() {
         assert!(
-            l.front_error_m.abs() < ON_STONE_M && l.rear_error_m.abs() < ON_STONE_M,
+            (-FAR_EDGE_M..NEAR_EDGE_M).contains(&l.front_error_m)
+                && (-NEAR_EDGE_M..FAR_EDGE_M).contains(&l.rear_error_m),
             "{name}: jump {} landed {:+.3} / {:+.3} m from its targets",
             j + 1,
             l.front_error_m,

@@ -1,10 +1,11 @@
 //! The packaged FMUs (`target/fmu/{A1Plant,A1JumpTracker,A1JumpMPC}.fmu`, made by
 //! `cargo xtask fmus`; `$A1_FMU_DIR` overrides the folder) in closed loop through the
 //! project's FMI importer, as a single-rate master runs them: all three stepped every 1 ms.
-//! The MPC FMU keeps its own 30 Hz clock and re-solves on a new `gait_seq`.
+//! The MPC FMU keeps its own 30 Hz clock (with its default `resolve_on_event = false`, no
+//! re-solve between samples).
 //!
 //! The loop must reproduce the in-process closed loop with the same timing
-//! (`MpcTiming::MillisecondGrid`, re-solve on touchdown) **bit for bit**: the FMI layer
+//! (`MpcTiming::MillisecondGrid`, no re-solve on touchdown) **bit for bit**: the FMI layer
 //! (value references, lazy feedthrough evaluation, held outputs, sample clocks) adds nothing
 //! to the controller. And Case I must succeed through it.
 
@@ -365,7 +366,8 @@ fn the_fmus_reproduce_the_in_process_loop_bit_for_bit_and_jump_case_i() {
 
     let mut cfg = RunConfig::case(1);
     cfg.mpc_timing = MpcTiming::MillisecondGrid;
-    cfg.resolve_on_touchdown = true;
+    // The MPC FMU's default: no re-solve between samples.
+    cfg.resolve_on_touchdown = false;
     cfg.stop_time_s = stop;
     let lib = library();
     let r = run(&cfg, &lib);
@@ -377,8 +379,8 @@ fn the_fmus_reproduce_the_in_process_loop_bit_for_bit_and_jump_case_i() {
         .collect();
     assert_eq!(fmus.landings, expected);
     assert_eq!(fmus.final_q, r.final_q);
-    // 30 Hz over 9 s (271 samples, 0 included) plus one re-solve per touchdown event.
-    assert!(fmus.mpc_solves >= 271, "{} solves", fmus.mpc_solves);
+    // 30 Hz over 9 s: 271 samples, 0 included, and nothing else.
+    assert_eq!(fmus.mpc_solves, 271, "{} solves", fmus.mpc_solves);
     assert_eq!(fmus.landings.len(), 10);
     for (stone, front, rear) in &fmus.landings {
         assert!(

@@ -57,6 +57,9 @@ fn standing_mpc(fmu: &Fmu, resolve_on_event: bool, jump_distance: f64) -> Instan
     inst.enter_initialization_mode().expect("init");
     inst.set_boolean(&[vr(fmu, "resolve_on_event")], &[resolve_on_event])
         .expect("parameter");
+    // The rollout reference: zero deviation, zero correction (asserted below).
+    inst.set_integer(&[vr(fmu, "state_reference")], &[1])
+        .expect("parameter");
     // The start gait's first knot: trunk at (−0.201, 0.2686) in the gait frame.
     let reals = [
         ("base_x", 0.0),
@@ -66,7 +69,9 @@ fn standing_mpc(fmu: &Fmu, resolve_on_event: bool, jump_distance: f64) -> Instan
         ("q_rear_hip", 0.9),
         ("q_rear_knee", -1.8),
         ("jump_distance", jump_distance),
-        ("gait_time", 0.0),
+        // Half a step before the first knot, where the start gait is at rest (its velocity at
+        // the first knot is already that of the first step's acceleration).
+        ("gait_time", -0.005),
         ("gait_origin_x", 0.201),
         ("gait_origin_z", 0.0),
     ];

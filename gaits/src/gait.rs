@@ -1,9 +1,15 @@
 //! The gait data file: one optimized gait with everything needed to use it and
 //! to trust it (versioned serde JSON under `gaits/library/`).
 //!
-//! Time grid: knots `t_k = k dt`, `k = 0..=N`, carry `q`, `q̇` and the foot
-//! positions; steps `[t_k, t_{k+1}]`, `k = 0..N`, carry the torques and contact
-//! forces that act over them (backward Euler, see [`crate::transcription`]).
+//! Time grid (format version 2, central differences, see
+//! [`crate::transcription`]): knots `t_k = k dt`, `k = 0..=N`, carry `q_k`
+//! and the foot positions; `q̇_k` is the mean velocity of the step *before*
+//! knot `k`, `(q_k − q_{k−1})/dt`, i.e. the velocity at `t_k − dt/2` (`q̇_0`
+//! that of the step before the gait: the flight for periodic and stop gaits,
+//! rest for the start gait); the torques and contact forces `τ_k`, `f_k`,
+//! `k = 0..N−1`, act over `[t_k − dt/2, t_k + dt/2]`. Format version 1 had
+//! backward-Euler semantics (`q̇_k` the velocity at `t_k`, `τ_k` over
+//! `[t_k, t_{k+1}]`) and is refused.
 
 use std::path::Path;
 
@@ -14,8 +20,15 @@ use crate::model::{GaitModel, NJ, NQ};
 use crate::problem::{Phase, Settings, Stance};
 use crate::sqp::SolveStats;
 
-/// Version of the file layout; bumped on any incompatible change.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version of the file layout; bumped on any incompatible change. 2: central
+/// differences (the meaning of `q̇`, `τ` and `f` on the grid, see the module
+/// docs), `settings.w_acc`, `regularization`, `integration`.
+pub const FORMAT_VERSION: u32 = 2;
+
+/// What [`Gait::integration`] says for this transcription.
+pub const INTEGRATION: &str = "central differences: q_{k+1} = q_k + dt v_{k+1}; \
+     M(q_k)(v_{k+1} - v_k)/dt + h(q_k, (v_k + v_{k+1})/2) = S tau_k + J(q_k)^T f_k; \
+     v_k is the velocity at t_k - dt/2, tau_k and f_k act over [t_k - dt/2, t_k + dt/2]";
 
 /// The command that regenerates every library file.
 pub const REGENERATE_COMMAND: &str = "cargo run --release -p gaits --bin gaitgen -- all";
@@ -53,12 +66,15 @@ pub struct Trajectory {
     /// Generalized coordinates at the knots (`a1-model` order: x, z, pitch,
     /// front hip, front knee, rear hip, rear knee; m and rad).
     pub q: Vec<[f64; NQ]>,
-    /// Generalized velocities at the knots (m/s, rad/s).
+    /// Generalized velocities (m/s, rad/s): `v[k]` is the mean velocity of the
+    /// step ending at knot `k`, i.e. at `t_k − dt/2` (see the module docs).
     pub v: Vec<[f64; NQ]>,
-    /// Sagittal joint torques over each step (N m; both motors of a pair).
+    /// Sagittal joint torques at knots `0..N` (N m; both motors of a pair),
+    /// acting over `[t_k − dt/2, t_k + dt/2]`.
     pub tau: Vec<[f64; NJ]>,
-    /// Ground forces on the front and rear foot pairs over each step, world
-    /// `[x, z]` (N); zero for a foot in the air.
+    /// Ground forces on the front and rear foot pairs at knots `0..N`, world
+    /// `[x, z]` (N), over `[t_k − dt/2, t_k + dt/2]`; zero for a foot not in
+    /// stance in step `k`.
     pub force: Vec<[[f64; 2]; 2]>,
     /// Foot-sphere centres at the knots, `[front, rear][x, z]` (m).
     pub foot_centre: Vec<[[f64; 2]; 2]>,
@@ -91,6 +107,8 @@ pub struct Gait {
     pub generator: String,
     /// Knot spacing (s).
     pub dt_s: f64,
+    /// The integration scheme the trajectory satisfies ([`INTEGRATION`]).
+    pub integration: String,
     /// Foot distance `d` of (2c) (m).
     pub foot_distance_m: f64,
     /// Contact schedule.
@@ -101,6 +119,9 @@ pub struct Gait {
     pub solver: SolveStats,
     /// The paper's cost `Σ w_q ‖q_J − q_J,ref‖² + w_τ ‖τ‖²`.
     pub cost: f64,
+    /// The joint-acceleration regularization that was minimized with it
+    /// (`settings.w_acc`, [`crate::transcription`]).
+    pub regularization: f64,
     /// The trajectory.
     pub trajectory: Trajectory,
 }

@@ -4,7 +4,7 @@
 
 use thiserror::Error;
 
-use crate::gait::{Gait, GaitKind, Trajectory, FORMAT_VERSION};
+use crate::gait::{Gait, GaitKind, Trajectory, FORMAT_VERSION, INTEGRATION};
 use crate::model::{GaitModel, NJ, NQ};
 use crate::problem::{Boundary, GaitSpec, KnotState, Schedule, Settings};
 use crate::sqp::{Solution, SolveStats, Sqp, SqpSettings};
@@ -157,11 +157,13 @@ pub fn package(
         command: command.into(),
         generator: format!("gaits {}", env!("CARGO_PKG_VERSION")),
         dt_s: dt,
+        integration: INTEGRATION.into(),
         foot_distance_m: t.stand.foot_distance,
         phases: t.spec.phases.clone(),
         settings: t.spec.settings.clone(),
         solver: solution.stats.clone(),
         cost: t.cost(&x),
+        regularization: t.regularization(&x),
         trajectory: tr,
     }
 }
@@ -212,6 +214,36 @@ pub struct BenchRow {
     /// Statistics warm-started from the neighbouring library gait, with its
     /// distance.
     pub warm: Option<(f64, SolveStats)>,
+}
+
+impl BenchRow {
+    /// Column header of [`BenchRow`]'s `Display`.
+    pub const HEADER: &'static str =
+        " D (m) |  iter    QP it   cold s |   from  iter    QP it   warm s";
+}
+
+impl std::fmt::Display for BenchRow {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let flag = |s: &SolveStats| if s.converged() { "" } else { " NOT CONVERGED" };
+        let c = &self.cold;
+        write!(
+            f,
+            "{:>6.2} | {:>5} {:>8} {:>8.3} | ",
+            self.distance, c.iterations, c.qp_iterations, c.wall_time_s
+        )?;
+        match &self.warm {
+            Some((d0, w)) => write!(
+                f,
+                "{d0:>6.2} {:>5} {:>8} {:>8.3}{}{}",
+                w.iterations,
+                w.qp_iterations,
+                w.wall_time_s,
+                flag(c),
+                flag(w)
+            ),
+            None => write!(f, "{:>6} {:>5} {:>8} {:>8}{}", "-", "-", "-", "-", flag(c)),
+        }
+    }
 }
 
 /// Solves every library periodic gait cold, then warm-started from the

@@ -13,9 +13,10 @@
 //!   [`problem::Schedule`]).
 //! * **Variables**: `q_k, q̇_k` at every knot, joint torques `τ_k` and the ground forces of the
 //!   feet in contact over every step (≈ 1,240 variables for a periodic gait).
-//! * **Dynamics (1), (2e)**: backward Euler, `q_{k+1} = q_k + dt q̇_{k+1}` and
-//!   `M(q_{k+1})(q̇_{k+1} − q̇_k)/dt + h(q_{k+1}, q̇_{k+1}) = S τ_k + Σ J_cᵀ f_k`, contacts held
-//!   on positions at every stance knot ([`transcription`]).
+//! * **Dynamics (1), (2e)**: central differences (second order),
+//!   `q_{k+1} = q_k + dt q̇_{k+1}` and
+//!   `M(q_k)(q̇_{k+1} − q̇_k)/dt + h(q_k, (q̇_k + q̇_{k+1})/2) = S τ_k + Σ J_c(q_k)ᵀ f_k`, contacts
+//!   held on positions at every stance knot ([`transcription`]).
 //! * **Feet (2b)–(2d)**: the rolling contact point of each foot sphere at `[0, 0]` (front) and
 //!   `[−d, 0]` (rear) while in contact, `z ≥ 0` otherwise; `d` = 0.366 m, the foot spacing of
 //!   the standing pose (feet below the hips, [`problem::StandingPose`]).
@@ -25,12 +26,15 @@
 //!   (beyond their collision radii), knees and feet stay below the trunk box, and front-leg
 //!   knee/foot stay ahead of rear-leg knee/foot in the trunk frame.
 //! * **Cost**: `Σ_k w_q ‖q_J,k − q_J,ref‖² + w_τ ‖τ_k‖²`, `w_q = 200`, `w_τ = 1`
-//!   (`w_τ = 0.005 w_q`), `q_J,ref` the standing pose.
+//!   (`w_τ = 0.005 w_q`), `q_J,ref` the standing pose, plus a small joint-acceleration
+//!   regularization `Σ_k w_a dt ‖q̈_J,k‖²`, `w_a = 1e-2` (reported separately).
 //!
 //! Start and stop gaits use the same transcription with other boundary conditions
 //! ([`problem::Boundary`]). The solver is [`sqp`]; [`generate`] runs a whole solve and
 //! [`library`] interpolates. `cargo run --release -p gaits --bin gaitgen -- all` regenerates
 //! every file; `... -- bench` (or `cargo bench -p gaits`) prints iterations and times.
+//! [`replay`] plays stored gaits in a plant (`cargo run --release -p gaits --example
+//! replay` for the `fmu-plant` physics).
 
 pub mod convexify;
 pub mod gait;
@@ -38,6 +42,7 @@ pub mod generate;
 pub mod library;
 pub mod model;
 pub mod problem;
+pub mod replay;
 pub mod sparse;
 pub mod sqp;
 pub mod transcription;

@@ -12,15 +12,23 @@
 //!   [`crate::convexify`]); it is robust but converges only linearly, at a
 //!   rate set by the negative curvature the projection drops. Once the
 //!   iterates are nearly feasible ([`SqpSettings::exact_switch`], after two
-//!   full steps) the *exact* `∇²L` is tried, convexified by the
-//!   augmented-Lagrangian term `½σ‖J_A d + c_A‖²` over the rows active in the
-//!   previous QP (rows normalized; σ from a ladder, accepted when a sparse
-//!   LDLᵀ of `∇²L + σJ_AᵀWJ_A − δI` has only positive pivots). On the QP's
-//!   feasible set that term is constant while the active set does not change,
-//!   so the step is the exact-Hessian SQP step and convergence becomes fast.
-//!   An exact step that the line search has to shorten tightens the switch
-//!   threshold tenfold; an exact QP that clarabel cannot solve is redone with
-//!   the PSD approximation.
+//!   full steps, or from the start of a solve warm-started with multipliers,
+//!   [`SqpSettings::exact_on_warm_start`]) the *exact* `∇²L` is tried,
+//!   convexified by the augmented-Lagrangian term `½σ‖J_A d + c_A‖²` over
+//!   the rows active in the previous QP (rows normalized) and, where that is
+//!   not enough, an inertia correction `δI` (IPOPT's: negative curvature on
+//!   the null space of the active rows, which no σ removes). `(σ, δ)` come
+//!   from ladders — σ ×10 from a tenth of its last value, δ from a quarter
+//!   of its last value ×10 up to [`SqpSettings::inertia_max`] — and are
+//!   accepted when a sparse LDLᵀ of `∇²L + σJ_AᵀWJ_A + δI − margin·I` has
+//!   only positive pivots. On the QP's feasible set the σ term is constant
+//!   while the active set does not change, so with δ = 0 the step is the
+//!   exact-Hessian SQP step and convergence becomes fast. An exact step that
+//!   the line search has to shorten is retried with a damping floor on δ
+//!   (×10 from [`SqpSettings::exact_damping_init`], a trust-region-like
+//!   shrink), and when that is exhausted the switch threshold is tightened
+//!   tenfold and the PSD approximation used; an exact QP that clarabel cannot
+//!   solve is redone with the PSD approximation.
 //! * **Working set**: inequality and bound rows that cannot become active for a
 //!   step twice as long as the last one are left out of the QP; if the QP step
 //!   violates a left-out row it is added and the QP solved again, so the step
@@ -29,12 +37,21 @@
 //!   is re-solved in elastic mode (ℓ1 penalty on equality and inequality
 //!   slacks), which is always feasible because `x` satisfies its bounds.
 //! * **Globalization**: backtracking Armijo line search on the ℓ1 merit
-//!   `φ = f + ν (‖c‖₁ + ‖g⁺‖₁)`, `ν` kept above the QP multipliers, with one
-//!   second-order correction per iteration against the Maratos effect.
+//!   `φ = f + ν (‖c‖₁ + ‖g⁺‖₁)`, `ν` kept above the QP multipliers. A
+//!   rejected full step gets up to [`SqpSettings::max_soc`] second-order
+//!   corrections against the Maratos effect: QPs with the constraint values
+//!   of the last trial point linearized back to `x`
+//!   (`c_soc = c(x + d_p) − J d_p`, Nocedal & Wright §18.3), continued while
+//!   each reduces the violation. Without them the exact-Hessian steps were
+//!   rejected even when they landed within 1e-7 of the optimal cost (the
+//!   violation grew by O(‖d‖²)), and the solver fell back to the linearly
+//!   converging PSD steps for up to ~100 iterations.
 //! * **Termination**: constraint violation `≤ tol_feas`, stationarity of the
 //!   Lagrangian with the QP multipliers `≤ tol_opt` (scaled as IPOPT does by
-//!   the multiplier size) and complementarity `≤ tol_compl`. There is no time
-//!   limit, so a solve is a deterministic function of its inputs.
+//!   the multiplier size) and complementarity `≤ tol_compl`. After a full
+//!   step the test is first made with the previous QP's multipliers, which
+//!   saves the last QP when they already certify the new point. There is no
+//!   time limit, so a solve is a deterministic function of its inputs.
 
 use std::fmt;
 use std::time::Instant;
@@ -104,13 +121,43 @@ pub struct SqpSettings {
     /// solution (on by default).
     pub exact_hessian: bool,
     /// ... once the constraint violation is below this and the last two steps
-    /// were full steps.
+    /// were full steps. 1e-3: with the second-order corrections the exact
+    /// steps are accepted from there on for every library gait, while a
+    /// looser threshold (1e-2) let one start gait (1.0 m) converge to a
+    /// different local minimum of 1.6e-5 higher cost.
     pub exact_switch: f64,
+    /// ... and from the first iteration when the solve is warm-started with
+    /// multipliers (a neighbouring problem's solution: its multipliers are
+    /// accurate, and the first exact QP step from its KKT point is the
+    /// first-order predictor of the new solution). Dropped like the switch
+    /// threshold when an exact step needs a short line search.
+    pub exact_on_warm_start: bool,
     /// Smallest eigenvalue the augmented exact Hessian must have.
     pub exact_margin: f64,
-    /// An exact step whose line search ends below this step length tightens
-    /// [`Self::exact_switch`] tenfold.
+    /// Smallest nonzero inertia correction δ added to the augmented exact
+    /// Hessian (in the NLP's scaled units, where the cost Hessian's entries
+    /// are ~1e-3–1e-1): 1e-8.
+    pub inertia_min: f64,
+    /// Largest δ tried before falling back to the PSD approximation: 1e-2.
+    pub inertia_max: f64,
+    /// An exact step whose line search ends below this step length is
+    /// retried with a tenfold larger damping δ (from `exact_damping_init` to
+    /// `exact_damping_max`), then tightens [`Self::exact_switch`] tenfold.
     pub exact_min_step: f64,
+    /// First damping δ after a rejected exact step: 1e-4 (a tenth of the
+    /// joint-angle cost curvature in the scaled units).
+    pub exact_damping_init: f64,
+    /// Largest damping tried before the PSD fallback: 1e-1.
+    pub exact_damping_max: f64,
+    /// Most second-order corrections tried after a rejected full step (4, as
+    /// IPOPT's `max_soc`). One is often not enough: near a solution the exact
+    /// step's constraint curvature leaves a violation of O(‖d‖²) that the
+    /// ℓ1 merit weighs at ν, and each chord correction only reduces it by
+    /// roughly the same factor again.
+    pub max_soc: usize,
+    /// A correction must reduce the ℓ1 violation of the previous trial point
+    /// by this factor for the next one to be tried.
+    pub soc_contraction: f64,
     /// Print one line per iteration to stderr.
     pub verbose: bool,
 }
@@ -127,9 +174,16 @@ impl Default for SqpSettings {
             prox_max: 1e4,
             qp_tol: 1e-10,
             exact_hessian: true,
-            exact_switch: 1e-4,
+            exact_switch: 1e-3,
+            exact_on_warm_start: true,
             exact_margin: 1e-6,
             exact_min_step: 0.1,
+            exact_damping_init: 1e-4,
+            exact_damping_max: 1e-1,
+            inertia_min: 1e-8,
+            inertia_max: 1e-2,
+            max_soc: 4,
+            soc_contraction: 0.99,
             verbose: false,
         }
     }
@@ -560,6 +614,40 @@ impl<'a> Sqp<'a> {
         QpStep { d, y, zb, lin_viol }
     }
 
+    /// Scaled max-norm stationarity `‖∇f + Jᵀy + Σ sign_b z_b e_b + g_b‖∞ / s_d`
+    /// of multipliers `y` (all rows) and `bound_z` (bound rows with their
+    /// multipliers), `g_b` the augmented bound term's gradient. `s_d` scales by
+    /// the mean multiplier size over the `m + n_bound_rows` rows as IPOPT does
+    /// (`max(100, mean |mult|)/100`). Fixed variables have free multipliers, so
+    /// their rows do not count.
+    #[allow(clippy::too_many_arguments)]
+    fn stationarity(
+        &self,
+        grad: &[f64],
+        jac: &[f64],
+        y: &[f64],
+        bound_z: &[(BoundRow, f64)],
+        bound_grad: &[f64],
+        fixed: &[usize],
+        n_bound_rows: usize,
+    ) -> f64 {
+        let mut r = grad.to_vec();
+        Pattern::tr_mul_add(self.nlp.jacobian_structure(), jac, y, &mut r);
+        for &(b, z) in bound_z {
+            r[b.var] += b.sign * z;
+        }
+        for (ri, g) in r.iter_mut().zip(bound_grad) {
+            *ri += g;
+        }
+        let y_norm1: f64 = y.iter().map(|v| v.abs()).sum::<f64>()
+            + bound_z.iter().map(|(_, z)| z.abs()).sum::<f64>();
+        let s_d = (y_norm1 / ((y.len() + n_bound_rows).max(1) as f64)).max(100.0) / 100.0;
+        for &i in fixed {
+            r[i] = 0.0;
+        }
+        amax(&r) / s_d
+    }
+
     /// Whether the upper-triangular `p` is positive definite (sparse LDLᵀ
     /// without regularization: all pivots positive).
     fn positive_definite(p: &CscMatrix<f64>) -> bool {
@@ -595,6 +683,13 @@ impl<'a> Sqp<'a> {
         };
         // Bound multipliers of the previous QP, per candidate.
         let mut zb_prev = vec![0.0; self.candidates.len()];
+        // Gradient of the augmented bound term of the previous exact step,
+        // the number of bound rows of its QP, and whether the step taken from
+        // it was a full (possibly corrected) QP step.
+        let mut bound_grad = vec![0.0; dims.n];
+        let mut n_bound_rows = 0usize;
+        let mut full_prev = false;
+        let fixed: Vec<usize> = (0..dims.n).filter(|&i| lo[i] == hi[i]).collect();
         let mut cur = Point {
             f: nlp.eval(&x, &mut vec![0.0; m]),
             cons: vec![0.0; m],
@@ -612,11 +707,18 @@ impl<'a> Sqp<'a> {
         let mut penalty: f64 = 1.0;
         let mut prox = s.prox_init;
         let mut sigma: f64 = 1e-2;
+        // Inertia correction δ of the last exact Hessian (0: none needed).
+        let mut delta: f64 = 0.0;
+        // Damping floor of δ after rejected exact steps, and whether the next
+        // iteration retries the exact Hessian with it.
+        let mut exact_damping: f64 = 0.0;
+        let mut exact_retry = false;
         let mut last_step = f64::INFINITY;
         let mut full_steps = 0usize;
         // Violation below which the exact Hessian is tried; tightened each
         // time an exact step needs a shortened line search.
         let mut switch = s.exact_switch;
+        let mut trust_warm = y0.is_some() && s.exact_on_warm_start;
         let mut layout: Option<QpLayout> = None;
         let mut stats = SolveStats {
             status: ExitStatus::MaxIterations,
@@ -644,6 +746,53 @@ impl<'a> Sqp<'a> {
             if !all_finite(&grad) || !all_finite(&jac) {
                 stats.status = ExitStatus::NonFinite;
                 return finish(stats, x, y);
+            }
+            // After a full step the previous QP's multipliers are first-order
+            // accurate at the new iterate (the QP's own stationarity is
+            // ∇f + Hd + Jᵀy = 0 at the old one, so the residual here is
+            // O(‖d‖²)): if they already satisfy the KKT tolerances, the
+            // solve ends without another QP.
+            if full_prev {
+                let (viol_inf, _) = violation(&cur.cons, dims.m_eq);
+                let bound_z: Vec<(BoundRow, f64)> = self
+                    .candidates
+                    .iter()
+                    .copied()
+                    .zip(zb_prev.iter().copied())
+                    .filter(|&(_, z)| z != 0.0)
+                    .collect();
+                let stat =
+                    self.stationarity(&grad, &jac, &y, &bound_z, &bound_grad, &fixed, n_bound_rows);
+                let mut compl: f64 = 0.0;
+                let mut dual_ok = true;
+                for i in 0..dims.m_in {
+                    let (yi, gi) = (y[dims.m_eq + i], cur.cons[dims.m_eq + i]);
+                    compl = compl.max((yi * gi).abs());
+                    dual_ok &= yi >= -s.tol_compl;
+                }
+                for &(b, z) in &bound_z {
+                    let gap = if b.sign > 0.0 {
+                        hi[b.var] - x[b.var]
+                    } else {
+                        x[b.var] - lo[b.var]
+                    };
+                    compl = compl.max((z * gap).abs());
+                    dual_ok &= z >= -s.tol_compl;
+                }
+                if dual_ok && viol_inf <= s.tol_feas && stat <= s.tol_opt && compl <= s.tol_compl {
+                    stats.constraint_violation = viol_inf;
+                    stats.stationarity = stat;
+                    stats.objective = cur.f;
+                    stats.status = ExitStatus::Converged;
+                    if s.verbose {
+                        eprintln!(
+                            "it {it:3} f {:.6e} viol {viol_inf:.2e} stat {stat:.2e} compl {compl:.1e} \
+                             (previous QP's multipliers)",
+                            cur.f
+                        );
+                    }
+                    return finish(stats, x, y);
+                }
             }
             // Row norms of the inequality Jacobian, for the working set.
             let mut row_l1 = vec![0.0; m];
@@ -677,9 +826,21 @@ impl<'a> Sqp<'a> {
 
             // The exact Hessian only pays near a solution: far from one its
             // indefinite curvature and stale multipliers give poor steps.
-            let near = violation(&cur.cons, dims.m_eq).0 <= switch && full_steps >= 2;
+            let near = trust_warm
+                || (violation(&cur.cons, dims.m_eq).0 <= switch
+                    && (full_steps >= 2 || exact_retry));
             let choice = self.choose_hessian(
-                &x, &y, &cur.cons, &jac, &zb_prev, prox, near, &mut sigma, &mut hess,
+                &x,
+                &y,
+                &cur.cons,
+                &jac,
+                &zb_prev,
+                prox,
+                near,
+                exact_damping,
+                &mut sigma,
+                &mut delta,
+                &mut hess,
             );
             let Some(choice) = choice else {
                 stats.status = ExitStatus::NonFinite;
@@ -758,7 +919,8 @@ impl<'a> Sqp<'a> {
                         }
                         use_exact = false;
                         fallback = self.choose_hessian(
-                            &x, &y, &cur.cons, &jac, &zb_prev, prox, false, &mut sigma, &mut hess,
+                            &x, &y, &cur.cons, &jac, &zb_prev, prox, false, 0.0, &mut sigma,
+                            &mut delta, &mut hess,
                         );
                         layout = Some(lay);
                         continue;
@@ -846,28 +1008,34 @@ impl<'a> Sqp<'a> {
                 }
             }
 
-            // KKT measures at x with the QP multipliers.
-            let mut r = grad.clone();
-            Pattern::tr_mul_add(jac_structure, &jac, &step.y, &mut r);
-            for (k, b) in lay.bounds.iter().enumerate() {
-                r[b.var] += b.sign * step.zb[k];
-            }
+            // KKT measures at x with the QP multipliers. The augmented
+            // bound term's gradient σ(d_i − target_i) acts as a bound
+            // multiplier and is kept for the test at the next iterate.
+            bound_grad.iter_mut().for_each(|g| *g = 0.0);
             if use_exact {
-                for (i, ri) in r.iter_mut().enumerate() {
+                for (i, g) in bound_grad.iter_mut().enumerate() {
                     let w = choice.bound_weight[i];
                     if w != 0.0 {
-                        *ri += w * (step.d[i] - choice.bound_target[i]);
+                        *g = w * (step.d[i] - choice.bound_target[i]);
                     }
                 }
             }
-            let y_norm1: f64 = step.y.iter().map(|v| v.abs()).sum::<f64>()
-                + step.zb.iter().map(|v| v.abs()).sum::<f64>();
-            let s_d = (y_norm1 / ((m + step.zb.len()).max(1) as f64)).max(100.0) / 100.0;
-            // Fixed variables have free multipliers: their gradient rows do not count.
-            for &i in &lay.fixed {
-                r[i] = 0.0;
-            }
-            let stat = amax(&r) / s_d;
+            let bound_z: Vec<(BoundRow, f64)> = lay
+                .bounds
+                .iter()
+                .copied()
+                .zip(step.zb.iter().copied())
+                .collect();
+            n_bound_rows = lay.bounds.len();
+            let stat = self.stationarity(
+                &grad,
+                &jac,
+                &step.y,
+                &bound_z,
+                &bound_grad,
+                &lay.fixed,
+                n_bound_rows,
+            );
             let (viol_inf, viol1) = violation(&cur.cons, dims.m_eq);
             let mut compl: f64 = 0.0;
             for i in 0..dims.m_in {
@@ -883,7 +1051,7 @@ impl<'a> Sqp<'a> {
                      |d| {dnorm:.2e} rho {prox:.0e} nu {penalty:.1e} {} rows {}+{} qp {}{}",
                     cur.f,
                     if choice.exact {
-                        format!("exact σ {sigma:.0e}")
+                        format!("exact σ {sigma:.0e} δ {delta:.0e}")
                     } else {
                         "psd".into()
                     },
@@ -944,44 +1112,64 @@ impl<'a> Sqp<'a> {
                 }
                 if alpha == 1.0 && !soc_tried && !elastic && ok_val {
                     soc_tried = true;
-                    // Second-order correction: re-solve with the constraint
-                    // values at x + d, linearized back to x.
-                    let mut shifted = trial.cons.clone();
-                    let mut jd = vec![0.0; m];
-                    Pattern::mul_add(jac_structure, &jac, &step.d, &mut jd);
-                    for i in 0..m {
-                        shifted[i] -= jd[i];
-                    }
-                    let b = self.rhs(lay, &x, &shifted);
-                    if solver.update_b(&b).is_ok() {
+                    // Second-order corrections: re-solve with the constraint
+                    // values at the last trial point, linearized back to x
+                    // (c_soc = c(x + d_p) − J d_p, so that J d_{p+1} + c_soc = 0
+                    // is a chord step on c(x + d) = 0), at most `max_soc`
+                    // times and while each reduces the violation.
+                    let mut d_p = step.d.clone();
+                    let mut c_p = trial.cons.clone();
+                    let mut theta_p = violation(&c_p, dims.m_eq).1;
+                    for _ in 0..s.max_soc {
+                        let mut shifted = c_p.clone();
+                        let mut jd = vec![0.0; m];
+                        Pattern::mul_add(jac_structure, &jac, &d_p, &mut jd);
+                        for i in 0..m {
+                            shifted[i] -= jd[i];
+                        }
+                        let b = self.rhs(lay, &x, &shifted);
+                        if solver.update_b(&b).is_err() {
+                            break;
+                        }
                         solver.solve();
                         stats.qp_iterations += solver.solution.iterations as usize;
-                        if matches!(
+                        if !matches!(
                             solver.solution.status,
                             SolverStatus::Solved | SolverStatus::AlmostSolved
                         ) {
-                            let corr = self.extract(lay, &solver);
-                            let mut xs = vec![0.0; dims.n];
-                            for i in 0..dims.n {
-                                xs[i] = x[i] + corr.d[i];
-                            }
-                            clamp(&mut xs, lo, hi);
-                            let mut pt = Point {
-                                f: 0.0,
-                                cons: vec![0.0; m],
-                            };
-                            pt.f = nlp.eval(&xs, &mut pt.cons);
-                            if pt.f.is_finite()
-                                && all_finite(&pt.cons)
-                                && phi(&pt, penalty) <= phi0 + eta * slope
-                            {
-                                xt = xs;
-                                trial = pt;
-                                stats.soc_steps += 1;
-                                accepted = true;
-                                break;
-                            }
+                            break;
                         }
+                        let corr = self.extract(lay, &solver);
+                        let mut xs = vec![0.0; dims.n];
+                        for i in 0..dims.n {
+                            xs[i] = x[i] + corr.d[i];
+                        }
+                        clamp(&mut xs, lo, hi);
+                        let mut pt = Point {
+                            f: 0.0,
+                            cons: vec![0.0; m],
+                        };
+                        pt.f = nlp.eval(&xs, &mut pt.cons);
+                        if !(pt.f.is_finite() && all_finite(&pt.cons)) {
+                            break;
+                        }
+                        let theta = violation(&pt.cons, dims.m_eq).1;
+                        if phi(&pt, penalty) <= phi0 + eta * slope {
+                            xt = xs;
+                            trial = pt;
+                            stats.soc_steps += 1;
+                            accepted = true;
+                            break;
+                        }
+                        if theta > s.soc_contraction * theta_p {
+                            break;
+                        }
+                        theta_p = theta;
+                        d_p = corr.d;
+                        c_p = pt.cons;
+                    }
+                    if accepted {
+                        break;
                     }
                 }
                 alpha *= 0.5;
@@ -998,8 +1186,29 @@ impl<'a> Sqp<'a> {
             std::mem::swap(&mut cur, &mut trial);
             y = step.y;
             full_steps = if alpha == 1.0 { full_steps + 1 } else { 0 };
+            full_prev = alpha == 1.0 && !elastic;
             if use_exact && alpha < s.exact_min_step {
-                switch *= 0.1;
+                // A rejected exact step: retry with a larger proximal damping
+                // δ (a Levenberg–Marquardt / trust-region shrink of the Newton
+                // step), and only when that is exhausted go back to the PSD
+                // approximation with a tighter switch threshold.
+                if exact_damping < s.exact_damping_max {
+                    exact_damping = (exact_damping * 10.0).max(s.exact_damping_init);
+                    exact_retry = true;
+                } else {
+                    exact_damping = 0.0;
+                    exact_retry = false;
+                    switch *= 0.1;
+                    trust_warm = false;
+                }
+            } else if use_exact {
+                exact_retry = alpha == 1.0 && exact_damping > 0.0;
+                if alpha == 1.0 {
+                    exact_damping *= 0.1;
+                    if exact_damping < s.exact_damping_init {
+                        exact_damping = 0.0;
+                    }
+                }
             }
             prox = if alpha == 1.0 {
                 (prox * 0.1).max(s.prox_min)
@@ -1031,7 +1240,9 @@ impl<'a> Sqp<'a> {
         zb_prev: &[f64],
         prox: f64,
         near: bool,
+        damping: f64,
         sigma: &mut f64,
+        delta: &mut f64,
         hess: &mut [f64],
     ) -> Option<HessianChoice> {
         let nlp = self.nlp;
@@ -1081,39 +1292,58 @@ impl<'a> Sqp<'a> {
                     };
                 }
             }
+            // Ladder: σ from a tenth of the last accepted value up to 1e6 at
+            // an inertia correction δ (starting from a quarter of the last
+            // accepted δ, IPOPT's decrease), and δ ×10 up to
+            // `inertia_max` when no σ makes the matrix definite (negative
+            // curvature on the null space of the active rows, which no σ
+            // removes).
             let start = (*sigma * 0.1).max(1e-4);
-            let mut sg = start;
-            while sg <= 1e6 {
-                let mut vals = Vec::with_capacity(hess.len() + ata_vals.len() + n);
-                vals.extend_from_slice(hess);
-                vals.extend(ata_vals.iter().map(|v| sg * v));
-                vals.extend((0..n).map(|i| prox + sg * bound_diag[i]));
-                // PD test of P − δI: a barely definite P would give huge steps
-                // along its flattest directions.
-                let mut test = vals.clone();
-                let shift = -s_margin;
-                for v in test.iter_mut().skip(hess.len() + ata_vals.len()) {
-                    *v += shift;
-                }
-                if Self::positive_definite(&p_ata.matrix(&test)) {
-                    *sigma = sg;
-                    // q shift: σ Σ_active a_r c_r, and −σ·target on active bounds.
-                    let mut q = vec![0.0; n];
-                    let wc: Vec<f64> = (0..m).map(|r| w[r] * cons[r]).collect();
-                    Pattern::tr_mul_add(nlp.jacobian_structure(), jac, &wc, &mut q);
-                    for i in 0..n {
-                        q[i] = sg * (q[i] - bound_diag[i] * bound_target[i]);
+            let mut dl = if *delta > 0.0 {
+                (*delta * 0.25).max(self.settings.inertia_min)
+            } else {
+                0.0
+            }
+            .max(damping);
+            while dl <= self.settings.inertia_max {
+                let mut sg = start;
+                while sg <= 1e6 {
+                    let mut vals = Vec::with_capacity(hess.len() + ata_vals.len() + n);
+                    vals.extend_from_slice(hess);
+                    vals.extend(ata_vals.iter().map(|v| sg * v));
+                    vals.extend((0..n).map(|i| prox + dl + sg * bound_diag[i]));
+                    // PD test of P − margin·I: a barely definite P would give
+                    // huge steps along its flattest directions.
+                    let mut test = vals.clone();
+                    for v in test.iter_mut().skip(hess.len() + ata_vals.len()) {
+                        *v -= s_margin;
                     }
-                    return Some(HessianChoice {
-                        p_vals: vals,
-                        q_shift: q,
-                        exact: true,
-                        row_weight: w.iter().map(|v| sg * v).collect(),
-                        bound_weight: bound_diag.iter().map(|v| sg * v).collect(),
-                        bound_target,
-                    });
+                    if Self::positive_definite(&p_ata.matrix(&test)) {
+                        *sigma = sg;
+                        *delta = dl;
+                        // q shift: σ Σ_active a_r c_r, and −σ·target on active bounds.
+                        let mut q = vec![0.0; n];
+                        let wc: Vec<f64> = (0..m).map(|r| w[r] * cons[r]).collect();
+                        Pattern::tr_mul_add(nlp.jacobian_structure(), jac, &wc, &mut q);
+                        for i in 0..n {
+                            q[i] = sg * (q[i] - bound_diag[i] * bound_target[i]);
+                        }
+                        return Some(HessianChoice {
+                            p_vals: vals,
+                            q_shift: q,
+                            exact: true,
+                            row_weight: w.iter().map(|v| sg * v).collect(),
+                            bound_weight: bound_diag.iter().map(|v| sg * v).collect(),
+                            bound_target,
+                        });
+                    }
+                    sg *= 10.0;
                 }
-                sg *= 10.0;
+                dl = if dl == 0.0 {
+                    self.settings.inertia_min
+                } else {
+                    dl * 10.0
+                };
             }
         }
         nlp.hessian(x, y, true, hess);

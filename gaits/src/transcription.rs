@@ -1,20 +1,42 @@
 //! Transcription of problem (2) into a sparse NLP for [`crate::sqp`].
 //!
-//! **Grid.** `N` steps of `dt` (knots `0..=N`). Knot `k` carries `q_k, v_k`;
-//! step `k` (from knot `k` to `k+1`) carries the joint torques `τ_k` and the
-//! contact forces `f_k` of the feet in contact during that step.
+//! **Grid.** `N` steps of `dt` (knots `0..=N`). Knot `k` carries `q_k` and
+//! `v_k`; the joint torques `τ_k` and the contact forces `f_k` of the feet in
+//! contact in step `k` belong to knot `k`, `k = 0..N−1`.
 //!
-//! **Integration: backward (implicit) Euler**, eq. (1) with the contact forces
-//! of (2e) as unknowns:
+//! **Integration: central differences** (Störmer–Verlet), eq. (1) with the
+//! contact forces of (2e) as unknowns:
 //! `q_{k+1} = q_k + dt v_{k+1}` and
-//! `M(q_{k+1}) (v_{k+1} − v_k)/dt + C(q_{k+1}, v_{k+1}) v_{k+1} + g(q_{k+1})
-//!  = S τ_k + Σ_feet J_c(q_{k+1})ᵀ f_k`.
-//! Implicit Euler is stable for the stiff touchdowns and needs no `M⁻¹`; its
-//! local error is O(dt²) per step. Contacts are enforced on **positions** at
-//! every knot a foot is on the ground ((2b), (2c)), so there is no drift and a
-//! touchdown is a plastic impact absorbed by the force of the first stance step.
-//! The contact point is the sphere's rolling point `foot − (r φ_calf, r)` (see
-//! [`crate::model::Points::contact`]): holding it fixed is rolling without slip.
+//! `M(q_k) (v_{k+1} − v_k)/dt + C(q_k, v̄_k) v̄_k + g(q_k) = S τ_k + Σ_feet J_c(q_k)ᵀ f_k`
+//! with `v̄_k = (v_k + v_{k+1})/2`. So `v_{k+1}` is the mean velocity of step
+//! `k` (the velocity at `t_k + dt/2`), `(v_{k+1} − v_k)/dt` the acceleration
+//! at `t_k`, and `τ_k`, `f_k` act over `[t_k − dt/2, t_k + dt/2]`: the scheme
+//! is second-order accurate. A first version integrated backward Euler
+//! (dynamics at `q_{k+1}`); its O(dt) error at 10 ms (an impulse-like take-off
+//! push whose force depends strongly on the leg's configuration) made the
+//! stored gaits jump 0.1–0.3 m/s faster in the plant than planned and land
+//! 4–12 cm off (see [`crate::replay`]).
+//!
+//! Contacts are enforced on **positions** at every knot a foot is on the
+//! ground ((2b), (2c)), so there is no drift and a touchdown at knot `k` is a
+//! plastic impact: `v_k` is the velocity before it and `v_{k+1}` after it,
+//! the impulse `f_k dt`. The contact point is the sphere's rolling point
+//! `foot − (r φ_calf, r)` (see [`crate::model::Points::contact`]): holding it
+//! fixed is rolling without slip.
+//!
+//! **Regularization.** The cost gets `Σ_k w_a ‖q̇_J,k+1 − q̇_J,k‖²/dt`
+//! (`= Σ dt w_a ‖q̈_J‖²`, [`crate::problem::Settings::w_acc`]) and
+//! `Σ w_f ‖(f_k+1 − f_k)/(m g)‖²` over consecutive stance knots of each foot,
+//! the last one against zero at lift-off
+//! ([`crate::problem::Settings::w_force_rate`]). Without the first the light
+//! legs had near-free motions (velocity reversals within one step, which a
+//! 10 ms grid cannot represent and the plant cannot reproduce, and directions
+//! of ~1e-6 curvature that stalled the SQP); without the second the rigid
+//! contact let the take-off end in a one-step kick (half of the flight's
+//! angular momentum in the last 10 ms of push) that a compliant foot cannot
+//! deliver the same way, so the replayed jumps landed up to 4.4 cm off
+//! ([`crate::replay`]). The paper's cost is reported on its own
+//! ([`Transcription::cost`]).
 //!
 //! **Rows** (all scaled to O(1) units): the kinematic rows are divided by `dt`
 //! (m/s), the dynamics rows by the robot weight `m g` (dimensionless), foot and
@@ -23,9 +45,11 @@
 //!
 //! **Derivatives.** Exact first derivatives by forward-mode AD (`num-dual`)
 //! of [`GaitModel`]; the Hessian of the Lagrangian exactly, element by element
-//! (one element per step: `(θ_{k+1}, v_{k+1}, v_k, f_k)` with the kinematic
-//! rows of knot `k+1` merged in), each element projected onto the PSD cone
-//! ([`crate::convexify`]), plus the exact (diagonal) cost Hessian.
+//! (one element per step: `(θ_k, v_{k+1}, v_k, f_k)` with the kinematic rows
+//! of knot `k` merged in; the Hessian in the primitives `(θ_k, v̄_k, a_k, f_k)`
+//! mapped through their linear relation to the variables), each element
+//! projected onto the PSD cone for the approximation
+//! ([`crate::convexify`]), plus the exact cost Hessian.
 
 use nalgebra::DMatrix;
 use num_dual::{Dual2SVec64, DualSVec64};
@@ -100,7 +124,8 @@ pub struct Layout {
     pub v: Vec<usize>,
     /// Offset of `τ_k` (4), `k = 0..N`.
     pub tau: Vec<usize>,
-    /// Offset of `f_k` of leg `l` (2: x, z) if the leg is in contact in step `k`.
+    /// Offset of `f_k` of leg `l` (2: x, z) if the leg is in stance in step
+    /// `k` (`k = 0..N`).
     pub f: Vec<[Option<usize>; 2]>,
     /// Total number of variables.
     pub n: usize,
@@ -489,6 +514,62 @@ impl Transcription {
         j
     }
 
+    /// Pitch rate and joint rates at knot `k`, `(v_k + v_{k+1})/2`: the mean
+    /// of the velocities of the steps before and after it.
+    fn omega_mid(&self, x: &[f64], k: usize) -> [f64; NTH] {
+        let (v0, v1) = (self.layout.v[k], self.layout.v[k + 1]);
+        std::array::from_fn(|i| 0.5 * (x[v0 + 2 + i] + x[v1 + 2 + i]))
+    }
+
+    /// The regularization `Σ_k w_a ‖q̇_J,k+1 − q̇_J,k‖²/dt
+    /// + w_f Σ ‖(f_k+1 − f_k)/(m g)‖²` of physical `x` (see the module docs);
+    /// the NLP minimizes `cost + regularization`.
+    pub fn regularization(&self, x: &[f64]) -> f64 {
+        let wa = self.spec.settings.w_acc;
+        let l = &self.layout;
+        let h = self.spec.settings.dt;
+        let mut j = 0.0;
+        for k in 0..self.steps() {
+            for i in 0..NJ {
+                let d = x[l.v[k + 1] + 3 + i] - x[l.v[k] + 3 + i];
+                j += wa / h * d * d;
+            }
+        }
+        let wf = self.spec.settings.w_force_rate;
+        if wf != 0.0 {
+            let inv = 1.0 / self.model.weight();
+            for (a, b) in self.force_pairs() {
+                for ax in 0..2 {
+                    let fa = x[a + ax] * inv;
+                    let fb = b.map_or(0.0, |b| x[b + ax] * inv);
+                    j += wf * (fb - fa) * (fb - fa);
+                }
+            }
+        }
+        j
+    }
+
+    /// Offsets of the forces of one leg at consecutive knots `(f_k, f_{k+1})`
+    /// of a stance, and `(f_k, None)` for its last knot before a lift-off
+    /// (the force then falls to zero). A stance that ends the gait (the stop
+    /// gait's) has no lift-off; a touchdown (the force rising from zero) is an
+    /// impact and is not penalized.
+    fn force_pairs(&self) -> Vec<(usize, Option<usize>)> {
+        let l = &self.layout;
+        let n = self.steps();
+        let mut out = Vec::new();
+        for k in 0..n {
+            for leg in 0..2 {
+                if let Some(a) = l.f[k][leg] {
+                    if k + 1 < n {
+                        out.push((a, l.f[k + 1][leg]));
+                    }
+                }
+            }
+        }
+        out
+    }
+
     fn theta(&self, x: &[f64], k: usize) -> [f64; NTH] {
         let o = self.layout.q[k] + 2;
         [x[o], x[o + 1], x[o + 2], x[o + 3], x[o + 4]]
@@ -524,7 +605,7 @@ impl Transcription {
             r[3 + j] -= T::from(tau[j]);
         }
         for (l, f) in forces.iter().enumerate() {
-            if self.stances[k].has(l) {
+            if self.layout.f[k][l].is_some() {
                 let jf = m.contact_force(th, l, [T::from(f[0]), T::from(f[1])]);
                 for i in 0..NQ {
                     r[i] -= jf[i];
@@ -559,8 +640,8 @@ impl Transcription {
                 cons[row + i] = (x[q1 + i] - x[q0 + i]) / h - x[v1 + i];
             }
             row += NQ;
-            let th = self.theta(x, k + 1);
-            let w = [x[v1 + 2], x[v1 + 3], x[v1 + 4], x[v1 + 5], x[v1 + 6]];
+            let th = self.theta(x, k);
+            let w = self.omega_mid(x, k);
             let acc = std::array::from_fn(|i| (x[v1 + i] - x[v0 + i]) / h);
             let (tau, f) = self.step_inputs(x, k);
             let r = self.dynamics_residual(&th, &w, &acc, &tau, &f, k);
@@ -605,28 +686,29 @@ impl Transcription {
                 sink.push(row + i, v1 + i, -s[v1 + i]);
             }
             row += NQ;
-            // AD seeds: θ (0..5), ω (5..10), a (10..17).
+            // AD seeds: θ_k (0..5), ω at knot k (5..10), a (10..17).
             type D17 = DualSVec64<17>;
-            let th: [D17; NTH] = std::array::from_fn(|i| D17::from_re(x[q1 + 2 + i]).derivative(i));
-            let w: [D17; NTH] =
-                std::array::from_fn(|i| D17::from_re(x[v1 + 2 + i]).derivative(NTH + i));
+            let thk = self.theta(&x, k);
+            let wk = self.omega_mid(&x, k);
+            let th: [D17; NTH] = std::array::from_fn(|i| D17::from_re(thk[i]).derivative(i));
+            let w: [D17; NTH] = std::array::from_fn(|i| D17::from_re(wk[i]).derivative(NTH + i));
             let acc: [D17; NQ] = std::array::from_fn(|i| {
                 D17::from_re((x[v1 + i] - x[v0 + i]) / h).derivative(2 * NTH + i)
             });
             let (tau, f) = self.step_inputs(&x, k);
             let r = self.dynamics_residual(&th, &w, &acc, &tau, &f, k);
-            let thf = self.theta(&x, k + 1);
             let inv_w = 1.0 / self.model.weight();
             for (i, ri) in r.iter().enumerate() {
                 let d = grad17(ri);
                 for j in 0..NTH {
-                    sink.push(row + i, q1 + 2 + j, d[j] * s[q1 + 2 + j]);
+                    sink.push(row + i, q0 + 2 + j, d[j] * s[q0 + 2 + j]);
                 }
+                // ω = (ω_k + ω_{k+1})/2 and a = (v_{k+1} − v_k)/dt.
                 for j in 0..NQ {
                     let dw = if j >= 2 { d[NTH + j - 2] } else { 0.0 };
                     let da = d[2 * NTH + j];
-                    sink.push(row + i, v1 + j, (dw + da / h) * s[v1 + j]);
-                    sink.push(row + i, v0 + j, -da / h * s[v0 + j]);
+                    sink.push(row + i, v1 + j, (0.5 * dw + da / h) * s[v1 + j]);
+                    sink.push(row + i, v0 + j, (0.5 * dw - da / h) * s[v0 + j]);
                 }
                 for j in 0..NJ {
                     let t = l.tau[k] + j;
@@ -636,8 +718,8 @@ impl Transcription {
             }
             for leg in 0..2 {
                 if let Some(o) = l.f[k][leg] {
-                    let jx = self.model.contact_force(&thf, leg, [1.0, 0.0]);
-                    let jz = self.model.contact_force(&thf, leg, [0.0, 1.0]);
+                    let jx = self.model.contact_force(&thk, leg, [1.0, 0.0]);
+                    let jz = self.model.contact_force(&thk, leg, [0.0, 1.0]);
                     for i in 0..NQ {
                         sink.push(row + i, o, -jx[i] * inv_w * s[o]);
                         sink.push(row + i, o + 1, -jz[i] * inv_w * s[o + 1]);
@@ -733,10 +815,11 @@ impl Transcription {
                 }
             }
         };
-        // Knot 0's kinematic element on its own (no step ends there).
+        // Knot N's kinematic element on its own (no step's dynamics are
+        // evaluated there).
         {
-            let cols: Vec<usize> = (0..NTH).map(|j| l.q[0] + 2 + j).collect();
-            let kh = kin_hess(0);
+            let cols: Vec<usize> = (0..NTH).map(|j| l.q[n_steps] + 2 + j).collect();
+            let kh = kin_hess(n_steps);
             let mut hm = DMatrix::from_fn(NTH, NTH, |a, b| kh[a][b] * s[cols[a]] * s[cols[b]]);
             if convexify {
                 project_psd(&mut hm);
@@ -744,10 +827,10 @@ impl Transcription {
             push_block(sink, &cols, &hm);
         }
         for k in 0..n_steps {
-            let (q1, v0, v1) = (l.q[k + 1], l.v[k], l.v[k + 1]);
+            let (q0, v0, v1) = (l.q[k], l.v[k], l.v[k + 1]);
             let lam: [f64; NQ] = std::array::from_fn(|i| mult[2 * NQ * k + NQ + i]);
-            // Element variables: θ_{k+1} (5), v_{k+1} (7), v_k (7), f_k.
-            let mut cols: Vec<usize> = (0..NTH).map(|j| q1 + 2 + j).collect();
+            // Element variables: θ_k (5), v_{k+1} (7), v_k (7), f_k.
+            let mut cols: Vec<usize> = (0..NTH).map(|j| q0 + 2 + j).collect();
             cols.extend((0..NQ).map(|j| v1 + j));
             cols.extend((0..NQ).map(|j| v0 + j));
             let mut fcols = Vec::new();
@@ -758,18 +841,23 @@ impl Transcription {
                     cols.push(o + 1);
                 }
             }
+            let nf = 2 * fcols.len();
+            let (iv1, iv0, if0) = (NTH, NTH + NQ, NTH + 2 * NQ);
             let ne = cols.len();
             let mut hm = DMatrix::<f64>::zeros(ne, ne);
             if lam.iter().any(|&v| v != 0.0) {
-                let thf = self.theta(&x, k + 1);
-                let wf = [x[v1 + 2], x[v1 + 3], x[v1 + 4], x[v1 + 5], x[v1 + 6]];
+                let thk = self.theta(&x, k);
+                let wk = self.omega_mid(&x, k);
                 let acc: [f64; NQ] = std::array::from_fn(|i| (x[v1 + i] - x[v0 + i]) / h);
                 let (tau, f) = self.step_inputs(&x, k);
-                // θθ, θω, ωω from φ = λᵀ r(θ, ω; a, f).
+                // Hessian of φ = λᵀ r in the primitives p = (θ_k, ω, a, f):
+                // θθ, θω, ωω by second-order AD; r is linear in a and f, so
+                // the rest is θ–a: ∂(M(θ) λ)/∂θ / (m g) and
+                // θ–f: −∂(J_c(θ) λ)/∂θ / (m g).
                 type H10 = Dual2SVec64<10>;
-                let th: [H10; NTH] = std::array::from_fn(|i| H10::from_re(thf[i]).derivative(i));
+                let th: [H10; NTH] = std::array::from_fn(|i| H10::from_re(thk[i]).derivative(i));
                 let w: [H10; NTH] =
-                    std::array::from_fn(|i| H10::from_re(wf[i]).derivative(NTH + i));
+                    std::array::from_fn(|i| H10::from_re(wk[i]).derivative(NTH + i));
                 let accd = acc.map(H10::from_re);
                 let r = self.dynamics_residual(&th, &w, &accd, &tau, &f, k);
                 let mut phi = H10::from_re(0.0);
@@ -777,26 +865,26 @@ impl Transcription {
                     phi += r[i] * lam[i];
                 }
                 let hz = hess_of::<10>(&phi);
-                // θ–a: ∂(M(θ) λ)/∂θ / (m g); θ–f: −∂(J_c(θ) λ)/∂θ / (m g).
                 type D5 = DualSVec64<NTH>;
-                let thd: [D5; NTH] = std::array::from_fn(|i| D5::from_re(thf[i]).derivative(i));
+                let thd: [D5; NTH] = std::array::from_fn(|i| D5::from_re(thk[i]).derivative(i));
                 let lamd = lam.map(D5::from_re);
                 let zero = [D5::from_re(0.0); NQ];
                 let q = [zero[0], zero[0], thd[0], thd[1], thd[2], thd[3], thd[4]];
                 let ml = self.model.inverse_dynamics(&q, &zero, &lamd, 0.0);
                 let inv_w = 1.0 / self.model.weight();
                 let ca: Vec<[f64; NTH]> = ml.iter().map(|e| grad5(e).map(|g| g * inv_w)).collect();
-                // Indices of the element variables.
-                let (it, iv1, iv0, if0) = (0, NTH, NTH + NQ, NTH + 2 * NQ);
-                for a in 0..NTH {
-                    for b in 0..NTH {
-                        hm[(it + a, it + b)] = hz[a][b];
-                        hm[(iv1 + 2 + a, iv1 + 2 + b)] = hz[NTH + a][NTH + b];
-                        hm[(it + a, iv1 + 2 + b)] = hz[a][NTH + b];
+                let np = 2 * NTH + NQ + nf;
+                let (pw, pa, pf) = (NTH, 2 * NTH, 2 * NTH + NQ);
+                let mut hp = DMatrix::<f64>::zeros(np, np);
+                for a in 0..2 * NTH {
+                    for b in 0..2 * NTH {
+                        hp[(a, b)] = hz[a][b];
                     }
+                }
+                for a in 0..NTH {
                     for j in 0..NQ {
-                        hm[(it + a, iv1 + j)] += ca[j][a] / h;
-                        hm[(it + a, iv0 + j)] = -ca[j][a] / h;
+                        hp[(a, pa + j)] = ca[j][a];
+                        hp[(pa + j, a)] = ca[j][a];
                     }
                 }
                 for (fi, &(leg, _)) in fcols.iter().enumerate() {
@@ -810,24 +898,36 @@ impl Transcription {
                         }
                         let gj = grad5(&jl);
                         for a in 0..NTH {
-                            hm[(it + a, if0 + 2 * fi + axis)] = -gj[a] * inv_w;
+                            hp[(a, pf + 2 * fi + axis)] = -gj[a] * inv_w;
+                            hp[(pf + 2 * fi + axis, a)] = -gj[a] * inv_w;
                         }
                     }
                 }
+                // p = P e for the element variables e (ω = (ω_k + ω_{k+1})/2,
+                // a = (v_{k+1} − v_k)/dt), so the element Hessian is Pᵀ H_p P.
+                let mut pm = DMatrix::<f64>::zeros(np, ne);
+                for i in 0..NTH {
+                    pm[(i, i)] = 1.0;
+                    pm[(pw + i, iv1 + 2 + i)] = 0.5;
+                    pm[(pw + i, iv0 + 2 + i)] = 0.5;
+                }
+                for j in 0..NQ {
+                    pm[(pa + j, iv1 + j)] = 1.0 / h;
+                    pm[(pa + j, iv0 + j)] = -1.0 / h;
+                }
+                for i in 0..nf {
+                    pm[(pf + i, if0 + i)] = 1.0;
+                }
+                hm = pm.transpose() * hp * &pm;
             }
-            // Kinematic rows of knot k+1 share θ_{k+1}.
-            let kh = kin_hess(k + 1);
+            // Kinematic rows of knot k share θ_k.
+            let kh = kin_hess(k);
             for a in 0..NTH {
                 for b in 0..NTH {
                     hm[(a, b)] += kh[a][b];
                 }
             }
-            // Symmetrize from the upper triangle, scale, project.
-            for a in 0..ne {
-                for b in (a + 1)..ne {
-                    hm[(b, a)] = hm[(a, b)];
-                }
-            }
+            // Scale and project (hm is symmetric).
             for a in 0..ne {
                 for b in 0..ne {
                     hm[(a, b)] *= s[cols[a]] * s[cols[b]];
@@ -837,6 +937,35 @@ impl Transcription {
                 project_psd(&mut hm);
             }
             push_block(sink, &cols, &hm);
+        }
+        // Regularization: 2×2 blocks on (v_J,k, v_J,k+1); left out of the
+        // structure when w_a = 0.
+        if st.w_acc != 0.0 {
+            let c2 = 2.0 * st.w_acc / h * self.obj_scale;
+            for k in 0..n_steps {
+                for j in 0..NJ {
+                    let (a, b) = (l.v[k] + 3 + j, l.v[k + 1] + 3 + j);
+                    sink.push(a, a, c2 * s[a] * s[a]);
+                    sink.push(b, b, c2 * s[b] * s[b]);
+                    sink.push(a.min(b), a.max(b), -c2 * s[a] * s[b]);
+                }
+            }
+        }
+        let wf = st.w_force_rate;
+        if wf != 0.0 {
+            let inv = 1.0 / self.model.weight();
+            let c2 = 2.0 * wf * inv * inv * self.obj_scale;
+            for (a, b) in self.force_pairs() {
+                for ax in 0..2 {
+                    let ia = a + ax;
+                    sink.push(ia, ia, c2 * s[ia] * s[ia]);
+                    if let Some(b) = b {
+                        let ib = b + ax;
+                        sink.push(ib, ib, c2 * s[ib] * s[ib]);
+                        sink.push(ia.min(ib), ia.max(ib), -c2 * s[ia] * s[ib]);
+                    }
+                }
+            }
         }
         // Cost: diagonal, exact.
         for k in 0..n_steps {
@@ -870,7 +999,7 @@ impl Transcription {
             x[l.q[k]] = x_start + s * (x_end - x_start);
             x[l.v[k]] = vx;
             if k < n_steps {
-                let nc = self.stances[k].front as usize + self.stances[k].rear as usize;
+                let nc = l.f[k].iter().flatten().count();
                 for o in l.f[k].iter().flatten() {
                     x[o + 1] = self.model.weight() / nc as f64;
                 }
@@ -925,7 +1054,7 @@ impl Nlp for Transcription {
     fn eval(&self, y: &[f64], cons: &mut [f64]) -> f64 {
         let x = self.physical(y);
         self.constraints(&x, cons);
-        self.cost(&x) * self.obj_scale
+        (self.cost(&x) + self.regularization(&x)) * self.obj_scale
     }
 
     fn derivatives(&self, y: &[f64], grad: &mut [f64], jac: &mut [f64]) {
@@ -939,6 +1068,32 @@ impl Nlp for Transcription {
                 grad[c] = 2.0 * st.w_q * (x[c] - st.q_ref[j]) * self.obj_scale * self.scale[c];
                 let t = l.tau[k] + j;
                 grad[t] = 2.0 * st.w_tau * x[t] * self.obj_scale * self.scale[t];
+            }
+        }
+        let wf = st.w_force_rate;
+        if wf != 0.0 {
+            let inv = 1.0 / self.model.weight();
+            for (a, b) in self.force_pairs() {
+                for ax in 0..2 {
+                    let fa = x[a + ax] * inv;
+                    let fb = b.map_or(0.0, |b| x[b + ax] * inv);
+                    let g = 2.0 * wf * (fb - fa) * inv * self.obj_scale;
+                    grad[a + ax] -= g * self.scale[a + ax];
+                    if let Some(b) = b {
+                        grad[b + ax] += g * self.scale[b + ax];
+                    }
+                }
+            }
+        }
+        if st.w_acc != 0.0 {
+            let h = st.dt;
+            for k in 0..self.steps() {
+                for j in 0..NJ {
+                    let (a, b) = (l.v[k] + 3 + j, l.v[k + 1] + 3 + j);
+                    let g = 2.0 * st.w_acc / h * (x[b] - x[a]) * self.obj_scale;
+                    grad[b] += g * self.scale[b];
+                    grad[a] -= g * self.scale[a];
+                }
             }
         }
         self.jacobian_into(y, &mut Sink::Values(jac, 0));

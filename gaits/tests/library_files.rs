@@ -1,6 +1,7 @@
 //! Verification of every stored gait independent of the optimizer: its
 //! torques and forces are pushed through `a1-model`'s own dynamics (CRBA/RNEA,
-//! point Jacobians, forward dynamics), and every limit (2g)–(2k) is checked.
+//! point Jacobians, forward dynamics) with the files' central-difference
+//! semantics (`gaits::gait`), and every limit (2g)–(2k) is checked.
 //!
 //! Tolerances: the optimizer's rows are satisfied to `tol_feas` = 1e-8 in their
 //! scaled units (dynamics rows divided by the weight m g, kinematic rows by dt,
@@ -11,7 +12,7 @@
 mod common;
 
 use a1_model::{A1Params, Leg, PlanarModel, Poses, QVec};
-use gaits::gait::GaitKind;
+use gaits::gait::{GaitKind, INTEGRATION};
 use gaits::model::{GaitModel, NQ};
 use gaits::problem::StandingPose;
 use nalgebra::{SymmetricEigen, Vector2};
@@ -33,6 +34,10 @@ fn stored_gaits_satisfy_a1_model_dynamics_at_every_knot() {
             g.solver.converged(),
             "{name}: stored solve did not converge"
         );
+        assert_eq!(
+            g.integration, INTEGRATION,
+            "{name}: other integration scheme"
+        );
         let tr = &g.trajectory;
         let h = g.dt_s;
         let mut worst_dyn: f64 = 0.0;
@@ -44,16 +49,17 @@ fn stored_gaits_satisfy_a1_model_dynamics_at_every_knot() {
                 qv(&tr.v[k]),
                 qv(&tr.v[k + 1]),
             );
-            // Backward Euler position update.
+            // Position update: v_{k+1} is the mean velocity of step k.
             let dq = (q1 - q0) / h - v1;
             assert!(
                 dq.amax() <= TOL_FEAS * 1.01,
                 "{name} step {k}: q defect {}",
                 dq.amax()
             );
-            // Generalized force S τ + Σ J_cᵀ f with a1-model's point Jacobian of
-            // the material point at the bottom of each foot sphere.
-            let poses = Poses::new(&pm, &q1);
+            // Central differences at knot k: generalized force S τ + Σ J_cᵀ f
+            // with a1-model's point Jacobian of the material point at the
+            // bottom of each foot sphere, at q_k.
+            let poses = Poses::new(&pm, &q0);
             let mut gen = QVec::zeros();
             for j in 0..4 {
                 gen[3 + j] = tr.tau[k][j];
@@ -68,7 +74,8 @@ fn stored_gaits_satisfy_a1_model_dynamics_at_every_knot() {
                 let jac = poses.point_jacobian(&pm, leg.calf_body(), bottom);
                 gen += jac.transpose() * Vector2::new(f[0], f[1]);
             }
-            let (m, bias) = pm.mass_matrix_and_bias(&q1, &v1);
+            let v_mid = (v0 + v1) * 0.5;
+            let (m, bias) = pm.mass_matrix_and_bias(&q0, &v_mid);
             let residual = m * (v1 - v0) / h + bias - gen;
             worst_dyn = worst_dyn.max(residual.amax());
             assert!(
@@ -76,11 +83,11 @@ fn stored_gaits_satisfy_a1_model_dynamics_at_every_knot() {
                 "{name} step {k}: dynamics defect {} N",
                 residual.amax()
             );
-            // The same through forward dynamics: one backward-Euler step from
-            // v_k with the stored torques and forces lands on v_{k+1} within
-            // dt ‖M⁻¹‖ ‖residual‖.
+            // The same through forward dynamics: the acceleration a1-model
+            // gives at (q_k, v̄_k) under the stored torques and forces, times
+            // dt, is the stored velocity change within dt ‖M⁻¹‖ ‖residual‖.
             let acc = pm
-                .forward_dynamics(&q1, &v1, &gen)
+                .forward_dynamics(&q0, &v_mid, &gen)
                 .expect("M is positive definite");
             let v_pred = v0 + acc * h;
             let lmin = SymmetricEigen::new(m).eigenvalues.min();

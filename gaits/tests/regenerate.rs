@@ -3,7 +3,7 @@
 
 mod common;
 
-use gaits::gait::{Gait, GaitError, GaitKind, REGENERATE_COMMAND};
+use gaits::gait::{Gait, GaitError, GaitKind, FORMAT_VERSION, REGENERATE_COMMAND};
 use gaits::generate::{solve, spec};
 use gaits::model::GaitModel;
 use gaits::sqp::SqpSettings;
@@ -122,12 +122,23 @@ fn a_gait_for_another_model_is_refused_with_the_regenerate_command() {
         }
         other => panic!("expected a model mismatch, got {other:?}"),
     }
-    // A future format version is refused with the same advice.
-    let bumped = text.replacen("\"format_version\": 1", "\"format_version\": 99", 1);
-    let err = Gait::from_json(&bumped, "x.json", &GaitModel::nominal())
-        .err()
-        .map(|e| e.to_string());
-    assert!(err.is_some_and(|m| m.contains(REGENERATE_COMMAND)));
+    // An older (version 1: backward-Euler semantics) or a future format
+    // version is refused with the same advice.
+    let current = format!("\"format_version\": {FORMAT_VERSION}");
+    assert!(
+        text.contains(&current),
+        "stored file is not version {FORMAT_VERSION}"
+    );
+    for v in [FORMAT_VERSION - 1, 99] {
+        let other = text.replacen(&current, &format!("\"format_version\": {v}"), 1);
+        let err = Gait::from_json(&other, "x.json", &GaitModel::nominal())
+            .err()
+            .map(|e| e.to_string());
+        assert!(
+            err.as_ref().is_some_and(|m| m.contains(REGENERATE_COMMAND)),
+            "version {v}: {err:?}"
+        );
+    }
 }
 
 #[test]

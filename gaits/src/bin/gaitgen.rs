@@ -14,7 +14,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use gaits::gait::{Gait, GaitKind, REGENERATE_COMMAND};
-use gaits::generate::{bench, library_gaits, solve, spec, LIBRARY_DISTANCES};
+use gaits::generate::{bench, library_gaits, solve, spec, BenchRow, LIBRARY_DISTANCES};
 use gaits::library::Library;
 use gaits::model::GaitModel;
 use gaits::sqp::SqpSettings;
@@ -157,26 +157,9 @@ fn main() -> ExitCode {
                 sp.steps() + 1,
                 sp.settings.dt * 1e3
             );
-            println!(
-                "{:>6} | {:>5} {:>8} | {:>6} {:>5} {:>8}",
-                "D (m)", "iter", "cold s", "from", "iter", "warm s"
-            );
+            println!("{}", BenchRow::HEADER);
             for r in bench(&model, &settings) {
-                let cold = format!("{:>5} {:>8.3}", r.cold.iterations, r.cold.wall_time_s);
-                let warm = match &r.warm {
-                    Some((d0, s)) => {
-                        format!("{d0:>6.2} {:>5} {:>8.3}", s.iterations, s.wall_time_s)
-                    }
-                    None => format!("{:>6} {:>5} {:>8}", "-", "-", "-"),
-                };
-                let flag =
-                    |s: &gaits::sqp::SolveStats| if s.converged() { "" } else { " NOT CONVERGED" };
-                println!(
-                    "{:>6.2} | {cold} | {warm}{}{}",
-                    r.distance,
-                    flag(&r.cold),
-                    r.warm.as_ref().map_or("", |(_, s)| flag(s))
-                );
+                println!("{r}");
             }
             ExitCode::SUCCESS
         }

@@ -1,6 +1,8 @@
 //! Shared helpers of the gait tests.
 #![allow(dead_code)]
 
+pub mod plant;
+
 use gaits::gait::{Gait, GaitKind};
 use gaits::library::Library;
 use gaits::model::GaitModel;
