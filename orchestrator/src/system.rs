@@ -238,6 +238,7 @@ impl SystemSpec {
             }
             if let Some(cs) = &s.course {
                 let stones = cs.course.stones();
+                let (pieces, _) = cs.course.plant_stones();
                 let mut push = |component: &str, list: Vec<(String, Literal)>| {
                     if !components.iter().any(|c| c.name == component) {
                         return Err(unknown(&cs.origin, component));
@@ -254,9 +255,12 @@ impl SystemSpec {
                     }
                     Ok(())
                 };
-                push(&cs.plant, course::plant_stone_parameters(&stones))?;
+                push(&cs.plant, course::plant_stone_parameters(&pieces))?;
                 for k in &cs.known_to {
-                    push(k, course::known_stone_parameters(&stones))?;
+                    push(
+                        k,
+                        course::known_stone_parameters(&stones, cs.course.stone_length),
+                    )?;
                 }
                 course_spec = Some(cs.clone());
             }

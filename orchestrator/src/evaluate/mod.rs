@@ -8,13 +8,20 @@
 //!   counts as a landing on `s` when `s` is the next stone; when both feet have landed on
 //!   it, the stone is landed;
 //! - a touchdown with stone index -1 (ground, a side face, the gap) or on a stone other than
-//!   the current or the next one is a failure ("missed stone");
+//!   the current or the next one is a failure ("missed stone"), and so is a foot coming back
+//!   down on the current stone after a flight (both feet off the ground for at least
+//!   [`MIN_FLIGHT`]: a jump too short, the paper's Fig. 10b); a touchdown on the current
+//!   stone without a flight is a re-touch (contact chatter, a foot repositioned);
+//! - every foot's first touchdown after a flight is recorded with its error to its target
+//!   on the next stone ([`Touchdown`]), also when it missed;
 //! - a collision flag or the fallen flag ends the run as a failure at its first sample;
 //! - success: every stone landed by both feet, no collision, no fall, and at the end both
 //!   feet in contact on the last stone with |v| < [`STILL_SPEED`] and |pitch rate| <
 //!   [`STILL_PITCH_RATE`];
-//! - the landing error of jump `j` is the front foot's x at its touchdown on stone `j` minus
-//!   its target (the course's `front_target(j)`);
+//! - the landing error of jump `j` is a foot's x at its touchdown on stone `j` minus its
+//!   target (the course's `front_target(j)`, and `foot_spacing` behind it for the rear);
+//! - blocks split stones for the plant ([`Course::plant_stones`]); the plant's stone
+//!   indices are mapped back to the course's;
 //! - |Fx/Fz| is taken over MPC ticks where Fz > [`MIN_FZ`] (a foot without load has no
 //!   friction ratio).
 
@@ -31,6 +38,9 @@ pub const STILL_SPEED: f64 = 0.05;
 pub const STILL_PITCH_RATE: f64 = 0.2;
 /// Normal force above which a foot's friction ratio is counted (N).
 pub const MIN_FZ: f64 = 1.0;
+/// Time with both feet off the ground that makes a flight (s): longer than contact chatter
+/// at lift-off (a few ms), far shorter than a jump's flight (0.3 s).
+pub const MIN_FLIGHT: f64 = 0.03;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlantSample {
@@ -62,8 +72,23 @@ pub struct Failure {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Landing {
     pub stone: usize,
+    /// Time of the front foot's touchdown.
     pub time_s: f64,
     pub front_error_m: f64,
+    pub rear_error_m: f64,
+}
+
+/// A foot's first touchdown after a flight, wherever it came down.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Touchdown {
+    /// The jump (= the stone it should land on).
+    pub jump: usize,
+    pub foot: &'static str,
+    pub time_s: f64,
+    /// The course stone it touched, -1 for none.
+    pub stone: i32,
+    /// Its x minus its target on stone `jump` (m).
+    pub error_m: f64,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -73,6 +98,7 @@ pub struct Summary {
     pub stones_landed: usize,
     pub failure: Option<Failure>,
     pub landings: Vec<Landing>,
+    pub touchdowns: Vec<Touchdown>,
     /// `[front hip, front knee, rear hip, rear knee]`.
     pub max_abs_torque_n_m: [f64; 4],
     pub max_abs_fx_over_fz: Option<f64>,
@@ -85,13 +111,21 @@ pub struct Summary {
 
 pub struct Evaluator {
     course: Course,
+    /// Course stone of each plant stone (blocks split stones for the plant).
+    course_stone: Vec<usize>,
     current: usize,
     /// Which feet have landed on the next stone.
     landed: [bool; 2],
-    pending_front: Option<(f64, f64)>,
+    /// Since when both feet are off the ground.
+    air_since: Option<f64>,
+    /// A flight happened since the last landed stone.
+    flown: bool,
+    /// Time and error of each foot's landing on the next stone.
+    pending: [Option<(f64, f64)>; 2],
     previous: Option<PlantSample>,
     failure: Option<Failure>,
     landings: Vec<Landing>,
+    touchdowns: Vec<Touchdown>,
     max_torque: [f64; 4],
     max_ratio: Option<f64>,
     solve_times: Vec<f64>,
@@ -101,12 +135,16 @@ impl Evaluator {
     pub fn new(course: &Course) -> Evaluator {
         Evaluator {
             course: course.clone(),
+            course_stone: course.plant_stones().1,
             current: 0,
             landed: [false; 2],
-            pending_front: None,
+            air_since: None,
+            flown: false,
+            pending: [None, None],
             previous: None,
             failure: None,
             landings: Vec::new(),
+            touchdowns: Vec::new(),
             max_torque: [0.0; 4],
             max_ratio: None,
             solve_times: Vec::new(),
@@ -122,7 +160,19 @@ impl Evaluator {
         }
     }
 
+    /// The course stone of the plant's stone index (-1, off the stones, stays -1).
+    fn course_stone(&self, plant_stone: i32) -> i32 {
+        usize::try_from(plant_stone)
+            .ok()
+            .and_then(|i| self.course_stone.get(i))
+            .map_or(-1, |&c| c as i32)
+    }
+
     pub fn plant(&mut self, s: &PlantSample) {
+        let s = &PlantSample {
+            stone: s.stone.map(|p| self.course_stone(p)),
+            ..*s
+        };
         for (m, t) in self.max_torque.iter_mut().zip(s.torque) {
             if t.abs() > *m || t.is_nan() {
                 *m = t.abs();
@@ -142,8 +192,16 @@ impl Evaluator {
         let Some(prev) = previous else {
             return;
         };
-        if self.failure.is_some() {
+        // After a failure only the touchdowns of the jump in flight are still recorded (a
+        // missed jump's other foot).
+        if self.failure.is_some() && !self.flown {
             return;
+        }
+        if s.contact == [false, false] {
+            let since = *self.air_since.get_or_insert(s.time);
+            self.flown |= s.time - since >= MIN_FLIGHT;
+        } else {
+            self.air_since = None;
         }
         for foot in 0..2 {
             if !s.contact[foot] || prev.contact[foot] {
@@ -152,6 +210,27 @@ impl Evaluator {
             let stone = s.stone[foot];
             let name = signals::FEET[foot];
             let next = self.current + 1;
+            let target = self.course.front_target(next).unwrap_or(f64::NAN)
+                - if foot == 0 {
+                    0.0
+                } else {
+                    self.course.foot_spacing
+                };
+            let error = s.foot_x[foot] - target;
+            let landing = self.flown && !self.landed[foot];
+            if landing {
+                self.touchdowns.push(Touchdown {
+                    jump: next,
+                    foot: name,
+                    time_s: s.time,
+                    stone,
+                    error_m: error,
+                });
+            }
+            if self.failure.is_some() {
+                self.landed[foot] = true;
+                continue;
+            }
             if stone < 0 {
                 self.fail(
                     s.time,
@@ -161,6 +240,17 @@ impl Evaluator {
             }
             let stone = stone as usize;
             if stone == self.current {
+                if landing {
+                    self.landed[foot] = true;
+                    self.fail(
+                        s.time,
+                        format!(
+                            "missed stone {next}: the {name} foot came back down on stone \
+                             {stone}, {error:+.3} m from its target"
+                        ),
+                    );
+                    return;
+                }
                 continue; // a re-touch on the stone it stands on
             }
             if stone != next || next > last {
@@ -171,21 +261,21 @@ impl Evaluator {
                 return;
             }
             self.landed[foot] = true;
-            if foot == 0 {
-                let target = self.course.front_target(stone).unwrap_or(f64::NAN);
-                self.pending_front = Some((s.time, s.foot_x[0] - target));
-            }
+            self.pending[foot] = Some((s.time, error));
         }
-        if self.landed == [true, true] {
+        if self.failure.is_none() && self.landed == [true, true] {
             let stone = self.current + 1;
-            let (time, error) = self.pending_front.take().unwrap_or((s.time, f64::NAN));
+            let [front, rear] = std::mem::take(&mut self.pending);
+            let (time, front_error) = front.unwrap_or((s.time, f64::NAN));
             self.landings.push(Landing {
                 stone,
                 time_s: time,
-                front_error_m: error,
+                front_error_m: front_error,
+                rear_error_m: rear.map_or(f64::NAN, |(_, e)| e),
             });
             self.current = stone;
             self.landed = [false, false];
+            self.flown = false;
         }
     }
 
@@ -232,6 +322,7 @@ impl Evaluator {
             max_abs_torque_n_m: self.max_torque,
             max_abs_fx_over_fz: self.max_ratio,
             mpc_solve_time_ms: Spread::of(&self.solve_times),
+            touchdowns: self.touchdowns,
             standing_still_at_end: still,
             simulated_time_s,
             wall_time_s,
@@ -269,6 +360,38 @@ impl Summary {
             s.push_str(&format!(
                 "Front-foot landing error per jump (m): {}.\n",
                 errs.join(", ")
+            ));
+            let errs: Vec<String> = self
+                .landings
+                .iter()
+                .map(|l| format!("{:+.3}", l.rear_error_m))
+                .collect();
+            s.push_str(&format!(
+                "Rear-foot landing error per jump (m): {}.\n",
+                errs.join(", ")
+            ));
+        }
+        // Where the feet of an unfinished jump came down.
+        let unfinished: Vec<String> = self
+            .touchdowns
+            .iter()
+            .filter(|t| t.jump > self.stones_landed)
+            .map(|t| {
+                let on = if t.stone < 0 {
+                    "off the stones".to_string()
+                } else {
+                    format!("on stone {}", t.stone)
+                };
+                format!(
+                    "{} foot {on} at t = {:.3} s, {:+.3} m from its target on stone {}",
+                    t.foot, t.time_s, t.error_m, t.jump
+                )
+            })
+            .collect();
+        if !unfinished.is_empty() {
+            s.push_str(&format!(
+                "Touchdowns of the unfinished jump: {}.\n",
+                unfinished.join("; ")
             ));
         }
         s.push_str(&format!(
@@ -309,6 +432,7 @@ mod tests {
             first_stone_length: 1.0,
             last_stone_length: 1.0,
             foot_spacing: course::FOOT_SPACING,
+            blocks: vec![],
         }
     }
 
@@ -339,7 +463,10 @@ mod tests {
             flight.stone = [-1, -1];
             flight.base_v = [1.5, 0.5];
             flight.torque[1] = -30.0;
-            push(flight);
+            // 50 ms of flight.
+            for _ in 0..50 {
+                push(flight);
+            }
             let mut front = flight;
             front.contact = [true, false];
             front.stone = [stone as i32, -1];
@@ -347,6 +474,7 @@ mod tests {
             push(front);
             let mut both = stand(stone);
             both.foot_x[0] = front.foot_x[0];
+            both.foot_x[1] -= 0.5 * e;
             push(both);
         }
         push(stand(errors.len()));
@@ -382,6 +510,14 @@ mod tests {
         for (a, b) in errs.iter().zip([0.01, -0.02, 0.005]) {
             assert!((a - b).abs() < 1e-12, "{errs:?}");
         }
+        let rear: Vec<f64> = s.landings.iter().map(|l| l.rear_error_m).collect();
+        for (a, b) in rear.iter().zip([-0.005, 0.01, -0.0025]) {
+            assert!((a - b).abs() < 1e-12, "{rear:?}");
+        }
+        // Every landing foot's touchdown, front first.
+        assert_eq!(s.touchdowns.len(), 6);
+        assert_eq!((s.touchdowns[2].jump, s.touchdowns[2].foot), (2, "front"));
+        assert_eq!(s.touchdowns[3].stone, 2);
         assert_eq!(s.max_abs_torque_n_m, [5.0, 30.0, 5.0, 10.0]);
         assert_eq!(s.max_abs_fx_over_fz, Some(0.5));
         let t = s.mpc_solve_time_ms.unwrap();
@@ -423,7 +559,8 @@ mod tests {
         assert!(run(&c, &samples).failure.unwrap().reason.contains("fell"));
 
         let samples = log(&c, &[0.0, 0.0]);
-        let s = run(&c, &samples[..5]);
+        // Standing, 50 ms of flight, front, both: jump 1 ends at sample 52.
+        let s = run(&c, &samples[..54]);
         assert!(s.failure.unwrap().reason.contains("after 1 of 2"));
 
         // Landing everywhere but still moving at the end.
@@ -434,6 +571,90 @@ mod tests {
         assert_eq!(s.stones_landed, 2);
         assert!(!s.standing_still_at_end);
         assert!(s.failure.unwrap().reason.contains("standing still"));
+    }
+
+    #[test]
+    fn a_short_jump_back_onto_the_same_stone_is_a_miss_with_both_errors() {
+        let c = course(1);
+        let mut samples = log(&c, &[-0.05]);
+        // The rear feet come back down on stone 0, 0.3 m short of their target.
+        let i = samples
+            .iter()
+            .position(|s| s.contact == [true, true] && s.stone == [1, 1])
+            .unwrap();
+        samples[i].stone[1] = 0;
+        samples[i].foot_x[1] -= 0.3;
+        samples.truncate(i + 1);
+        let s = run(&c, &samples);
+        let f = s.failure.clone().unwrap();
+        assert_eq!(f.time_s, samples[i].time);
+        assert!(
+            f.reason
+                .contains("missed stone 1: the rear foot came back down on stone 0"),
+            "{}",
+            f.reason
+        );
+        assert_eq!(s.stones_landed, 0);
+        assert_eq!(s.touchdowns.len(), 2);
+        assert!((s.touchdowns[0].error_m - -0.05).abs() < 1e-12);
+        assert!((s.touchdowns[1].error_m - (0.025 - 0.3)).abs() < 1e-12);
+        let text = s.describe();
+        assert!(text.contains("rear foot on stone 0"), "{text}");
+        // The rear feet first (the run fails there): the front feet's touchdown that follows
+        // is still recorded.
+        let mut samples = log(&c, &[-0.05]);
+        let i = samples
+            .iter()
+            .position(|s| s.contact == [true, false] && s.stone[0] == 1)
+            .unwrap();
+        samples[i].contact = [false, true];
+        samples[i].stone = [-1, 0];
+        samples[i].foot_x[1] -= 0.3;
+        samples[i + 1].stone[1] = 0;
+        let s = run(&c, &samples);
+        assert!(s
+            .failure
+            .unwrap()
+            .reason
+            .contains("rear foot came back down"));
+        let feet: Vec<_> = s.touchdowns.iter().map(|t| (t.foot, t.stone)).collect();
+        assert_eq!(feet, [("rear", 0), ("front", 1)]);
+        assert!(s.landings.is_empty());
+        assert_eq!(s.stones_landed, 0);
+        assert!((s.touchdowns[1].error_m - -0.05).abs() < 1e-12);
+        // Without a flight (a foot lifted and put back while the other stands) it is a
+        // re-touch.
+        let mut samples = log(&c, &[0.0]);
+        let mut lifted = samples[0];
+        lifted.contact = [true, false];
+        lifted.stone = [0, -1];
+        samples.insert(1, lifted);
+        for (k, s) in samples.iter_mut().enumerate() {
+            s.time = k as f64 * 0.001;
+        }
+        assert!(run(&c, &samples).success);
+    }
+
+    #[test]
+    fn block_pieces_count_as_their_stone() {
+        let mut c = course(1);
+        // A box under the front feet on stone 0: plant stones 0 (ground), 1 (box), 2 (stone 1).
+        c.blocks = vec![course::Block {
+            x: 0.1,
+            length: 0.15,
+            height: 0.05,
+        }];
+        let mut samples = log(&c, &[0.0]);
+        for s in &mut samples {
+            s.stone = s.stone.map(|p| match p {
+                0 => 1,
+                1 => 2,
+                other => other,
+            });
+        }
+        let s = run(&c, &samples);
+        assert!(s.success, "{s:?}");
+        assert_eq!(s.landings[0].stone, 1);
     }
 
     #[test]

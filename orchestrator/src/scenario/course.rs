@@ -9,10 +9,26 @@
 //! `first_stone_length`; the last keeps its back edge at `c_N - stone_length / 2` and
 //! extends forwards to `last_stone_length`, so the robot has room to stand at both ends.
 //! Heights are of the stone tops relative to the first stone (which is at 0).
+//!
+//! Blocks are boxes put on a stone (the paper's experiment, Fig. 10: a 5 cm box under the
+//! front feet at the start). Like the heights they are the plant's alone: the controller's
+//! map keeps the stone whole. The plant's terrain is a list of disjoint stones, so a block
+//! splits its stone into pieces (before it, the block, after it; [`Course::plant_stones`]),
+//! with the course stone each piece belongs to, which maps the plant's stone index (its
+//! `stone_*` outputs) back to the course's.
 
 /// One stone: where it starts, how long it is, and the height of its top (m).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stone {
+    pub x: f64,
+    pub length: f64,
+    pub height: f64,
+}
+
+/// A box on a stone, the plant's only (m): it starts at `x`, and its top is `height` above
+/// the top of the stone it stands on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Block {
     pub x: f64,
     pub length: f64,
     pub height: f64,
@@ -30,6 +46,8 @@ pub struct Course {
     pub last_stone_length: f64,
     /// Distance between the front and rear feet's targets on a stone.
     pub foot_spacing: f64,
+    /// Boxes on stones, in x order (plant only).
+    pub blocks: Vec<Block>,
 }
 
 /// Default stone length (m), from the issue's course description.
@@ -39,6 +57,8 @@ pub const END_STONE_LENGTH: f64 = 1.0;
 /// Front-to-rear foot distance in the standing pose: the A1's hip spacing (2 × 0.183 m),
 /// the feet standing under the hips.
 pub const FOOT_SPACING: f64 = 0.366;
+/// Shortest plant stone a block leaves beside it (m); shorter slivers are dropped.
+const MIN_PIECE: f64 = 1e-6;
 /// How many stones the plant's parameter arrays hold (issue 3: "capacity at least 32").
 pub const STONE_CAPACITY: usize = 32;
 
@@ -99,7 +119,91 @@ impl Course {
         {
             return Err(format!("heights[{i}]: {h} is not a height"));
         }
+        self.check_blocks()
+    }
+
+    fn check_blocks(&self) -> Result<(), String> {
+        let stones = self.stones();
+        let mut previous_end = f64::NEG_INFINITY;
+        for (i, b) in self.blocks.iter().enumerate() {
+            for (name, v) in [("x", b.x), ("length", b.length), ("height", b.height)] {
+                if !v.is_finite() {
+                    return Err(format!("blocks[{i}].{name}: {v} is not a length"));
+                }
+            }
+            if b.length <= 0.0 || b.height <= 0.0 {
+                return Err(format!(
+                    "blocks[{i}]: length and height must be positive, got {} m and {} m",
+                    b.length, b.height
+                ));
+            }
+            if b.x < previous_end {
+                return Err(format!(
+                    "blocks[{i}].x: {} m overlaps or precedes the block before it (ending at {} \
+                     m); give blocks in x order",
+                    b.x, previous_end
+                ));
+            }
+            previous_end = b.x + b.length;
+            if !stones
+                .iter()
+                .any(|s| b.x >= s.x && b.x + b.length <= s.x + s.length)
+            {
+                return Err(format!(
+                    "blocks[{i}]: [{}, {}] m does not lie on a single stone",
+                    b.x,
+                    b.x + b.length
+                ));
+            }
+        }
+        let pieces = self.plant_stones().0.len();
+        if pieces > STONE_CAPACITY {
+            return Err(format!(
+                "blocks: the course's stones split into {pieces} plant stones, more than the \
+                 plant's {STONE_CAPACITY}"
+            ));
+        }
         Ok(())
+    }
+
+    /// The plant's terrain: the stones, each split around the blocks on it, and for each
+    /// piece the index of the course stone it belongs to.
+    pub fn plant_stones(&self) -> (Vec<Stone>, Vec<usize>) {
+        let mut pieces = Vec::new();
+        let mut owner = Vec::new();
+        for (i, s) in self.stones().into_iter().enumerate() {
+            let end = s.x + s.length;
+            let mut x = s.x;
+            let mut push = |x0: f64, x1: f64, height: f64| {
+                // A sliver left by rounding (a block flush with a stone's edge) is no
+                // terrain.
+                if x1 - x0 > MIN_PIECE {
+                    // Pieces touch: x0 + length must not pass x1 by an ulp, or the plant
+                    // would see an overlap.
+                    let mut length = x1 - x0;
+                    while x0 + length > x1 {
+                        length = f64::from_bits(length.to_bits() - 1);
+                    }
+                    pieces.push(Stone {
+                        x: x0,
+                        length,
+                        height,
+                    });
+                    owner.push(i);
+                }
+            };
+            for b in self
+                .blocks
+                .iter()
+                .filter(|b| b.x >= s.x && b.x + b.length <= end)
+            {
+                push(x, b.x, s.height);
+                push(b.x, b.x + b.length, s.height + b.height);
+                x = b.x + b.length;
+            }
+            push(x, end, s.height);
+        }
+        (pieces, owner)
     }
 
     /// Centre of the foot targets on each stone, `c_0 ..= c_N`.
@@ -162,10 +266,19 @@ pub fn plant_stone_parameters(stones: &[Stone]) -> Vec<(String, crate::value::Li
 }
 
 /// The stone map as the controller knows it (issue 6: x positions and lengths, not the
-/// heights): `stone_count`, `stone[i].x`, `stone[i].length`.
-pub fn known_stone_parameters(stones: &[Stone]) -> Vec<(String, crate::value::Literal)> {
+/// heights): `stone_count`, `stone[i].x`, `stone[i].length`, and `landing_zone` = the
+/// course's `stone_length`: the controller centres its foot targets on the first
+/// `landing_zone` of a stone, which puts them where the course does (centred on a middle
+/// stone, `stone_length / 2` from the last stone's back edge) for any stone length.
+pub fn known_stone_parameters(
+    stones: &[Stone],
+    stone_length: f64,
+) -> Vec<(String, crate::value::Literal)> {
     use crate::value::Literal;
-    let mut p = vec![("stone_count".to_string(), Literal::Int(stones.len() as i64))];
+    let mut p = vec![
+        ("stone_count".to_string(), Literal::Int(stones.len() as i64)),
+        ("landing_zone".to_string(), Literal::Float(stone_length)),
+    ];
     for (i, s) in stones.iter().enumerate() {
         p.push((format!("stone[{i}].x"), Literal::Float(s.x)));
         p.push((format!("stone[{i}].length"), Literal::Float(s.length)));
@@ -199,7 +312,55 @@ mod tests {
             first_stone_length: END_STONE_LENGTH,
             last_stone_length: END_STONE_LENGTH,
             foot_spacing: FOOT_SPACING,
+            blocks: vec![],
         }
+    }
+
+    #[test]
+    fn a_block_splits_its_stone_for_the_plant_only() {
+        let mut c = paper();
+        // The paper's experiment: a 5 cm box under the front feet on the first stone, which
+        // ends at 0.25 m.
+        c.blocks = vec![Block {
+            x: 0.1,
+            length: 0.15,
+            height: 0.05,
+        }];
+        c.check().unwrap();
+        let (pieces, owner) = c.plant_stones();
+        assert_eq!(pieces.len(), 12);
+        assert_eq!(&owner[..3], &[0, 0, 1]);
+        assert_eq!(owner[11], 10);
+        assert!((pieces[0].x - -0.75).abs() < 1e-15);
+        assert!(pieces[0].x + pieces[0].length <= 0.1);
+        assert_eq!((pieces[1].x, pieces[1].height), (0.1, 0.05));
+        assert!(pieces[1].x + pieces[1].length <= 0.25);
+        assert_eq!(pieces[2], c.stones()[1]);
+        // The controller's map is unchanged.
+        assert_eq!(c.stones(), paper().stones());
+        // A block in the middle of a stone makes three pieces.
+        c.blocks[0].x = 0.0;
+        c.blocks[0].length = 0.1;
+        assert_eq!(c.plant_stones().0.len(), 13);
+        assert_eq!(c.plant_stones().0[2].height, 0.0);
+    }
+
+    #[test]
+    fn bad_blocks_are_refused_naming_the_field() {
+        let block = |x: f64, length: f64, height: f64| Block { x, length, height };
+        let mut c = paper();
+        c.blocks = vec![block(0.2, 0.2, 0.05)];
+        assert!(c.check().unwrap_err().contains("single stone"));
+        c.blocks = vec![block(0.0, 0.1, -0.05)];
+        assert!(c.check().unwrap_err().starts_with("blocks[0]"));
+        c.blocks = vec![block(0.0, 0.1, 0.05), block(0.05, 0.1, 0.05)];
+        assert!(c.check().unwrap_err().starts_with("blocks[1].x"));
+        c.blocks = vec![block(f64::NAN, 0.1, 0.05)];
+        assert!(c.check().unwrap_err().starts_with("blocks[0].x"));
+        c.blocks = (0..12)
+            .map(|i| block(-0.7 + 0.08 * f64::from(i), 0.02, 0.05))
+            .collect();
+        assert!(c.check().unwrap_err().contains("32"));
     }
 
     #[test]
@@ -250,8 +411,9 @@ mod tests {
         assert_eq!(p[0], ("stone_count".into(), crate::value::Literal::Int(11)));
         assert_eq!(p[1].0, "stone[0].x");
         assert_eq!(p[33].0, "stone[10].height");
-        let k = known_stone_parameters(&s);
+        let k = known_stone_parameters(&s, STONE_LENGTH);
         assert!(k.iter().all(|(n, _)| !n.contains("height")));
+        assert!(k.contains(&("landing_zone".into(), crate::value::Literal::Float(0.5))));
     }
 
     #[test]

@@ -11,6 +11,7 @@
 //! heights = [-0.04, 0.0]         # optional: landing stones' tops relative to the first
 //! # stone_length = 0.5           # first_stone_length / last_stone_length = 1.0
 //! # foot_spacing = 0.366
+//! # blocks = [{ x = 0.1, length = 0.15, height = 0.05 }]  # boxes on stones, plant only
 //! # plant = "Plant"              # gets the stones with heights
 //! # known_to = ["Tracker"]       # get the stones without heights
 //!
@@ -195,8 +196,18 @@ struct CourseFile {
     first_stone_length: Option<f64>,
     last_stone_length: Option<f64>,
     foot_spacing: Option<f64>,
+    #[serde(default)]
+    blocks: Vec<BlockFile>,
     plant: Option<String>,
     known_to: Option<Vec<String>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BlockFile {
+    x: f64,
+    length: f64,
+    height: f64,
 }
 
 #[derive(Deserialize)]
@@ -384,6 +395,15 @@ impl Scenario {
                     first_stone_length: c.first_stone_length.unwrap_or(course::END_STONE_LENGTH),
                     last_stone_length: c.last_stone_length.unwrap_or(course::END_STONE_LENGTH),
                     foot_spacing: c.foot_spacing.unwrap_or(course::FOOT_SPACING),
+                    blocks: c
+                        .blocks
+                        .iter()
+                        .map(|b| course::Block {
+                            x: b.x,
+                            length: b.length,
+                            height: b.height,
+                        })
+                        .collect(),
                 };
                 course.check().map_err(|m| {
                     let (field, message) = m.split_once(": ").unwrap_or(("", &m));

@@ -1,0 +1,152 @@
+//! The shipped scenarios run to their expected outcome through the project's master with the
+//! packaged FMUs (`target/fmu`, or `$A1_FMU_DIR`): the paper's Cases I–III succeed, and the
+//! hardware experiment of Fig. 10 (a 5 cm box under the front feet, unknown to the
+//! controller) lands on target with the MPC and falls short without it.
+//!
+//! What is asserted is the master's own evaluation (`summary.json`), which a user reads:
+//! success (every stone landed by both feet, the right stone each time, no knee/hip/trunk
+//! collision, no fall, standing still at the end), landing errors, torque and friction.
+
+use std::path::{Path, PathBuf};
+
+use integration_tests::{fmu, workspace_root};
+use orchestrator::evaluate::Summary;
+use orchestrator::run::{execute, load, RunOptions};
+use orchestrator::system::{Overrides, VarRef};
+
+/// Distance from a foot target to the nearer edge of a 0.5 m stone (m): beyond the front
+/// target, behind the rear target (both foot pairs stand on one stone, 0.366 m apart).
+const NEAR_EDGE_M: f64 = 0.25 - 0.183;
+/// Distance from a foot target to the farther edge (m).
+const FAR_EDGE_M: f64 = 0.25 + 0.183;
+/// Motor torque limit (N m): the commands are clipped to it.
+const TAU_MAX: f64 = 33.5;
+/// Friction coefficient of the MPC's cone (7c).
+const MU: f64 = 0.6;
+
+/// Runs `scenario` (under `scenarios/`) with the packaged FMUs and `set` overrides; returns
+/// the evaluation.
+fn run(scenario: &str, set: &[(&str, &str, &str)]) -> Summary {
+    let path = workspace_root().join("scenarios").join(scenario);
+    let overrides = Overrides {
+        stop_time: None,
+        replace: [
+            ("Plant", "A1Plant"),
+            ("Tracker", "A1JumpTracker"),
+            ("MPC", "A1JumpMPC"),
+        ]
+        .iter()
+        .map(|(c, m)| (c.to_string(), fmu(m)))
+        .collect(),
+        set: set
+            .iter()
+            .map(|(c, v, x)| {
+                (
+                    VarRef {
+                        component: c.to_string(),
+                        variable: v.to_string(),
+                    },
+                    x.to_string(),
+                )
+            })
+            .collect(),
+    };
+    let loaded = load(&path, &overrides).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let out = output_dir(scenario, set.len());
+    let options = RunOptions {
+        output: out.clone(),
+        real_time: None,
+        fmu_logging: false,
+    };
+    let outcome = execute(&loaded, &options, &mut |_, _| {})
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let (summary, _) = outcome
+        .summary
+        .unwrap_or_else(|| panic!("{scenario}: no evaluation: {:?}", outcome.evaluation_note));
+    println!("{scenario} {set:?}:\n{}", summary.describe());
+    let _ = std::fs::remove_dir_all(&out);
+    summary
+}
+
+fn output_dir(scenario: &str, variant: usize) -> PathBuf {
+    std::env::temp_dir().join(format!(
+        "a1-scenario-{}-{variant}-{}",
+        Path::new(scenario)
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("run"),
+        std::process::id()
+    ))
+}
+
+fn check_case(scenario: &str) {
+    let s = run(scenario, &[]);
+    assert!(s.success, "{scenario}: {:?}", s.failure);
+    assert_eq!((s.stones_landed, s.landings.len()), (10, 10));
+    for l in &s.landings {
+        assert!(
+            (-FAR_EDGE_M..NEAR_EDGE_M).contains(&l.front_error_m)
+                && (-NEAR_EDGE_M..FAR_EDGE_M).contains(&l.rear_error_m),
+            "{scenario}: stone {} landed {:+.3} / {:+.3} m from its targets",
+            l.stone,
+            l.front_error_m,
+            l.rear_error_m
+        );
+    }
+    assert!(s.max_abs_torque_n_m.iter().all(|t| *t <= TAU_MAX));
+    let ratio = s.max_abs_fx_over_fz.expect("MPC forces were evaluated");
+    assert!(ratio <= MU + 1e-9, "{scenario}: |Fx/Fz| {ratio}");
+    assert!(s.standing_still_at_end);
+}
+
+#[test]
+fn case_i_random_distances_succeeds() {
+    check_case("case1.toml");
+}
+
+#[test]
+fn case_ii_unknown_heights_succeeds() {
+    check_case("case2.toml");
+}
+
+#[test]
+fn case_iii_unknown_payload_succeeds() {
+    check_case("case3.toml");
+}
+
+/// Paper Fig. 10b/10c. With the MPC, both foot pairs land on the target stone, within 5 cm
+/// of their targets (the courses' worst landings are 5–7 cm, on unknown heights). With the
+/// joint PD and feed-forward alone the trunk keeps the box's 7.8° nose-up pitch through
+/// the take-off and the rear feet come back down on the start stone, on the box, short of
+/// the target stone by more than the 2 cm gap.
+#[test]
+fn the_box_experiment_lands_with_the_mpc_and_falls_short_without_it() {
+    let on = run("experiment_box.toml", &[]);
+    assert!(on.success, "MPC on: {:?}", on.failure);
+    let l = &on.landings[0];
+    assert!(
+        l.front_error_m.abs() < 0.05 && l.rear_error_m.abs() < 0.05,
+        "MPC on: landed {:+.3} / {:+.3} m from the targets",
+        l.front_error_m,
+        l.rear_error_m
+    );
+
+    let off = run(
+        "experiment_box.toml",
+        &[("Tracker", "mpc_enabled", "false")],
+    );
+    assert!(!off.success);
+    assert_eq!(off.stones_landed, 0);
+    let reason = &off.failure.as_ref().expect("a failure").reason;
+    assert!(
+        reason.contains("missed stone 1: the rear foot came back down on stone 0"),
+        "{reason}"
+    );
+    let rear = off
+        .touchdowns
+        .iter()
+        .find(|t| t.foot == "rear")
+        .expect("the rear feet came down");
+    assert_eq!(rear.stone, 0);
+    assert!(rear.error_m < -0.08, "rear {:+.3} m", rear.error_m);
+}
