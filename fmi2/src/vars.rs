@@ -35,14 +35,44 @@ pub struct ModelInfo {
     pub model_name: &'static str,
     pub model_identifier: &'static str,
     pub guid: &'static str,
-    /// Sorted by value reference is not assumed; lookups go through [`ModelInfo::find`].
+    /// In modelDescription order (not sorted); lookups go through [`ModelInfo::find`].
     pub variables: &'static [VarDesc],
+    /// Indices into `variables` sorted by (base type, value reference), so that
+    /// [`ModelInfo::find`] is a binary search: the master looks up every value of every
+    /// get/set call, a thousand times per simulated second. Empty: not indexed, `find`
+    /// scans (hand-written tables in tests).
+    pub by_vr: &'static [u16],
+}
+
+/// The key [`ModelInfo::by_vr`] is sorted by: Enumeration shares Integer's value
+/// references.
+pub const fn lookup_key(ty: VarType, vr: u32) -> (u8, u32) {
+    let t = match ty {
+        VarType::Real => 0,
+        VarType::Integer | VarType::Enumeration => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    };
+    (t, vr)
 }
 
 impl ModelInfo {
     /// The variable with value reference `vr` and type `ty`. FMI 2.0 value references are
     /// unique per base type, so the type is part of the key.
     pub fn find(&self, vr: u32, ty: VarType) -> Option<&'static VarDesc> {
+        if !self.by_vr.is_empty() {
+            // The first of equal keys: an alias's first name in XML order, as the scan finds.
+            let key = lookup_key(ty, vr);
+            let variables = self.variables;
+            let at = |k: usize| &variables[usize::from(self.by_vr[k])];
+            let k = self.by_vr.partition_point(|&i| {
+                let v = &variables[usize::from(i)];
+                lookup_key(v.var_type, v.vr) < key
+            });
+            return (k < self.by_vr.len())
+                .then(|| at(k))
+                .filter(|v| lookup_key(v.var_type, v.vr) == key);
+        }
         let wanted = match ty {
             VarType::Enumeration => VarType::Integer,
             t => t,
@@ -54,5 +84,77 @@ impl ModelInfo {
                     t => t,
                 } == wanted
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const fn var(name: &'static str, vr: u32, var_type: VarType) -> VarDesc {
+        VarDesc {
+            name,
+            vr,
+            var_type,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: None,
+            start: None,
+            unit: None,
+            min: None,
+            max: None,
+        }
+    }
+
+    /// Out of order, types sharing value references, an alias and an enumeration.
+    static VARS: &[VarDesc] = &[
+        var("r3", 3, VarType::Real),
+        var("i0", 0, VarType::Integer),
+        var("r0", 0, VarType::Real),
+        var("alias_a", 7, VarType::Real),
+        var("e1", 1, VarType::Enumeration),
+        var("b0", 0, VarType::Boolean),
+        var("alias_b", 7, VarType::Real),
+        var("s2", 2, VarType::String),
+    ];
+
+    #[test]
+    fn the_index_finds_what_the_scan_finds() {
+        let mut order: Vec<u16> = (0..VARS.len() as u16).collect();
+        order.sort_by_key(|&i| lookup_key(VARS[usize::from(i)].var_type, VARS[usize::from(i)].vr));
+        let by_vr: &'static [u16] = Box::leak(order.into_boxed_slice());
+        let info = |by_vr| ModelInfo {
+            model_name: "m",
+            model_identifier: "m",
+            guid: "g",
+            variables: VARS,
+            by_vr,
+        };
+        let (indexed, scanned) = (info(by_vr), info(&[]));
+        let types = [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+            VarType::Enumeration,
+        ];
+        for ty in types {
+            for vr in 0..10 {
+                assert_eq!(
+                    indexed.find(vr, ty).map(|v| v.name),
+                    scanned.find(vr, ty).map(|v| v.name),
+                    "{ty:?} {vr}"
+                );
+            }
+        }
+        assert_eq!(
+            indexed.find(7, VarType::Real).map(|v| v.name),
+            Some("alias_a")
+        );
+        assert_eq!(
+            indexed.find(1, VarType::Integer).map(|v| v.name),
+            Some("e1")
+        );
+        assert_eq!(indexed.find(3, VarType::Integer), None);
     }
 }

@@ -39,9 +39,28 @@ pub fn generate(md: &ModelDescription) -> Result<String, String> {
     s.push_str("// Edit the XML, not this file.\n\n");
     let _ = writeln!(
         s,
-        "/// Identity and interface of `{}`.\npub const MODEL_INFO: ::fmi2::vars::ModelInfo = ::fmi2::vars::ModelInfo {{\n    model_name: {:?},\n    model_identifier: {:?},\n    guid: {:?},\n    variables: VARIABLES,\n}};\n",
+        "/// Identity and interface of `{}`.\npub const MODEL_INFO: ::fmi2::vars::ModelInfo = ::fmi2::vars::ModelInfo {{\n    model_name: {:?},\n    model_identifier: {:?},\n    guid: {:?},\n    variables: VARIABLES,\n    by_vr: BY_VR,\n}};\n",
         md.model_name, md.model_name, cs.model_identifier, md.guid
     );
+    // The lookup index: variable indices sorted by (base type, value reference), Enumeration
+    // sharing Integer's references (the key of `fmi2::vars::lookup_key`).
+    let type_key = |t: VarType| match t {
+        VarType::Real => 0u8,
+        VarType::Integer | VarType::Enumeration => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    };
+    if md.model_variables.len() > usize::from(u16::MAX) {
+        return Err(format!("more than {} variables", u16::MAX));
+    }
+    // A stable sort: aliases (one value reference, several names) stay in XML order.
+    let mut by_vr: Vec<usize> = (0..md.model_variables.len()).collect();
+    by_vr.sort_by_key(|&i| {
+        let v = &md.model_variables[i];
+        (type_key(v.var_type), v.value_reference)
+    });
+    s.push_str("/// Indices of `VARIABLES` sorted by (base type, value reference).\n");
+    let _ = writeln!(s, "pub static BY_VR: &[u16] = &{by_vr:?};\n");
     s.push_str("/// Every scalar variable, in modelDescription order.\n");
     s.push_str("pub static VARIABLES: &[::fmi2::vars::VarDesc] = &[\n");
     for v in &md.model_variables {

@@ -456,13 +456,16 @@ unsafe fn set_values<M: Model, T: Copy, V>(
         // SAFETY: as above.
         let vals = unsafe { in_slice(value, nvr, "value") }?;
         let state = inner.glue.machine;
-        let mut checked = Vec::with_capacity(nvr);
+        // Check everything, then write: two passes rather than a list of checked values, so
+        // that a call (every step, for every input) allocates nothing.
         for (&r, &x) in vrs.iter().zip(vals) {
             let var = lookup::<M>(r, ty)?;
             check_settable(var, state)?;
-            checked.push((var, convert(var, x)?));
+            convert(var, x)?;
         }
-        for (var, x) in checked {
+        for (&r, &x) in vrs.iter().zip(vals) {
+            let var = lookup::<M>(r, ty)?;
+            let x = convert(var, x)?;
             write(&mut inner.model, var.vr, x).map_err(|e| format!("{}: {e}", describe(var)))?;
         }
         Ok(())

@@ -345,22 +345,32 @@ pub(crate) fn check_real(v: &VarDesc, x: f64) -> Result<(), String> {
     if !x.is_finite() {
         return Err(format!("{}: value {x} is not finite", describe(v)));
     }
-    check_range(v, x, &x.to_string())
+    check_range(v, x, || x.to_string())
 }
 
 pub(crate) fn check_integer(v: &VarDesc, i: i32) -> Result<(), String> {
-    check_range(v, f64::from(i), &i.to_string())
+    check_range(v, f64::from(i), || i.to_string())
 }
 
-fn check_range(v: &VarDesc, x: f64, shown: &str) -> Result<(), String> {
+/// `shown` formats the value for a message; only an error pays for it (setters run on
+/// every value the master sends, every step).
+fn check_range(v: &VarDesc, x: f64, shown: impl Fn() -> String) -> Result<(), String> {
     if let Some(min) = v.min {
         if x < min {
-            return Err(format!("{}: value {shown} is below min={min}", describe(v)));
+            return Err(format!(
+                "{}: value {} is below min={min}",
+                describe(v),
+                shown()
+            ));
         }
     }
     if let Some(max) = v.max {
         if x > max {
-            return Err(format!("{}: value {shown} is above max={max}", describe(v)));
+            return Err(format!(
+                "{}: value {} is above max={max}",
+                describe(v),
+                shown()
+            ));
         }
     }
     Ok(())
