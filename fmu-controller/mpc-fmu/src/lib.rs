@@ -65,6 +65,56 @@ pub fn load_library(dir: &Path) -> Result<Library, String> {
         .map_err(|e| format!("cannot load the gait library from {}: {e}", dir.display()))
 }
 
+/// The `f64` field behind Real value reference `r` of the parameters (`param_slot`) or the
+/// inputs (`input_slot`), shared or (with `mut`) exclusive: one table for reads and writes,
+/// and a read copies nothing.
+macro_rules! param_slot {
+    ($p:expr, $r:expr $(, $m:tt)?) => {
+        match $r {
+            vr::PERIOD => Some(&$($m)? $p.period),
+            vr::STAGE_DURATION => Some(&$($m)? $p.stage_duration),
+            vr::SIGMA_POSITION => Some(&$($m)? $p.sigma[0]),
+            vr::SIGMA_PITCH => Some(&$($m)? $p.sigma[1]),
+            vr::SIGMA_VELOCITY => Some(&$($m)? $p.sigma[2]),
+            vr::SIGMA_PITCH_RATE => Some(&$($m)? $p.sigma[3]),
+            vr::SIGMA_FORCE => Some(&$($m)? $p.sigma[4]),
+            vr::TERMINAL_WEIGHT_FACTOR => Some(&$($m)? $p.terminal_weight_factor),
+            vr::FRICTION_MU => Some(&$($m)? $p.friction_mu),
+            vr::FZ_MIN => Some(&$($m)? $p.fz_min),
+            vr::FZ_MAX => Some(&$($m)? $p.fz_max),
+            vr::TOLERANCE => Some(&$($m)? $p.tolerance),
+            vr::TIME_BUDGET => Some(&$($m)? $p.time_budget),
+            _ => None,
+        }
+    };
+}
+
+macro_rules! input_slot {
+    ($p:expr, $r:expr $(, $m:tt)?) => {
+        match $r {
+            vr::BASE_X => Some(&$($m)? $p.q[idx::X]),
+            vr::BASE_Z => Some(&$($m)? $p.q[idx::Z]),
+            vr::BASE_PITCH => Some(&$($m)? $p.q[idx::PITCH]),
+            vr::BASE_VX => Some(&$($m)? $p.qd[idx::X]),
+            vr::BASE_VZ => Some(&$($m)? $p.qd[idx::Z]),
+            vr::BASE_PITCH_RATE => Some(&$($m)? $p.qd[idx::PITCH]),
+            vr::Q_FRONT_HIP => Some(&$($m)? $p.q[idx::FRONT_HIP]),
+            vr::Q_FRONT_KNEE => Some(&$($m)? $p.q[idx::FRONT_KNEE]),
+            vr::Q_REAR_HIP => Some(&$($m)? $p.q[idx::REAR_HIP]),
+            vr::Q_REAR_KNEE => Some(&$($m)? $p.q[idx::REAR_KNEE]),
+            vr::DQ_FRONT_HIP => Some(&$($m)? $p.qd[idx::FRONT_HIP]),
+            vr::DQ_FRONT_KNEE => Some(&$($m)? $p.qd[idx::FRONT_KNEE]),
+            vr::DQ_REAR_HIP => Some(&$($m)? $p.qd[idx::REAR_HIP]),
+            vr::DQ_REAR_KNEE => Some(&$($m)? $p.qd[idx::REAR_KNEE]),
+            vr::JUMP_DISTANCE => Some(&$($m)? $p.jump_distance),
+            vr::GAIT_TIME => Some(&$($m)? $p.gait_time),
+            vr::GAIT_ORIGIN_X => Some(&$($m)? $p.origin[0]),
+            vr::GAIT_ORIGIN_Z => Some(&$($m)? $p.origin[1]),
+            _ => None,
+        }
+    };
+}
+
 /// The parameters, as the XML names them.
 #[derive(Clone, Debug, PartialEq)]
 struct Params {
@@ -104,26 +154,11 @@ impl Params {
     }
 
     fn real_mut(&mut self, r: u32) -> Option<&mut f64> {
-        Some(match r {
-            vr::PERIOD => &mut self.period,
-            vr::STAGE_DURATION => &mut self.stage_duration,
-            vr::SIGMA_POSITION => &mut self.sigma[0],
-            vr::SIGMA_PITCH => &mut self.sigma[1],
-            vr::SIGMA_VELOCITY => &mut self.sigma[2],
-            vr::SIGMA_PITCH_RATE => &mut self.sigma[3],
-            vr::SIGMA_FORCE => &mut self.sigma[4],
-            vr::TERMINAL_WEIGHT_FACTOR => &mut self.terminal_weight_factor,
-            vr::FRICTION_MU => &mut self.friction_mu,
-            vr::FZ_MIN => &mut self.fz_min,
-            vr::FZ_MAX => &mut self.fz_max,
-            vr::TOLERANCE => &mut self.tolerance,
-            vr::TIME_BUDGET => &mut self.time_budget,
-            _ => return None,
-        })
+        param_slot!(self, r, mut)
     }
 
     fn real(&self, r: u32) -> Option<f64> {
-        self.clone().real_mut(r).map(|v| *v)
+        param_slot!(self, r).copied()
     }
 
     /// The MPC settings; an error names the parameter.
@@ -199,27 +234,7 @@ impl Inputs {
     }
 
     fn real_mut(&mut self, r: u32) -> Option<&mut f64> {
-        Some(match r {
-            vr::BASE_X => &mut self.q[idx::X],
-            vr::BASE_Z => &mut self.q[idx::Z],
-            vr::BASE_PITCH => &mut self.q[idx::PITCH],
-            vr::BASE_VX => &mut self.qd[idx::X],
-            vr::BASE_VZ => &mut self.qd[idx::Z],
-            vr::BASE_PITCH_RATE => &mut self.qd[idx::PITCH],
-            vr::Q_FRONT_HIP => &mut self.q[idx::FRONT_HIP],
-            vr::Q_FRONT_KNEE => &mut self.q[idx::FRONT_KNEE],
-            vr::Q_REAR_HIP => &mut self.q[idx::REAR_HIP],
-            vr::Q_REAR_KNEE => &mut self.q[idx::REAR_KNEE],
-            vr::DQ_FRONT_HIP => &mut self.qd[idx::FRONT_HIP],
-            vr::DQ_FRONT_KNEE => &mut self.qd[idx::FRONT_KNEE],
-            vr::DQ_REAR_HIP => &mut self.qd[idx::REAR_HIP],
-            vr::DQ_REAR_KNEE => &mut self.qd[idx::REAR_KNEE],
-            vr::JUMP_DISTANCE => &mut self.jump_distance,
-            vr::GAIT_TIME => &mut self.gait_time,
-            vr::GAIT_ORIGIN_X => &mut self.origin[0],
-            vr::GAIT_ORIGIN_Z => &mut self.origin[1],
-            _ => return None,
-        })
+        input_slot!(self, r, mut)
     }
 }
 
@@ -473,7 +488,7 @@ impl Model for A1JumpMpcFmu {
         if let Some(v) = self.params.real(r) {
             return Ok(v);
         }
-        if let Some(v) = self.inputs.clone().real_mut(r) {
+        if let Some(v) = input_slot!(self.inputs, r) {
             return Ok(*v);
         }
         let o = self.outputs()?;

@@ -60,6 +60,39 @@ pub fn load_library(dir: &Path) -> Result<Library, String> {
         .map_err(|e| format!("cannot load the gait library from {}: {e}", dir.display()))
 }
 
+/// The `f64` parameter behind Real value reference `r`, shared or (with `mut`) exclusive:
+/// one table for reads and writes, and a read copies nothing.
+macro_rules! real_slot {
+    ($p:expr, $r:expr $(, $m:tt)?) => {{
+        let r = $r;
+        if let Some((i, f)) = Params::stone_slot(r) {
+            Some(&$($m)? $p.stones[i][f])
+        } else {
+            match r {
+                vr::PERIOD => Some(&$($m)? $p.period),
+                vr::FOOT_SPACING => Some(&$($m)? $p.foot_spacing),
+                vr::LANDING_ZONE => Some(&$($m)? $p.landing_zone),
+                vr::KP_STANCE_HIP => Some(&$($m)? $p.stance[0]),
+                vr::KP_STANCE_KNEE => Some(&$($m)? $p.stance[1]),
+                vr::KD_STANCE_HIP => Some(&$($m)? $p.stance[2]),
+                vr::KD_STANCE_KNEE => Some(&$($m)? $p.stance[3]),
+                vr::KP_SWING_HIP => Some(&$($m)? $p.swing[0]),
+                vr::KP_SWING_KNEE => Some(&$($m)? $p.swing[1]),
+                vr::KD_SWING_HIP => Some(&$($m)? $p.swing[2]),
+                vr::KD_SWING_KNEE => Some(&$($m)? $p.swing[3]),
+                vr::KP_CARTESIAN_X => Some(&$($m)? $p.cartesian[0]),
+                vr::KP_CARTESIAN_Z => Some(&$($m)? $p.cartesian[1]),
+                vr::KD_CARTESIAN_X => Some(&$($m)? $p.cartesian[2]),
+                vr::KD_CARTESIAN_Z => Some(&$($m)? $p.cartesian[3]),
+                vr::SETTLE_TIME => Some(&$($m)? $p.settle_time),
+                vr::MAX_REAR_WAIT => Some(&$($m)? $p.max_rear_wait),
+                vr::TOUCHDOWN_WINDOW => Some(&$($m)? $p.touchdown_window),
+                _ => None,
+            }
+        }
+    }};
+}
+
 /// The parameters, as the XML names them.
 #[derive(Clone, Debug, PartialEq)]
 struct Params {
@@ -111,34 +144,11 @@ impl Params {
     }
 
     fn real_mut(&mut self, r: u32) -> Option<&mut f64> {
-        if let Some((i, f)) = Self::stone_slot(r) {
-            return Some(&mut self.stones[i][f]);
-        }
-        Some(match r {
-            vr::PERIOD => &mut self.period,
-            vr::FOOT_SPACING => &mut self.foot_spacing,
-            vr::LANDING_ZONE => &mut self.landing_zone,
-            vr::KP_STANCE_HIP => &mut self.stance[0],
-            vr::KP_STANCE_KNEE => &mut self.stance[1],
-            vr::KD_STANCE_HIP => &mut self.stance[2],
-            vr::KD_STANCE_KNEE => &mut self.stance[3],
-            vr::KP_SWING_HIP => &mut self.swing[0],
-            vr::KP_SWING_KNEE => &mut self.swing[1],
-            vr::KD_SWING_HIP => &mut self.swing[2],
-            vr::KD_SWING_KNEE => &mut self.swing[3],
-            vr::KP_CARTESIAN_X => &mut self.cartesian[0],
-            vr::KP_CARTESIAN_Z => &mut self.cartesian[1],
-            vr::KD_CARTESIAN_X => &mut self.cartesian[2],
-            vr::KD_CARTESIAN_Z => &mut self.cartesian[3],
-            vr::SETTLE_TIME => &mut self.settle_time,
-            vr::MAX_REAR_WAIT => &mut self.max_rear_wait,
-            vr::TOUCHDOWN_WINDOW => &mut self.touchdown_window,
-            _ => return None,
-        })
+        real_slot!(self, r, mut)
     }
 
     fn real(&self, r: u32) -> Option<f64> {
-        self.clone().real_mut(r).map(|v| *v)
+        real_slot!(self, r).copied()
     }
 
     /// The tracker for these parameters; an error names the parameter.
@@ -476,13 +486,7 @@ impl Model for A1JumpTrackerFmu {
     }
 
     fn get_real(&self, r: u32) -> Result<f64, String> {
-        if let Some(v) = self.params.real(r) {
-            return Ok(v);
-        }
-        let (mut a, mut b) = (self.inputs, self.inputs);
-        if let Some(v) = a.plant_mut(r).or_else(|| b.mpc_mut(r)) {
-            return Ok(*v);
-        }
+        // Outputs first: the master reads them every step.
         match r {
             vr::TAU_FRONT_HIP | vr::TAU_FRONT_KNEE | vr::TAU_REAR_HIP | vr::TAU_REAR_KNEE => {
                 let o = self.outputs()?;
@@ -493,16 +497,20 @@ impl Model for A1JumpTrackerFmu {
                     _ => o.tau[3],
                 })
             }
+            vr::JUMP_DISTANCE => Ok(self.schedule_only()?.jump_distance),
+            vr::GAIT_TIME => Ok(self.schedule_only()?.gait_time),
+            vr::GAIT_ORIGIN_X => Ok(self.schedule_only()?.origin[0]),
+            vr::GAIT_ORIGIN_Z => Ok(self.schedule_only()?.origin[1]),
+            vr::LANDING_ERROR => Ok(self.schedule_only()?.landing_error),
             _ => {
-                let s = self.schedule_only()?;
-                Ok(match r {
-                    vr::JUMP_DISTANCE => s.jump_distance,
-                    vr::GAIT_TIME => s.gait_time,
-                    vr::GAIT_ORIGIN_X => s.origin[0],
-                    vr::GAIT_ORIGIN_Z => s.origin[1],
-                    vr::LANDING_ERROR => s.landing_error,
-                    _ => return Err(format!("no Real variable with value reference {r}")),
-                })
+                if let Some(v) = self.params.real(r) {
+                    return Ok(v);
+                }
+                let (mut a, mut b) = (self.inputs, self.inputs);
+                a.plant_mut(r)
+                    .or_else(|| b.mpc_mut(r))
+                    .map(|v| *v)
+                    .ok_or_else(|| format!("no Real variable with value reference {r}"))
             }
         }
     }
