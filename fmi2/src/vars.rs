@@ -37,41 +37,41 @@ pub struct ModelInfo {
     pub guid: &'static str,
     /// In modelDescription order (not sorted); lookups go through [`ModelInfo::find`].
     pub variables: &'static [VarDesc],
-    /// Indices into `variables` sorted by (base type, value reference), so that
-    /// [`ModelInfo::find`] is a binary search: the master looks up every value of every
-    /// get/set call, a thousand times per simulated second. Empty: not indexed, `find`
-    /// scans (hand-written tables in tests).
-    pub by_vr: &'static [u16],
+    /// Direct lookup tables, one per base type in [`type_slot`] order: entry `vr` is the
+    /// index into `variables` of the variable with that value reference (the first, for
+    /// aliases), or [`NO_VARIABLE`]. The master looks up every value of every get/set call,
+    /// a thousand times per simulated second, so [`ModelInfo::find`] is one load. An empty
+    /// table (hand-written tables in tests, or value references too sparse for a table)
+    /// means `find` scans.
+    pub by_vr: [&'static [u16]; 4],
 }
 
-/// The key [`ModelInfo::by_vr`] is sorted by: Enumeration shares Integer's value
+/// An empty slot of [`ModelInfo::by_vr`].
+pub const NO_VARIABLE: u16 = u16::MAX;
+
+/// Which [`ModelInfo::by_vr`] table holds `ty`: Enumeration shares Integer's value
 /// references.
-pub const fn lookup_key(ty: VarType, vr: u32) -> (u8, u32) {
-    let t = match ty {
+pub const fn type_slot(ty: VarType) -> usize {
+    match ty {
         VarType::Real => 0,
         VarType::Integer | VarType::Enumeration => 1,
         VarType::Boolean => 2,
         VarType::String => 3,
-    };
-    (t, vr)
+    }
 }
 
 impl ModelInfo {
     /// The variable with value reference `vr` and type `ty`. FMI 2.0 value references are
     /// unique per base type, so the type is part of the key.
     pub fn find(&self, vr: u32, ty: VarType) -> Option<&'static VarDesc> {
-        if !self.by_vr.is_empty() {
-            // The first of equal keys: an alias's first name in XML order, as the scan finds.
-            let key = lookup_key(ty, vr);
-            let variables = self.variables;
-            let at = |k: usize| &variables[usize::from(self.by_vr[k])];
-            let k = self.by_vr.partition_point(|&i| {
-                let v = &variables[usize::from(i)];
-                lookup_key(v.var_type, v.vr) < key
-            });
-            return (k < self.by_vr.len())
-                .then(|| at(k))
-                .filter(|v| lookup_key(v.var_type, v.vr) == key);
+        let table = self.by_vr[type_slot(ty)];
+        if !table.is_empty() {
+            let i = usize::try_from(vr)
+                .ok()
+                .and_then(|vr| table.get(vr).copied());
+            return i
+                .filter(|&i| i != NO_VARIABLE)
+                .and_then(|i| self.variables.get(usize::from(i)));
         }
         let wanted = match ty {
             VarType::Enumeration => VarType::Integer,
@@ -119,10 +119,20 @@ mod tests {
     ];
 
     #[test]
-    fn the_index_finds_what_the_scan_finds() {
-        let mut order: Vec<u16> = (0..VARS.len() as u16).collect();
-        order.sort_by_key(|&i| lookup_key(VARS[usize::from(i)].var_type, VARS[usize::from(i)].vr));
-        let by_vr: &'static [u16] = Box::leak(order.into_boxed_slice());
+    fn the_tables_find_what_the_scan_finds() {
+        // What the code generator writes for VARS.
+        let mut tables = [vec![], vec![], vec![], vec![]];
+        for (i, v) in VARS.iter().enumerate() {
+            let t = &mut tables[type_slot(v.var_type)];
+            let vr = v.vr as usize;
+            if t.len() <= vr {
+                t.resize(vr + 1, NO_VARIABLE);
+            }
+            if t[vr] == NO_VARIABLE {
+                t[vr] = i as u16;
+            }
+        }
+        let by_vr = tables.map(|t| &*Box::leak(t.into_boxed_slice()));
         let info = |by_vr| ModelInfo {
             model_name: "m",
             model_identifier: "m",
@@ -130,7 +140,7 @@ mod tests {
             variables: VARS,
             by_vr,
         };
-        let (indexed, scanned) = (info(by_vr), info(&[]));
+        let (indexed, scanned) = (info(by_vr), info([&[]; 4]));
         let types = [
             VarType::Real,
             VarType::Integer,

@@ -137,7 +137,7 @@ impl Model for Probe {
         model_identifier: "Probe",
         guid: GUID,
         variables: VARIABLES,
-        by_vr: &[],
+        by_vr: [&[]; 4],
     };
 
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
@@ -759,7 +759,7 @@ impl Model for OtherGuid {
         model_identifier: "Other",
         guid: "{other}",
         variables: VARIABLES,
-        by_vr: &[],
+        by_vr: [&[]; 4],
     };
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
         Probe::instantiate(ctx).map(OtherGuid)
@@ -806,7 +806,7 @@ impl Model for WrongConstant {
         model_identifier: "WrongConstant",
         guid: "{wrong-constant}",
         variables: VARIABLES,
-        by_vr: &[],
+        by_vr: [&[]; 4],
     };
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
         Probe::instantiate(ctx).map(WrongConstant)
@@ -854,7 +854,7 @@ fn a_model_missing_a_setter_fails_instantiation_naming_it() {
             model_identifier: "NoIntegers",
             guid: "{no-integers}",
             variables: VARIABLES,
-            by_vr: &[],
+            by_vr: [&[]; 4],
         };
         fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
             Probe::instantiate(ctx).map(NoIntegers)

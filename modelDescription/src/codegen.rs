@@ -42,25 +42,56 @@ pub fn generate(md: &ModelDescription) -> Result<String, String> {
         "/// Identity and interface of `{}`.\npub const MODEL_INFO: ::fmi2::vars::ModelInfo = ::fmi2::vars::ModelInfo {{\n    model_name: {:?},\n    model_identifier: {:?},\n    guid: {:?},\n    variables: VARIABLES,\n    by_vr: BY_VR,\n}};\n",
         md.model_name, md.model_name, cs.model_identifier, md.guid
     );
-    // The lookup index: variable indices sorted by (base type, value reference), Enumeration
-    // sharing Integer's references (the key of `fmi2::vars::lookup_key`).
-    let type_key = |t: VarType| match t {
-        VarType::Real => 0u8,
+    // Direct lookup tables per base type (`fmi2::vars::type_slot` order; Enumeration shares
+    // Integer's references): entry vr = index of its first variable, u16::MAX for none.
+    let type_slot = |t: VarType| match t {
+        VarType::Real => 0usize,
         VarType::Integer | VarType::Enumeration => 1,
         VarType::Boolean => 2,
         VarType::String => 3,
     };
-    if md.model_variables.len() > usize::from(u16::MAX) {
-        return Err(format!("more than {} variables", u16::MAX));
+    const NONE: u16 = u16::MAX;
+    if md.model_variables.len() >= usize::from(NONE) {
+        return Err(format!("more than {} variables", NONE - 1));
     }
-    // A stable sort: aliases (one value reference, several names) stay in XML order.
-    let mut by_vr: Vec<usize> = (0..md.model_variables.len()).collect();
-    by_vr.sort_by_key(|&i| {
-        let v = &md.model_variables[i];
-        (type_key(v.var_type), v.value_reference)
-    });
-    s.push_str("/// Indices of `VARIABLES` sorted by (base type, value reference).\n");
-    let _ = writeln!(s, "pub static BY_VR: &[u16] = &{by_vr:?};\n");
+    let mut tables: [Vec<u16>; 4] = Default::default();
+    let mut sparse = [false; 4];
+    let count = |slot: usize| {
+        md.model_variables
+            .iter()
+            .filter(|v| type_slot(v.var_type) == slot)
+            .count()
+    };
+    for (i, v) in md.model_variables.iter().enumerate() {
+        let slot = type_slot(v.var_type);
+        let vr = v.value_reference as usize;
+        // References too sparse for a table (mostly empty) are left to the scan.
+        if vr > 16 * count(slot) + 256 {
+            sparse[slot] = true;
+            continue;
+        }
+        let t = &mut tables[slot];
+        if t.len() <= vr {
+            t.resize(vr + 1, NONE);
+        }
+        if t[vr] == NONE {
+            t[vr] = i as u16;
+        }
+    }
+    for (t, sparse) in tables.iter_mut().zip(sparse) {
+        // A table must hold every variable of its type, or `find` would miss the others.
+        if sparse {
+            t.clear();
+        }
+    }
+    s.push_str(
+        "/// Per base type (Real, Integer, Boolean, String): `VARIABLES` index by value reference.\n",
+    );
+    let _ = writeln!(
+        s,
+        "pub static BY_VR: [&[u16]; 4] = [&{:?}, &{:?}, &{:?}, &{:?}];\n",
+        tables[0], tables[1], tables[2], tables[3]
+    );
     s.push_str("/// Every scalar variable, in modelDescription order.\n");
     s.push_str("pub static VARIABLES: &[::fmi2::vars::VarDesc] = &[\n");
     for v in &md.model_variables {

@@ -48,7 +48,7 @@
 //! const MODEL_INFO: ModelInfo = ModelInfo {
 //!     model_name: "Integrator", model_identifier: "Integrator",
 //!     guid: "{0d7a7f5e-0000-4000-8000-000000000001}", variables: VARIABLES,
-//!     by_vr: &[], // generated FMUs get a lookup index; empty means scan
+//!     by_vr: [&[]; 4], // generated FMUs get a lookup index; empty means scan
 //! };
 //!
 //! #[derive(Clone)]
