@@ -479,3 +479,43 @@ fn the_shipped_scenarios_load_and_validate_reports_what_is_missing() {
         }
     }
 }
+
+/// The box experiment: the plant's terrain has the box as a stone of its own (the start
+/// stone split around it), the controller's map keeps two whole stones and no heights, and
+/// the controller's landing zone is the course's stone length.
+#[test]
+fn the_box_experiment_gives_the_box_to_the_plant_only() {
+    use orchestrator::run::load;
+    use orchestrator::system::Overrides;
+    use orchestrator::value::Literal;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/experiment_box.toml");
+    let loaded = load(&path, &Overrides::default()).unwrap_or_else(|e| panic!("{e}"));
+    let spec = &loaded.spec;
+    let value = |c: &str, v: &str| {
+        spec.parameters
+            .iter()
+            .rev()
+            .find(|p| p.target.component == c && p.target.variable == v)
+            .map(|p| p.value.clone())
+    };
+    let float = |c: &str, v: &str| match value(c, v) {
+        Some(Literal::Float(x)) => x,
+        other => panic!("{c}.{v}: {other:?}"),
+    };
+    assert_eq!(value("Plant", "stone_count"), Some(Literal::Int(3)));
+    assert_eq!(value("Tracker", "stone_count"), Some(Literal::Int(2)));
+    // Ground behind the box, the box (5 cm) under the front feet, the landing stone.
+    assert_eq!(float("Plant", "stone[0].height"), 0.0);
+    assert_eq!(float("Plant", "stone[1].height"), 0.05);
+    assert_eq!(float("Plant", "stone[2].height"), 0.0);
+    let front_feet = 0.183;
+    let box_x = float("Plant", "stone[1].x");
+    assert!(box_x < front_feet && front_feet < box_x + float("Plant", "stone[1].length"));
+    // The controller's start stone is the whole of it, box included.
+    let start_end = float("Tracker", "stone[0].x") + float("Tracker", "stone[0].length");
+    let box_end = box_x + float("Plant", "stone[1].length");
+    assert!((start_end - box_end).abs() < 1e-6);
+    assert_eq!(value("Tracker", "stone[1].height"), None);
+    assert_eq!(value("Tracker", "landing_zone"), Some(Literal::Float(0.58)));
+    assert_eq!(float("Plant", "init_pitch"), -0.137);
+}
