@@ -428,13 +428,7 @@ fn the_shipped_scenarios_load_and_validate_reports_what_is_missing() {
         let course = &spec.course.as_ref().unwrap().course;
         assert_eq!(course.jumps(), 10);
         assert!((course.target_centres()[10] - 7.38).abs() < 1e-9);
-        let value = |c: &str, v: &str| {
-            spec.parameters
-                .iter()
-                .rev()
-                .find(|p| p.target.component == c && p.target.variable == v)
-                .map(|p| p.value.clone())
-        };
+        let value = |c: &str, v: &str| parameter(spec, c, v);
         use orchestrator::value::Literal;
         assert_eq!(value("Plant", "stone_count"), Some(Literal::Int(11)));
         assert_eq!(value("Tracker", "stone_count"), Some(Literal::Int(11)));
@@ -491,13 +485,7 @@ fn the_box_experiment_gives_the_box_to_the_plant_only() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/experiment_box.toml");
     let loaded = load(&path, &Overrides::default()).unwrap_or_else(|e| panic!("{e}"));
     let spec = &loaded.spec;
-    let value = |c: &str, v: &str| {
-        spec.parameters
-            .iter()
-            .rev()
-            .find(|p| p.target.component == c && p.target.variable == v)
-            .map(|p| p.value.clone())
-    };
+    let value = |c: &str, v: &str| parameter(spec, c, v);
     let float = |c: &str, v: &str| match value(c, v) {
         Some(Literal::Float(x)) => x,
         other => panic!("{c}.{v}: {other:?}"),
@@ -518,4 +506,17 @@ fn the_box_experiment_gives_the_box_to_the_plant_only() {
     assert_eq!(value("Tracker", "stone[1].height"), None);
     assert_eq!(value("Tracker", "landing_zone"), Some(Literal::Float(0.58)));
     assert_eq!(float("Plant", "init_pitch"), -0.137);
+}
+
+/// The value `component.variable` gets (the last binding wins, as in the master).
+fn parameter(
+    spec: &orchestrator::system::SystemSpec,
+    component: &str,
+    variable: &str,
+) -> Option<orchestrator::value::Literal> {
+    spec.parameters
+        .iter()
+        .rev()
+        .find(|p| p.target.component == component && p.target.variable == variable)
+        .map(|p| p.value.clone())
 }
