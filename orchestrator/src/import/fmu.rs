@@ -15,6 +15,7 @@ use super::archive::{self, Limits};
 use super::error::{ImportError, ImportErrorKind};
 use super::instance::{self, Instance};
 use super::library::{Library, LIBRARY_SUFFIX, PLATFORM};
+use super::logger::VariableNames;
 use super::uri;
 
 /// How to open an FMU.
@@ -178,6 +179,7 @@ impl UnpackedFmu {
 
         Ok(Fmu {
             path: self.path,
+            names: Arc::new(VariableNames::of(&self.description)),
             description: self.description,
             co_simulation: cs,
             resource_uri,
@@ -198,6 +200,7 @@ impl UnpackedFmu {
 #[derive(Debug)]
 pub struct Fmu {
     path: PathBuf,
+    names: Arc<VariableNames>,
     description: ModelDescription,
     co_simulation: CoSimulation,
     resource_uri: String,
@@ -268,6 +271,7 @@ impl Fmu {
                 guid: &self.description.guid,
                 resource_uri: &self.resource_uri,
                 co_simulation: &self.co_simulation,
+                names: &self.names,
             },
             self.shared.clone(),
             name,

@@ -4,8 +4,13 @@
 //! message and calls [`sink`] with the finished text. `componentEnvironment` is the address of
 //! the instance's boxed [`LoggerEnv`], so every message lands in that instance's
 //! [`InstanceLog`]: a bounded, thread-safe buffer the master reads, optionally echoed to stderr.
+//!
+//! FMI 2.0.4 §2.1.5: a message may name a variable by its value reference, `#<t><vr>#` with
+//! `t` one of `r`, `i`, `b`, `s` (Real, Integer/Enumeration, Boolean, String), and writes a
+//! literal `#` as `##`. The log replaces the references it knows by the variable names
+//! ([`VariableNames`]); an unknown or malformed one is kept as written.
 
-use std::collections::VecDeque;
+use std::collections::{HashMap, VecDeque};
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::fmt;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -15,6 +20,70 @@ use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
 use fmi2::abi;
 
 use super::status::Status;
+use model_description::{ModelDescription, VarType};
+
+/// Variable names by (type letter of §2.1.5, value reference), for the log's `#r123#`
+/// substitution. The first name of aliases wins, as in the file.
+#[derive(Debug, Default)]
+pub struct VariableNames(HashMap<(char, u32), String>);
+
+impl VariableNames {
+    pub fn of(md: &ModelDescription) -> VariableNames {
+        let mut map = HashMap::new();
+        for v in &md.model_variables {
+            let t = match v.var_type {
+                VarType::Real => 'r',
+                VarType::Integer | VarType::Enumeration => 'i',
+                VarType::Boolean => 'b',
+                VarType::String => 's',
+            };
+            map.entry((t, v.value_reference))
+                .or_insert_with(|| v.name.clone());
+        }
+        VariableNames(map)
+    }
+
+    /// `message` with its `#<t><vr>#` references replaced by names and `##` by `#`.
+    pub fn expand(&self, message: &str) -> String {
+        if !message.contains('#') {
+            return message.to_string();
+        }
+        let mut out = String::with_capacity(message.len());
+        let mut rest = message;
+        while let Some(at) = rest.find('#') {
+            out.push_str(&rest[..at]);
+            let after = &rest[at + 1..];
+            if let Some(tail) = after.strip_prefix('#') {
+                out.push('#');
+                rest = tail;
+                continue;
+            }
+            let name = after.find('#').and_then(|end| {
+                let body = &after[..end];
+                let mut chars = body.chars();
+                let t = chars.next()?;
+                let digits = chars.as_str();
+                if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+                    return None;
+                }
+                let vr: u32 = digits.parse().ok()?;
+                self.0.get(&(t, vr)).map(|n| (n, end))
+            });
+            match name {
+                Some((n, end)) => {
+                    out.push_str(n);
+                    rest = &after[end + 1..];
+                }
+                None => {
+                    out.push('#');
+                    rest = after;
+                }
+            }
+        }
+        out.push_str(rest);
+        out
+    }
+}
 
 /// Records kept per instance; older ones are dropped (and counted) beyond this, so an FMU
 /// logging every step with nobody reading cannot grow the master without bound.
@@ -137,6 +206,7 @@ impl fmt::Display for LogRecord {
 #[derive(Debug)]
 pub struct InstanceLog {
     instance: String,
+    names: Arc<VariableNames>,
     inner: Mutex<LogInner>,
     /// The lowest status echoed to stderr, as `Status as u8`; [`ECHO_OFF`] for none.
     echo: AtomicU8,
@@ -152,9 +222,10 @@ struct LogInner {
 }
 
 impl InstanceLog {
-    pub(crate) fn new(instance: &str) -> InstanceLog {
+    pub(crate) fn new(instance: &str, names: Arc<VariableNames>) -> InstanceLog {
         InstanceLog {
             instance: instance.to_string(),
+            names,
             inner: Mutex::new(LogInner::default()),
             echo: AtomicU8::new(echo_code(Some(Status::Warning))),
         }
@@ -202,6 +273,7 @@ impl InstanceLog {
     }
 
     fn push_from_fmu(&self, raw_status: c_int, category: String, message: String, truncated: bool) {
+        let message = self.names.expand(&message);
         let (status, message) = match Status::from_raw(raw_status) {
             Some(s) => (s, message),
             // Keep the message and say what was wrong with it rather than drop either.
@@ -277,7 +349,7 @@ mod tests {
 
     #[test]
     fn shim_formats_printf_arguments() {
-        let log = Arc::new(InstanceLog::new("inst"));
+        let log = Arc::new(InstanceLog::new("inst", Arc::default()));
         log.set_echo(None);
         let env = env_for(&log);
         let fmt = CString::new("x=%d y=%s z=%.3f").unwrap();
@@ -306,7 +378,7 @@ mod tests {
 
     #[test]
     fn long_messages_survive_whole_and_huge_ones_are_cut() {
-        let log = Arc::new(InstanceLog::new("inst"));
+        let log = Arc::new(InstanceLog::new("inst", Arc::default()));
         log.set_echo(None);
         let env = env_for(&log);
         let fmt = CString::new("%s").unwrap();
@@ -335,7 +407,7 @@ mod tests {
 
     #[test]
     fn invalid_status_is_kept_and_said() {
-        let log = InstanceLog::new("inst");
+        let log = InstanceLog::new("inst", Arc::default());
         log.set_echo(None);
         log.push_from_fmu(17, "c".into(), "hello".into(), false);
         let r = &log.records()[0];
@@ -345,8 +417,39 @@ mod tests {
     }
 
     #[test]
+    fn value_references_in_messages_become_names() {
+        let md = model_description::parse(
+            r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="m" guid="{g}">
+  <CoSimulation modelIdentifier="m"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="3" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="x_alias" valueReference="3" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="n" valueReference="3" causality="parameter" variability="fixed"><Integer start="1"/></ScalarVariable>
+    <ScalarVariable name="on" valueReference="0" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="1"/><Unknown index="2"/></Outputs></ModelStructure>
+</fmiModelDescription>"#,
+        )
+        .expect("parses");
+        let names = VariableNames::of(&md);
+        assert_eq!(names.expand("#r3# = 2, #i3# = 1, #b0#"), "x = 2, n = 1, on");
+        // `##` is a literal `#`; unknown or malformed references stay as written.
+        assert_eq!(
+            names.expand("step ##4: #r9# #q3# #r# #r3"),
+            "step #4: #r9# #q3# #r# #r3"
+        );
+        assert_eq!(names.expand("no references"), "no references");
+        // Through the log.
+        let log = Arc::new(InstanceLog::new("inst", Arc::new(names)));
+        log.set_echo(None);
+        log.push_from_fmu(0, "c".into(), "#r3# out of range".into(), false);
+        assert_eq!(log.records()[0].message, "x out of range");
+    }
+
+    #[test]
     fn capacity_drops_oldest_and_counts() {
-        let log = InstanceLog::new("inst");
+        let log = InstanceLog::new("inst", Arc::default());
         log.set_echo(None);
         for i in 0..LOG_CAPACITY + 5 {
             log.note(Status::Ok, i.to_string());

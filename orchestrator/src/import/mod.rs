@@ -39,6 +39,6 @@ pub use error::{CallError, CallErrorKind, ImportError, ImportErrorKind, UnsafePa
 pub use fmu::{Fmu, OpenOptions, UnpackedFmu};
 pub use instance::{FmuState, Instance};
 pub use library::{LIBRARY_SUFFIX, PLATFORM};
-pub use logger::{InstanceLog, LogRecord, LOG_CAPACITY};
+pub use logger::{InstanceLog, LogRecord, VariableNames, LOG_CAPACITY};
 pub use status::{Status, StatusKind};
 pub use uri::directory_uri;

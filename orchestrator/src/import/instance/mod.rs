@@ -24,7 +24,7 @@ use model_description::CoSimulation;
 use super::error::{CallError, CallErrorKind, ImportError, ImportErrorKind};
 use super::fmu::Shared;
 use super::library::Functions;
-use super::logger::{self, InstanceLog, LoggerEnv};
+use super::logger::{self, InstanceLog, LoggerEnv, VariableNames};
 use super::status::{Status, StatusKind};
 
 mod state;
@@ -47,6 +47,8 @@ pub(crate) struct Spec<'a> {
     pub(crate) guid: &'a str,
     pub(crate) resource_uri: &'a str,
     pub(crate) co_simulation: &'a CoSimulation,
+    /// For the log's `#r123#` substitution.
+    pub(crate) names: &'a Arc<VariableNames>,
 }
 
 static NEXT_INSTANCE_ID: AtomicU64 = AtomicU64::new(1);
@@ -82,7 +84,7 @@ pub(crate) fn instantiate(
         }));
     }
 
-    let log = Arc::new(InstanceLog::new(name));
+    let log = Arc::new(InstanceLog::new(name, spec.names.clone()));
     let kept = Kept::new(LoggerEnv::new(log.clone()), [name_c, guid_c, uri_c]);
 
     let functions = shared.library().functions;
