@@ -47,6 +47,19 @@ pub fn fmu(name: &str) -> PathBuf {
     p
 }
 
+/// `--replace` entries putting the freshly packaged jumping FMUs into the scenarios' system
+/// (components Plant, Tracker and MPC), so a test runs what `cargo xtask fmus` just built.
+pub fn jumping_fmus() -> Vec<(String, PathBuf)> {
+    [
+        ("Plant", "A1Plant"),
+        ("Tracker", "A1JumpTracker"),
+        ("MPC", "A1JumpMPC"),
+    ]
+    .iter()
+    .map(|(component, model)| (component.to_string(), fmu(model)))
+    .collect()
+}
+
 /// The Python with the oracles (FMPy, Pinocchio): `$A1_PYTHON`, else `target/venv/bin/python`.
 pub fn python() -> PathBuf {
     let p = std::env::var_os("A1_PYTHON")

@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use integration_tests::{fmu, fmu_dir, python, workspace_root};
+use integration_tests::{fmu_dir, jumping_fmus, python, workspace_root};
 use orchestrator::run::{execute, load, RunOptions};
 use orchestrator::system::Overrides;
 
@@ -64,14 +64,7 @@ fn fmpy_as_the_master_reproduces_our_case_i_bit_for_bit() {
     std::fs::create_dir_all(&dir).expect("temp dir");
     let scenario = single_rate_case1(&dir);
     let overrides = Overrides {
-        replace: [
-            ("Plant", "A1Plant"),
-            ("Tracker", "A1JumpTracker"),
-            ("MPC", "A1JumpMPC"),
-        ]
-        .iter()
-        .map(|(c, m)| (c.to_string(), fmu(m)))
-        .collect(),
+        replace: jumping_fmus(),
         ..Overrides::default()
     };
     let loaded = load(&scenario, &overrides).unwrap_or_else(|e| panic!("{e}"));

@@ -9,7 +9,7 @@
 
 use std::path::{Path, PathBuf};
 
-use integration_tests::{fmu, workspace_root};
+use integration_tests::{jumping_fmus, workspace_root};
 use orchestrator::evaluate::Summary;
 use orchestrator::run::{execute, load, RunOptions};
 use orchestrator::system::{Overrides, VarRef};
@@ -30,14 +30,7 @@ fn run(scenario: &str, set: &[(&str, &str, &str)]) -> Summary {
     let path = workspace_root().join("scenarios").join(scenario);
     let overrides = Overrides {
         stop_time: None,
-        replace: [
-            ("Plant", "A1Plant"),
-            ("Tracker", "A1JumpTracker"),
-            ("MPC", "A1JumpMPC"),
-        ]
-        .iter()
-        .map(|(c, m)| (c.to_string(), fmu(m)))
-        .collect(),
+        replace: jumping_fmus(),
         set: set
             .iter()
             .map(|(c, v, x)| {
