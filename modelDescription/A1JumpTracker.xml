@@ -394,22 +394,22 @@
     <!-- 69 -->
     <ScalarVariable name="kp_stance_hip" valueReference="68" causality="parameter" variability="fixed"
                     description="Joint PD stiffness of the hip motors of stance legs, (12), per motor">
-      <Real unit="N.m/rad" start="75.0" min="0.0"/>
+      <Real unit="N.m/rad" start="50.0" min="0.0"/>
     </ScalarVariable>
     <!-- 70 -->
     <ScalarVariable name="kp_stance_knee" valueReference="69" causality="parameter" variability="fixed"
                     description="Joint PD stiffness of the knee motors of stance legs, (12), per motor">
-      <Real unit="N.m/rad" start="75.0" min="0.0"/>
+      <Real unit="N.m/rad" start="50.0" min="0.0"/>
     </ScalarVariable>
     <!-- 71 -->
     <ScalarVariable name="kd_stance_hip" valueReference="70" causality="parameter" variability="fixed"
                     description="Joint PD damping of the hip motors of stance legs, (12), per motor">
-      <Real unit="N.m.s/rad" start="2.0" min="0.0"/>
+      <Real unit="N.m.s/rad" start="6.0" min="0.0"/>
     </ScalarVariable>
     <!-- 72 -->
     <ScalarVariable name="kd_stance_knee" valueReference="71" causality="parameter" variability="fixed"
                     description="Joint PD damping of the knee motors of stance legs, (12), per motor">
-      <Real unit="N.m.s/rad" start="2.0" min="0.0"/>
+      <Real unit="N.m.s/rad" start="6.0" min="0.0"/>
     </ScalarVariable>
     <!-- 73 -->
     <ScalarVariable name="kp_swing_hip" valueReference="72" causality="parameter" variability="fixed"
@@ -598,22 +598,22 @@
     </ScalarVariable>
     <!-- 110 -->
     <ScalarVariable name="tau_front_hip" valueReference="109" causality="output" variability="discrete" initial="calculated"
-                    description="Torque command of each front hip motor (left and right alike): (11) for stance legs, joint PD for swing legs, Cartesian PD for landing legs; saturated at +-33.5 N.m">
+                    description="Torque command of each front hip motor (left and right alike): with motor_pd the feed-forward the motor adds to its own joint PD (tau_d and (10) for stance legs, tau_d for swing legs, tau_d and the Cartesian PD for landing legs), without it the whole (11) including the joint PD; saturated at +-33.5 N.m">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 111 -->
     <ScalarVariable name="tau_front_knee" valueReference="110" causality="output" variability="discrete" initial="calculated"
-                    description="Torque command of each front knee motor (left and right alike): (11) for stance legs, joint PD for swing legs, Cartesian PD for landing legs; saturated at +-33.5 N.m">
+                    description="Torque command of each front knee motor (left and right alike): with motor_pd the feed-forward the motor adds to its own joint PD (tau_d and (10) for stance legs, tau_d for swing legs, tau_d and the Cartesian PD for landing legs), without it the whole (11) including the joint PD; saturated at +-33.5 N.m">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 112 -->
     <ScalarVariable name="tau_rear_hip" valueReference="111" causality="output" variability="discrete" initial="calculated"
-                    description="Torque command of each rear hip motor (left and right alike): (11) for stance legs, joint PD for swing legs, Cartesian PD for landing legs; saturated at +-33.5 N.m">
+                    description="Torque command of each rear hip motor (left and right alike): with motor_pd the feed-forward the motor adds to its own joint PD (tau_d and (10) for stance legs, tau_d for swing legs, tau_d and the Cartesian PD for landing legs), without it the whole (11) including the joint PD; saturated at +-33.5 N.m">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 113 -->
     <ScalarVariable name="tau_rear_knee" valueReference="112" causality="output" variability="discrete" initial="calculated"
-                    description="Torque command of each rear knee motor (left and right alike): (11) for stance legs, joint PD for swing legs, Cartesian PD for landing legs; saturated at +-33.5 N.m">
+                    description="Torque command of each rear knee motor (left and right alike): with motor_pd the feed-forward the motor adds to its own joint PD (tau_d and (10) for stance legs, tau_d for swing legs, tau_d and the Cartesian PD for landing legs), without it the whole (11) including the joint PD; saturated at +-33.5 N.m">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 114 -->
@@ -691,6 +691,91 @@
                     description="A motor command was clipped at +-33.5 N.m">
       <Boolean/>
     </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="q_des_front_hip" valueReference="128" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD setpoint q_J,d of each front hip motor (the gait reference); with motor_pd the motor closes the PD, else 0 gains are sent and tau_* includes the PD">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="q_des_front_knee" valueReference="129" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD setpoint q_J,d of each front knee motor (the gait reference); with motor_pd the motor closes the PD, else 0 gains are sent and tau_* includes the PD">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="q_des_rear_hip" valueReference="130" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD setpoint q_J,d of each rear hip motor (the gait reference); with motor_pd the motor closes the PD, else 0 gains are sent and tau_* includes the PD">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="q_des_rear_knee" valueReference="131" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD setpoint q_J,d of each rear knee motor (the gait reference); with motor_pd the motor closes the PD, else 0 gains are sent and tau_* includes the PD">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="dq_des_front_hip" valueReference="132" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD setpoint of the joint rate of each front hip motor">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="dq_des_front_knee" valueReference="133" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD setpoint of the joint rate of each front knee motor">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="dq_des_rear_hip" valueReference="134" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD setpoint of the joint rate of each rear hip motor">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="dq_des_rear_knee" valueReference="135" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD setpoint of the joint rate of each rear knee motor">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="kp_front_hip" valueReference="136" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD stiffness of each front hip motor (per motor: half the sagittal gain); 0 for a landing leg or without motor_pd">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="kp_front_knee" valueReference="137" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD stiffness of each front knee motor (per motor: half the sagittal gain); 0 for a landing leg or without motor_pd">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="kp_rear_hip" valueReference="138" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD stiffness of each rear hip motor (per motor: half the sagittal gain); 0 for a landing leg or without motor_pd">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="kp_rear_knee" valueReference="139" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD stiffness of each rear knee motor (per motor: half the sagittal gain); 0 for a landing leg or without motor_pd">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 141 -->
+    <ScalarVariable name="kd_front_hip" valueReference="140" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD damping of each front hip motor (per motor); 0 for a landing leg or without motor_pd">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 142 -->
+    <ScalarVariable name="kd_front_knee" valueReference="141" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD damping of each front knee motor (per motor); 0 for a landing leg or without motor_pd">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 143 -->
+    <ScalarVariable name="kd_rear_hip" valueReference="142" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD damping of each rear hip motor (per motor); 0 for a landing leg or without motor_pd">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 144 -->
+    <ScalarVariable name="kd_rear_knee" valueReference="143" causality="output" variability="discrete" initial="calculated"
+                    description="Joint PD damping of each rear knee motor (per motor); 0 for a landing leg or without motor_pd">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 145 -->
+    <ScalarVariable name="motor_pd" valueReference="144" causality="parameter" variability="fixed"
+                    description="The joint PD (12) is closed by the motor drivers (tau_* is the feed-forward, q_des_*/dq_des_*/kp_*/kd_* the PD), as on the A1, so actuation latency does not delay the PD loop; false: the tracker closes it and sends pure torques">
+      <Boolean start="true"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -716,6 +801,22 @@
       <Unknown index="126" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="127" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="128" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
+      <Unknown index="129" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="130" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="131" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="132" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="133" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="134" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="135" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="136" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="137" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="138" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="139" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="140" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="141" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="142" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="143" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="144" dependencies="86 87 88 92 93 94 95 100 101"/>
     </Outputs>
     <InitialUnknowns>
       <!-- At initialization the outputs depend on the same inputs (and on the parameters). -->
@@ -738,6 +839,22 @@
       <Unknown index="126" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="127" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="128" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109"/>
+      <Unknown index="129" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="130" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="131" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="132" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="133" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="134" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="135" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="136" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="137" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="138" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="139" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="140" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="141" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="142" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="143" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="144" dependencies="86 87 88 92 93 94 95 100 101"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

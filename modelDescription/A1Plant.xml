@@ -894,6 +894,86 @@
                     description="Deepest contact penetration during the last communication step">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- 169 -->
+    <ScalarVariable name="q_des_front_hip" valueReference="160" causality="input" variability="continuous"
+                    description="Joint PD setpoint q_d of each front hip motor: the motor closes tau = tau_cmd + kp (q_d - q) + kd (dq_d - dq) at every internal step, as the A1's motor boards do">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 170 -->
+    <ScalarVariable name="q_des_front_knee" valueReference="161" causality="input" variability="continuous"
+                    description="Joint PD setpoint q_d of each front knee motor: the motor closes tau = tau_cmd + kp (q_d - q) + kd (dq_d - dq) at every internal step, as the A1's motor boards do">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 171 -->
+    <ScalarVariable name="q_des_rear_hip" valueReference="162" causality="input" variability="continuous"
+                    description="Joint PD setpoint q_d of each rear hip motor: the motor closes tau = tau_cmd + kp (q_d - q) + kd (dq_d - dq) at every internal step, as the A1's motor boards do">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 172 -->
+    <ScalarVariable name="q_des_rear_knee" valueReference="163" causality="input" variability="continuous"
+                    description="Joint PD setpoint q_d of each rear knee motor: the motor closes tau = tau_cmd + kp (q_d - q) + kd (dq_d - dq) at every internal step, as the A1's motor boards do">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="dq_des_front_hip" valueReference="164" causality="input" variability="continuous"
+                    description="Joint PD setpoint dq_d of each front hip motor">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 174 -->
+    <ScalarVariable name="dq_des_front_knee" valueReference="165" causality="input" variability="continuous"
+                    description="Joint PD setpoint dq_d of each front knee motor">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="dq_des_rear_hip" valueReference="166" causality="input" variability="continuous"
+                    description="Joint PD setpoint dq_d of each rear hip motor">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="dq_des_rear_knee" valueReference="167" causality="input" variability="continuous"
+                    description="Joint PD setpoint dq_d of each rear knee motor">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="kp_front_hip" valueReference="168" causality="input" variability="continuous"
+                    description="Joint PD stiffness of each front hip motor (0: pure torque command)">
+      <Real unit="N.m/rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="kp_front_knee" valueReference="169" causality="input" variability="continuous"
+                    description="Joint PD stiffness of each front knee motor (0: pure torque command)">
+      <Real unit="N.m/rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="kp_rear_hip" valueReference="170" causality="input" variability="continuous"
+                    description="Joint PD stiffness of each rear hip motor (0: pure torque command)">
+      <Real unit="N.m/rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 180 -->
+    <ScalarVariable name="kp_rear_knee" valueReference="171" causality="input" variability="continuous"
+                    description="Joint PD stiffness of each rear knee motor (0: pure torque command)">
+      <Real unit="N.m/rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="kd_front_hip" valueReference="172" causality="input" variability="continuous"
+                    description="Joint PD damping of each front hip motor (0: pure torque command)">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="kd_front_knee" valueReference="173" causality="input" variability="continuous"
+                    description="Joint PD damping of each front knee motor (0: pure torque command)">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="kd_rear_hip" valueReference="174" causality="input" variability="continuous"
+                    description="Joint PD damping of each rear hip motor (0: pure torque command)">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 184 -->
+    <ScalarVariable name="kd_rear_knee" valueReference="175" causality="input" variability="continuous"
+                    description="Joint PD damping of each rear knee motor (0: pure torque command)">
+      <Real unit="N.m.s/rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

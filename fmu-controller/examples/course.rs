@@ -33,69 +33,7 @@ fn main() {
     if args.iter().any(|a| a == "--rollout") {
         cfg.mpc.state_reference = fmu_controller::gait_mpc::StateReference::Rollout;
     }
-    // Tuning overrides from the environment (names as in the FMU parameters).
-    let env = |name: &str| std::env::var(name).ok().and_then(|v| v.parse::<f64>().ok());
-    let g = &mut cfg.tracker.gains;
-    if let Some(v) = env("KP_STANCE") {
-        g.stance.kp_n_m_per_rad = nalgebra::Vector4::repeat(v);
-    }
-    if let Some(v) = env("KD_STANCE") {
-        g.stance.kd_n_m_s_per_rad = nalgebra::Vector4::repeat(v);
-    }
-    if let Some(v) = env("KP_SWING") {
-        g.swing.kp_n_m_per_rad = nalgebra::Vector4::repeat(v);
-    }
-    if let Some(v) = env("KD_SWING") {
-        g.swing.kd_n_m_s_per_rad = nalgebra::Vector4::repeat(v);
-    }
-    if let Some(v) = env("KP_CART") {
-        g.cartesian.kp_n_per_m = nalgebra::Vector2::repeat(v);
-    }
-    if let Some(v) = env("KD_CART") {
-        g.cartesian.kd_n_s_per_m = nalgebra::Vector2::repeat(v);
-    }
-    if [
-        "SIG_POS",
-        "SIG_PITCH",
-        "SIG_VEL",
-        "SIG_RATE",
-        "SIG_F",
-        "TERMINAL",
-    ]
-    .iter()
-    .any(|n| env(n).is_some())
-    {
-        // Defaults of `GaitMpcSettings::default`.
-        let s = [
-            env("SIG_POS").unwrap_or(0.02),
-            env("SIG_PITCH").unwrap_or(0.2),
-            env("SIG_VEL").unwrap_or(0.1),
-            env("SIG_RATE").unwrap_or(0.5),
-            env("SIG_F").unwrap_or(72.0),
-        ];
-        let w = fmu_controller::StageWeights::bryson(s[0], s[1], s[2], s[3], s[4]);
-        cfg.mpc.plan.weights = w;
-        cfg.mpc.plan.terminal_weights = w.scaled(env("TERMINAL").unwrap_or(3.0));
-    }
-    if let Some(v) = env("FZ_MAX") {
-        cfg.mpc.plan.limits.fz_max_n = v;
-    }
-    if let Some(v) = env("STAGES") {
-        cfg.mpc.plan.stages = v as usize;
-        cfg.mpc.solver.stages = v as usize;
-    }
-    if let Some(v) = env("WAIT") {
-        cfg.scheduler.max_rear_wait_s = v;
-    }
-    if let Some(v) = env("MU") {
-        cfg.ground_mu = v;
-    }
-    if let Some(v) = env("PAYLOAD") {
-        cfg.payload_kg = v;
-    }
-    if let Some(v) = env("X0") {
-        cfg.initial_x_m = v;
-    }
+    closed_loop::env_overrides(&mut cfg);
     if args.iter().any(|a| a == "--sweep") {
         // Robustness: every case under small variations of what the controller
         // does not know (ground friction, payload, start position).

@@ -48,19 +48,25 @@ pub struct TrackerGains {
 }
 
 impl Default for TrackerGains {
-    /// Per sagittal joint (twice the per-motor values): stance `K_p = 150 N m/rad`,
-    /// `K_d = 4 N m s/rad`; swing `K_p = 120 N m/rad`, `K_d = 9 N m s/rad`; Cartesian
+    /// Per sagittal joint (twice the per-motor values): stance `K_p = 100 N m/rad`,
+    /// `K_d = 12 N m s/rad`; swing `K_p = 120 N m/rad`, `K_d = 9 N m s/rad`; Cartesian
     /// `K_p = 2000 N/m`, `K_d = 20 N s/m` per sagittal foot pair. Tuned in closed loop with
     /// the plant (`examples/course.rs --sweep`): the stance stiffness is a compromise
     /// between tracking the gait's joint trajectory (softer legs let the landing impact
     /// push the body off the reference) and complying when the body is off it (a stiffer leg
     /// drives a foot off the ground after an early touchdown); the swing damping keeps the
-    /// retracted legs from ringing in flight, which disturbs the trunk pitch.
+    /// retracted legs from ringing in flight, which disturbs the trunk pitch. The stance
+    /// gains were re-tuned for motor-side PD ([`JointPdCommand`]) on random courses with
+    /// unknown heights (`examples/montecarlo.rs`, 40 courses, heights ±6 cm, 2 ms actuation
+    /// latency): `K_p 150 / K_d 4` landed 48 %, `100 / 12` 85 %; the damping absorbs the
+    /// landing on a stone lower than planned, the lower stiffness lets the legs comply.
+    /// Damping that high is only possible with the PD closed by the motor drivers: closed by
+    /// the tracker across a 1 ms actuation delay, even the old `K_d` destabilizes the legs.
     fn default() -> Self {
         Self {
             stance: JointGains {
-                kp_n_m_per_rad: JointVec::repeat(150.0),
-                kd_n_m_s_per_rad: JointVec::repeat(4.0),
+                kp_n_m_per_rad: JointVec::repeat(100.0),
+                kd_n_m_s_per_rad: JointVec::repeat(12.0),
             },
             swing: JointGains {
                 kp_n_m_per_rad: JointVec::repeat(120.0),
@@ -129,6 +135,64 @@ impl LegMode {
     }
 }
 
+/// The joint PD part of a sample's torques, as setpoints and gains, for a motor driver that
+/// closes the PD loop itself (the A1's motor boards do, at their own rate, from `LowCmd`'s
+/// `q`, `dq`, `Kp`, `Kd` and `tau`): `τ = τ_ff + K_p (q_d − q) + K_d (q̇_d − q̇)`, all
+/// sagittal (both motors of a pair).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointPdCommand {
+    /// `τ_ff`: everything but the joint PD (N m, sagittal): the gait's `τ_d`, `Δτ_MPC` and
+    /// the Cartesian PD of landing legs.
+    pub feedforward_n_m: JointVec,
+    /// `q_J,d` (rad).
+    pub q_des_rad: JointVec,
+    /// `q̇_J,d` (rad/s).
+    pub qd_des_rad_s: JointVec,
+    /// `K_p` per joint (N m/rad, sagittal); 0 for a landing leg.
+    pub kp_n_m_per_rad: JointVec,
+    /// `K_d` per joint (N m s/rad, sagittal); 0 for a landing leg.
+    pub kd_n_m_s_per_rad: JointVec,
+}
+
+/// A [`JointPdCommand`] as each motor of a pair is told it: half the sagittal feed-forward
+/// (saturated) and half the sagittal gains, the setpoints as they are.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MotorPdCommand {
+    /// `τ_ff` per motor, saturated at the motor limit.
+    pub feedforward: MotorCommands,
+    /// `q_d` (rad).
+    pub q_des_rad: [f64; 4],
+    /// `q̇_d` (rad/s).
+    pub qd_des_rad_s: [f64; 4],
+    /// `K_p` per motor (N m/rad).
+    pub kp_n_m_per_rad: [f64; 4],
+    /// `K_d` per motor (N m s/rad).
+    pub kd_n_m_s_per_rad: [f64; 4],
+}
+
+impl JointPdCommand {
+    /// The per-motor command for `robot`'s motors.
+    pub fn per_motor(&self, robot: &A1Params) -> MotorPdCommand {
+        let pair = a1_model::model::LEGS_PER_SAGITTAL_LEG;
+        MotorPdCommand {
+            feedforward: motor_commands(&self.feedforward_n_m, robot),
+            q_des_rad: self.q_des_rad.into(),
+            qd_des_rad_s: self.qd_des_rad_s.into(),
+            kp_n_m_per_rad: (self.kp_n_m_per_rad / pair).into(),
+            kd_n_m_s_per_rad: (self.kd_n_m_s_per_rad / pair).into(),
+        }
+    }
+
+    /// The sagittal torque this command gives at the joint state `q`, `q̇`.
+    pub fn torque_n_m(&self, q_rad: &JointVec, qd_rad_s: &JointVec) -> JointVec {
+        self.feedforward_n_m
+            + self.kp_n_m_per_rad.component_mul(&(self.q_des_rad - q_rad))
+            + self
+                .kd_n_m_s_per_rad
+                .component_mul(&(self.qd_des_rad_s - qd_rad_s))
+    }
+}
+
 /// The tracker's result at one sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrackerOutput {
@@ -146,6 +210,8 @@ pub struct TrackerOutput {
     pub foot_target_m: [Option<Vector2<f64>>; 2],
     /// What the MPC is told.
     pub command: GaitCommand,
+    /// The same torques split into feed-forward and joint PD.
+    pub joint_pd: JointPdCommand,
 }
 
 /// The tracker: scheduler plus law.
@@ -317,6 +383,13 @@ impl Tracker {
         let mut tau = JointVec::zeros();
         let mut applied = JointVec::zeros();
         let mut targets = [None; 2];
+        let mut pd = JointPdCommand {
+            feedforward_n_m: JointVec::zeros(),
+            q_des_rad: r.q_rad,
+            qd_des_rad_s: r.qd_rad_s,
+            kp_n_m_per_rad: JointVec::zeros(),
+            kd_n_m_s_per_rad: JointVec::zeros(),
+        };
         for leg in Leg::ALL {
             let l = leg.index();
             let (h, k) = (2 * l, 2 * l + 1);
@@ -327,11 +400,17 @@ impl Tracker {
                         let d = if on_ground { delta[j] } else { 0.0 };
                         applied[j] = d;
                         tau[j] = r.tau_n_m[j] + stance_pd[j] + d;
+                        pd.feedforward_n_m[j] = r.tau_n_m[j] + d;
+                        pd.kp_n_m_per_rad[j] = g.stance.kp_n_m_per_rad[j];
+                        pd.kd_n_m_s_per_rad[j] = g.stance.kd_n_m_s_per_rad[j];
                     }
                 }
                 LegMode::Swing => {
                     for j in [h, k] {
                         tau[j] = r.tau_n_m[j] + swing_pd_t[j];
+                        pd.feedforward_n_m[j] = r.tau_n_m[j];
+                        pd.kp_n_m_per_rad[j] = g.swing.kp_n_m_per_rad[j];
+                        pd.kd_n_m_s_per_rad[j] = g.swing.kd_n_m_s_per_rad[j];
                     }
                 }
                 LegMode::Landing => {
@@ -339,6 +418,8 @@ impl Tracker {
                     let c = swing_pd(&self.model, q, qd, leg, p_d, v_d, &g.cartesian);
                     tau[h] = r.tau_n_m[h] + c[0];
                     tau[k] = r.tau_n_m[k] + c[1];
+                    pd.feedforward_n_m[h] = tau[h];
+                    pd.feedforward_n_m[k] = tau[k];
                     targets[l] = Some(p_d);
                 }
             }
@@ -351,6 +432,7 @@ impl Tracker {
             leg_mode: modes,
             foot_target_m: targets,
             command: s.command(period),
+            joint_pd: pd,
         }
     }
 }

@@ -69,7 +69,7 @@ pub use contact::ContactParams;
 pub use joints::{JointLimitParams, MotorParams, SpeedTorqueLimit};
 pub use outputs::{Imu, PlantOutputs};
 pub use plant::{
-    initial_configuration, EnergyBreakdown, InitialPose, Plant, PlantConfig, PlantError,
-    PlantState, SubstepReport, DEFAULT_INTERNAL_STEP_S, N_POINTS,
+    initial_configuration, EnergyBreakdown, InitialPose, MotorCommand, Plant, PlantConfig,
+    PlantError, PlantState, SubstepReport, DEFAULT_INTERNAL_STEP_S, N_POINTS,
 };
 pub use terrain::{Stone, Terrain, TerrainError, MAX_STONES};

@@ -37,6 +37,53 @@ use crate::contact::ContactParams;
 use crate::joints::{check_step, coulomb_friction, damping_torque, JointLimitParams, MotorParams};
 use crate::terrain::{Terrain, TerrainError};
 
+/// What the plant's motors are told each communication step, per motor `[front hip, front
+/// knee, rear hip, rear knee]`, as the A1's low-level command carries it: a torque and a joint
+/// PD that the motor driver closes itself, at its own rate (here every internal step),
+/// `τ = τ_cmd + K_p (q_d − q) + K_d (q̇_d − q̇)`, before saturation. Zero gains make it a pure
+/// torque command.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorCommand {
+    /// `τ_cmd` (N m).
+    pub torque_n_m: [f64; NJ],
+    /// `q_d` (rad).
+    pub q_des_rad: [f64; NJ],
+    /// `q̇_d` (rad/s).
+    pub qd_des_rad_s: [f64; NJ],
+    /// `K_p` (N m/rad, per motor).
+    pub kp_n_m_per_rad: [f64; NJ],
+    /// `K_d` (N m s/rad, per motor).
+    pub kd_n_m_s_per_rad: [f64; NJ],
+}
+
+impl MotorCommand {
+    /// A pure torque command.
+    pub fn torque(torque_n_m: [f64; NJ]) -> Self {
+        Self {
+            torque_n_m,
+            ..Self::default()
+        }
+    }
+
+    /// Whether any PD gain is set (without one the command is the torque alone, bit for bit).
+    pub fn has_pd(&self) -> bool {
+        self.kp_n_m_per_rad
+            .iter()
+            .chain(&self.kd_n_m_s_per_rad)
+            .any(|&g| g != 0.0)
+    }
+
+    /// The motor torque before saturation at joint state `st`.
+    fn total(&self, ff: &JointVec, st: &PlantState) -> JointVec {
+        JointVec::from_fn(|k, _| {
+            let i = idx::JOINTS + k;
+            ff[k]
+                + self.kp_n_m_per_rad[k] * (self.q_des_rad[k] - st.q[i])
+                + self.kd_n_m_s_per_rad[k] * (self.qd_des_rad_s[k] - st.qd[i])
+        })
+    }
+}
+
 /// Default internal step (s).
 pub const DEFAULT_INTERNAL_STEP_S: f64 = 1.0e-4;
 
@@ -53,6 +100,17 @@ pub enum PlantError {
     /// A NaN or infinite torque command; the state was not changed.
     #[error("input `motor_torques_n_m[{index}]` must be finite, got {value}")]
     NonFiniteTorque {
+        /// Motor index `[front hip, front knee, rear hip, rear knee]`.
+        index: usize,
+        /// Offending value.
+        value: f64,
+    },
+    /// A NaN or infinite joint-PD setpoint or gain in a [`MotorCommand`]; the state was not
+    /// changed.
+    #[error("motor command `{field}[{index}]` must be finite, got {value}")]
+    NonFiniteCommand {
+        /// The [`MotorCommand`] field.
+        field: &'static str,
         /// Motor index `[front hip, front knee, rear hip, rear knee]`.
         index: usize,
         /// Offending value.
@@ -435,21 +493,46 @@ impl Plant {
     /// `[front hip, front knee, rear hip, rear knee]` (N m). On error the state
     /// is unchanged.
     pub fn do_step(&mut self, h_s: f64, motor_torques_n_m: &[f64; NJ]) -> Result<(), PlantError> {
-        if let Some((index, &value)) = motor_torques_n_m
-            .iter()
-            .enumerate()
-            .find(|(_, t)| !t.is_finite())
-        {
-            return Err(PlantError::NonFiniteTorque { index, value });
+        self.do_step_command(h_s, &MotorCommand::torque(*motor_torques_n_m))
+    }
+
+    /// Advances by `h_s` holding the per-motor commands `cmd`, whose joint PD is closed at
+    /// every internal step on the current joint state (the motor driver's loop). On error the
+    /// state is unchanged.
+    pub fn do_step_command(&mut self, h_s: f64, cmd: &MotorCommand) -> Result<(), PlantError> {
+        for (index, &value) in cmd.torque_n_m.iter().enumerate() {
+            if !value.is_finite() {
+                return Err(PlantError::NonFiniteTorque { index, value });
+            }
+        }
+        let pd = cmd.has_pd();
+        if pd {
+            for (field, values) in [
+                ("q_des_rad", &cmd.q_des_rad),
+                ("qd_des_rad_s", &cmd.qd_des_rad_s),
+                ("kp_n_m_per_rad", &cmd.kp_n_m_per_rad),
+                ("kd_n_m_s_per_rad", &cmd.kd_n_m_s_per_rad),
+            ] {
+                if let Some((index, &value)) =
+                    values.iter().enumerate().find(|(_, v)| !v.is_finite())
+                {
+                    return Err(PlantError::NonFiniteCommand {
+                        field,
+                        index,
+                        value,
+                    });
+                }
+            }
         }
         let n = self.substeps_for(h_s)?;
-        let cmd = JointVec::from(*motor_torques_n_m);
+        let ff = JointVec::from(cmd.torque_n_m);
         let mut st = self.state;
         let mut last = self.last;
         let mut collision = false;
         let mut max_pen: f64 = 0.0;
         for _ in 0..n {
-            last = self.substep(&mut st, &cmd)?;
+            let tau = if pd { cmd.total(&ff, &st) } else { ff };
+            last = self.substep(&mut st, &tau)?;
             collision |= last.collision;
             max_pen = max_pen.max(last.max_penetration_m);
         }

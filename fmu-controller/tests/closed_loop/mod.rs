@@ -14,6 +14,7 @@
 //! (the MPC FMU does this when stepped every 1 ms).
 #![allow(dead_code)]
 
+use std::collections::VecDeque;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -24,7 +25,7 @@ use fmu_controller::srb::{LegForces, SrbState};
 use fmu_controller::stones::{KnownStone, StoneMap};
 use fmu_controller::tracker::{Tracker, TrackerConfig, TrackerInput};
 use fmu_controller::Stage;
-use fmu_plant::{InitialPose, Plant, PlantConfig, Stone, Terrain};
+use fmu_plant::{InitialPose, MotorCommand, Plant, PlantConfig, Stone, Terrain};
 use gaits::library::Library;
 use gaits::model::GaitModel;
 
@@ -147,6 +148,15 @@ pub struct RunConfig {
     pub trace_every_ms: u64,
     /// Record every MPC problem (state and horizon) posed, for the QP bench.
     pub record_qps: bool,
+    /// Actuation latency (ms): the torques the tracker computes at `t` reach the plant at
+    /// `t + latency` (what `latency` on the four Tracker → Plant connections does).
+    pub actuation_latency_ms: usize,
+    /// Sensing latency (ms): the controllers see the plant's outputs this old (a Jacobi-style
+    /// master at a 1 ms step is 1 ms, also on the MPC's outputs).
+    pub sensing_latency_ms: usize,
+    /// The joint PD is closed by the motor drivers on the plant's current state (as the
+    /// A1's motor boards do); only `τ_ff`, setpoints and gains pass the latency.
+    pub motor_pd: bool,
 }
 
 impl RunConfig {
@@ -165,6 +175,9 @@ impl RunConfig {
             stop_on_failure: true,
             trace_every_ms: 0,
             record_qps: false,
+            actuation_latency_ms: 0,
+            sensing_latency_ms: 0,
+            motor_pd: true,
         }
     }
 }
@@ -233,8 +246,12 @@ pub struct RunResult {
 
 pub fn library() -> Arc<Library> {
     Arc::new(
-        Library::load_dir(&Library::default_dir(), &GaitModel::nominal())
-            .expect("the gait library loads"),
+        Library::load_dir(
+            &std::env::var("LIB_DIR")
+                .map_or_else(|_| Library::default_dir(), std::path::PathBuf::from),
+            &GaitModel::nominal(),
+        )
+        .expect("the gait library loads"),
     )
 }
 
@@ -286,13 +303,28 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
     let mut pending: (f64, f64, f64) = (0.0, f64::NAN, f64::NAN);
     let (mut se_x, mut se_z, mut se_p, mut n_rms) = (0.0, 0.0, 0.0, 0u64);
     let last_stone = stones.len() - 1;
+    // Delay lines: what the controllers sense, what the plant is actuated with, and the
+    // MPC's outputs as the tracker sees them (the sensing latency applies to every input).
+    let mut sensed: VecDeque<MeasuredRobot> = VecDeque::new();
+    let mut actuated: VecDeque<([f64; 4], fmu_controller::tracker::JointPdCommand)> =
+        VecDeque::new();
+    let mut mpc_seen: VecDeque<(LegForces, LegForces)> = VecDeque::new();
 
     for i in 0..=steps {
         let t = i as f64 * period_ms;
-        let (q, qd) = robot_q(&plant);
+        let (q_true, qd_true) = robot_q(&plant);
         let out = plant.outputs();
-        let contact = out.foot_contact;
-        let robot = MeasuredRobot { q, qd, contact };
+        let contact_true = out.foot_contact;
+        sensed.push_back(MeasuredRobot {
+            q: q_true,
+            qd: qd_true,
+            contact: contact_true,
+        });
+        while sensed.len() > cfg.sensing_latency_ms + 1 {
+            sensed.pop_front();
+        }
+        let robot = sensed[0];
+        let (q, qd, contact) = (robot.q, robot.qd, robot.contact);
 
         // Tracker schedule at t (depends on the plant only).
         let clock = Instant::now();
@@ -344,12 +376,16 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
         res.wall_mpc_s += clock.elapsed().as_secs_f64();
 
         let clock = Instant::now();
+        mpc_seen.push_back((mpc_force, mpc_ref));
+        while mpc_seen.len() > cfg.sensing_latency_ms + 1 {
+            mpc_seen.pop_front();
+        }
         let input = TrackerInput {
             q,
             qd,
             contact,
-            mpc_force_n: mpc_force,
-            mpc_reference_force_n: mpc_ref,
+            mpc_force_n: mpc_seen[0].0,
+            mpc_reference_force_n: mpc_seen[0].1,
         };
         let o = tracker.law(&s, &input);
         res.wall_tracker_s += clock.elapsed().as_secs_f64();
@@ -367,7 +403,7 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
         }
         if i > 0 && res.failure.is_none() {
             for foot in 0..2 {
-                if !contact[foot] || prev_contact[foot] {
+                if !contact_true[foot] || prev_contact[foot] {
                     continue;
                 }
                 let st = out.foot_stone_index[foot];
@@ -411,22 +447,23 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
                 landed = [false, false];
             }
         }
-        prev_contact = contact;
+        prev_contact = contact_true;
 
         // Tracking error over contact phases of the jumps.
         let seg = &s.segment;
         let gt = s.gait_time_s(1e-3);
         let stance = seg.playback.stance_at(gt);
         let in_contact_phase = !s.done && seg.ticks >= 0 && (stance[0] || stance[1]);
-        let poses = Poses::new(&model, &q);
-        let twists = Twists::new(&model, &poses, &qd);
-        let com = a1_model::Centroidal::new(&model, &poses, &twists, &qd).com_m;
+        let (q, qd) = (&q_true, &qd_true);
+        let poses = Poses::new(&model, q);
+        let twists = Twists::new(&model, &poses, qd);
+        let com = a1_model::Centroidal::new(&model, &poses, &twists, qd).com_m;
         let k = seg.playback.knot_at(gt);
         let com_ref = k.com_m + seg.origin_m;
         if let Some(t_to) = seg.playback.takeoff_s() {
             let prev_t = gt - 1e-3;
             if seg.ticks >= 0 && prev_t < t_to - 1e-9 && gt >= t_to - 1e-9 {
-                let c = a1_model::Centroidal::new(&model, &poses, &twists, &qd);
+                let c = a1_model::Centroidal::new(&model, &poses, &twists, qd);
                 res.takeoffs.push(TakeoffError {
                     time_s: t,
                     error: [
@@ -449,7 +486,7 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
         if cfg.trace_every_ms > 0 && i % cfg.trace_every_ms == 0 {
             res.trace.push(TraceRow {
                 t,
-                q: q.into(),
+                q: q_true.into(),
                 com: com.into(),
                 com_ref: com_ref.into(),
                 pitch_ref: k.q[idx::PITCH],
@@ -474,9 +511,25 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
             res.simulated_s = t;
             break;
         }
-        let tau: [f64; 4] = o.motor.motor_torque_n_m.into();
+        actuated.push_back((o.motor.motor_torque_n_m.into(), o.joint_pd));
+        while actuated.len() > cfg.actuation_latency_ms + 1 {
+            actuated.pop_front();
+        }
+        // What the plant's motors are told, as the tracker FMU sends it.
+        let command = if cfg.motor_pd {
+            let m = actuated[0].1.per_motor(&a1_model::A1Params::nominal());
+            MotorCommand {
+                torque_n_m: m.feedforward.motor_torque_n_m.into(),
+                q_des_rad: m.q_des_rad,
+                qd_des_rad_s: m.qd_des_rad_s,
+                kp_n_m_per_rad: m.kp_n_m_per_rad,
+                kd_n_m_s_per_rad: m.kd_n_m_s_per_rad,
+            }
+        } else {
+            MotorCommand::torque(actuated[0].0)
+        };
         let clock = Instant::now();
-        let stepped = plant.do_step(period_ms, &tau);
+        let stepped = plant.do_step_command(period_ms, &command);
         res.wall_plant_s += clock.elapsed().as_secs_f64();
         if let Err(e) = stepped {
             res.failure = Some((t, format!("plant: {e}")));
@@ -607,4 +660,83 @@ pub fn report(name: &str, r: &RunResult) -> String {
         r.wall_tracker_s,
         r.wall_mpc_s,
     )
+}
+
+/// Tuning overrides from the environment (names as in the FMU parameters), for the
+/// examples' parameter scans.
+pub fn env_overrides(cfg: &mut RunConfig) {
+    if std::env::var("RESOLVE").is_ok() {
+        cfg.resolve_on_touchdown = true;
+    }
+    if std::env::var("TRACKER_PD").is_ok() {
+        cfg.motor_pd = false;
+    }
+    if std::env::var("MPC_OFF").is_ok() {
+        cfg.tracker.mpc_enabled = false;
+    }
+    let env = |name: &str| std::env::var(name).ok().and_then(|v| v.parse::<f64>().ok());
+    let g = &mut cfg.tracker.gains;
+    if let Some(v) = env("KP_STANCE") {
+        g.stance.kp_n_m_per_rad = nalgebra::Vector4::repeat(v);
+    }
+    if let Some(v) = env("KD_STANCE") {
+        g.stance.kd_n_m_s_per_rad = nalgebra::Vector4::repeat(v);
+    }
+    if let Some(v) = env("KP_SWING") {
+        g.swing.kp_n_m_per_rad = nalgebra::Vector4::repeat(v);
+    }
+    if let Some(v) = env("KD_SWING") {
+        g.swing.kd_n_m_s_per_rad = nalgebra::Vector4::repeat(v);
+    }
+    if let Some(v) = env("KP_CART") {
+        g.cartesian.kp_n_per_m = nalgebra::Vector2::repeat(v);
+    }
+    if let Some(v) = env("KD_CART") {
+        g.cartesian.kd_n_s_per_m = nalgebra::Vector2::repeat(v);
+    }
+    if [
+        "SIG_POS",
+        "SIG_PITCH",
+        "SIG_VEL",
+        "SIG_RATE",
+        "SIG_F",
+        "TERMINAL",
+    ]
+    .iter()
+    .any(|n| env(n).is_some())
+    {
+        // Defaults of `GaitMpcSettings::default`.
+        let s = [
+            env("SIG_POS").unwrap_or(0.02),
+            env("SIG_PITCH").unwrap_or(0.2),
+            env("SIG_VEL").unwrap_or(0.1),
+            env("SIG_RATE").unwrap_or(0.5),
+            env("SIG_F").unwrap_or(72.0),
+        ];
+        let w = fmu_controller::StageWeights::bryson(s[0], s[1], s[2], s[3], s[4]);
+        cfg.mpc.plan.weights = w;
+        cfg.mpc.plan.terminal_weights = w.scaled(env("TERMINAL").unwrap_or(3.0));
+    }
+    if let Some(v) = env("FZ_MAX") {
+        cfg.mpc.plan.limits.fz_max_n = v;
+    }
+    if let Some(v) = env("STAGES") {
+        cfg.mpc.plan.stages = v as usize;
+        cfg.mpc.solver.stages = v as usize;
+    }
+    if let Some(v) = env("TD_WINDOW") {
+        cfg.scheduler.touchdown_window_s = v;
+    }
+    if let Some(v) = env("WAIT") {
+        cfg.scheduler.max_rear_wait_s = v;
+    }
+    if let Some(v) = env("MU") {
+        cfg.ground_mu = v;
+    }
+    if let Some(v) = env("PAYLOAD") {
+        cfg.payload_kg = v;
+    }
+    if let Some(v) = env("X0") {
+        cfg.initial_x_m = v;
+    }
 }

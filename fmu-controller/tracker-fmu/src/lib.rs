@@ -29,7 +29,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use a1_model::model::LEGS_PER_SAGITTAL_LEG;
-use a1_model::{idx, JointVec, PlanarModel, QVec};
+use a1_model::{idx, A1Params, JointVec, PlanarModel, QVec};
 use fmi2::export::{
     DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
 };
@@ -108,6 +108,8 @@ struct Params {
     /// `[kp x, kp z, kd x, kd z]` per foot.
     cartesian: [f64; 4],
     mpc_enabled: bool,
+    /// The motor drivers close the joint PD (`q_des_*`, `dq_des_*`, `kp_*`, `kd_*` outputs).
+    motor_pd: bool,
     retime: bool,
     settle_time: f64,
     max_rear_wait: f64,
@@ -127,6 +129,7 @@ impl Params {
             swing: [0.0; 4],
             cartesian: [0.0; 4],
             mpc_enabled: false,
+            motor_pd: false,
             retime: false,
             settle_time: 0.0,
             max_rear_wait: 0.0,
@@ -251,6 +254,8 @@ impl Inputs {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct Outputs {
     tau: [f64; 4],
+    /// Per motor: `[q_des, dq_des, kp, kd]` rows (rad, rad/s, N m/rad, N m s/rad).
+    pd: [[f64; 4]; 4],
     saturated: bool,
     leg_mode: [i32; 2],
     schedule: ScheduleOutputs,
@@ -278,6 +283,43 @@ struct PendingSchedule {
     sample: Option<u64>,
     state: Option<ScheduleState>,
     outputs: ScheduleOutputs,
+}
+
+/// The joint-PD outputs per motor, `[q_des, dq_des, kp, kd]` rows of
+/// `[front hip, front knee, rear hip, rear knee]`.
+const PD_OUTPUTS: [[u32; 4]; 4] = [
+    [
+        vr::Q_DES_FRONT_HIP,
+        vr::Q_DES_FRONT_KNEE,
+        vr::Q_DES_REAR_HIP,
+        vr::Q_DES_REAR_KNEE,
+    ],
+    [
+        vr::DQ_DES_FRONT_HIP,
+        vr::DQ_DES_FRONT_KNEE,
+        vr::DQ_DES_REAR_HIP,
+        vr::DQ_DES_REAR_KNEE,
+    ],
+    [
+        vr::KP_FRONT_HIP,
+        vr::KP_FRONT_KNEE,
+        vr::KP_REAR_HIP,
+        vr::KP_REAR_KNEE,
+    ],
+    [
+        vr::KD_FRONT_HIP,
+        vr::KD_FRONT_KNEE,
+        vr::KD_REAR_HIP,
+        vr::KD_REAR_KNEE,
+    ],
+];
+
+/// `(row, motor)` of a joint-PD output in [`PD_OUTPUTS`].
+fn pd_index(r: u32) -> Option<(usize, usize)> {
+    PD_OUTPUTS
+        .iter()
+        .enumerate()
+        .find_map(|(row, vrs)| vrs.iter().position(|&v| v == r).map(|j| (row, j)))
 }
 
 /// One A1JumpTracker instance.
@@ -390,9 +432,33 @@ impl A1JumpTrackerFmu {
                         mpc_reference_force_n: LegForces::from(i.force_ref),
                     },
                 );
+                let (tau, pd) = if self.params.motor_pd {
+                    let m = out.joint_pd.per_motor(&A1Params::nominal());
+                    (
+                        m.feedforward,
+                        [
+                            m.q_des_rad,
+                            m.qd_des_rad_s,
+                            m.kp_n_m_per_rad,
+                            m.kd_n_m_s_per_rad,
+                        ],
+                    )
+                } else {
+                    let c = &out.joint_pd;
+                    (
+                        out.motor,
+                        [
+                            c.q_des_rad.into(),
+                            c.qd_des_rad_s.into(),
+                            [0.0; 4],
+                            [0.0; 4],
+                        ],
+                    )
+                };
                 Outputs {
-                    tau: out.motor.motor_torque_n_m.into(),
-                    saturated: out.motor.saturated.iter().any(|s| *s),
+                    tau: tau.motor_torque_n_m.into(),
+                    pd,
+                    saturated: tau.saturated.iter().any(|s| *s),
                     leg_mode: [out.leg_mode[0].code(), out.leg_mode[1].code()],
                     schedule: s.outputs,
                 }
@@ -487,6 +553,9 @@ impl Model for A1JumpTrackerFmu {
 
     fn get_real(&self, r: u32) -> Result<f64, String> {
         // Outputs first: the master reads them every step.
+        if let Some((row, j)) = pd_index(r) {
+            return Ok(self.outputs()?.pd[row][j]);
+        }
         match r {
             vr::TAU_FRONT_HIP | vr::TAU_FRONT_KNEE | vr::TAU_REAR_HIP | vr::TAU_REAR_KNEE => {
                 let o = self.outputs()?;
@@ -562,6 +631,7 @@ impl Model for A1JumpTrackerFmu {
     fn get_boolean(&self, r: u32) -> Result<bool, String> {
         match r {
             vr::MPC_ENABLED => Ok(self.params.mpc_enabled),
+            vr::MOTOR_PD => Ok(self.params.motor_pd),
             vr::RETIME => Ok(self.params.retime),
             vr::CONTACT_FRONT => Ok(self.inputs.contact[0]),
             vr::CONTACT_REAR => Ok(self.inputs.contact[1]),
@@ -576,6 +646,7 @@ impl Model for A1JumpTrackerFmu {
     fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
         match r {
             vr::MPC_ENABLED => self.params.mpc_enabled = v,
+            vr::MOTOR_PD => self.params.motor_pd = v,
             vr::RETIME => self.params.retime = v,
             vr::CONTACT_FRONT => self.inputs.contact[0] = v,
             vr::CONTACT_REAR => self.inputs.contact[1] = v,
@@ -608,6 +679,7 @@ impl Model for A1JumpTrackerFmu {
             out.f64(*v);
         }
         out.bool(p.mpc_enabled);
+        out.bool(p.motor_pd);
         out.bool(p.retime);
         let i = &self.inputs;
         for v in i.q.iter().chain(&i.qd).chain(&i.force).chain(&i.force_ref) {
@@ -643,7 +715,7 @@ impl Model for A1JumpTrackerFmu {
             }
         }
         let o = &self.held;
-        for v in &o.tau {
+        for v in o.tau.iter().chain(o.pd.iter().flatten()) {
             out.f64(*v);
         }
         out.bool(o.saturated);
@@ -689,6 +761,7 @@ impl Model for A1JumpTrackerFmu {
             *v = d.f64()?;
         }
         p.mpc_enabled = d.bool()?;
+        p.motor_pd = d.bool()?;
         p.retime = d.bool()?;
         let mut i = self.inputs;
         for v in
@@ -753,7 +826,7 @@ impl Model for A1JumpTrackerFmu {
             None
         };
         let mut o = Outputs::default();
-        for v in o.tau.iter_mut() {
+        for v in o.tau.iter_mut().chain(o.pd.iter_mut().flatten()) {
             *v = d.f64()?;
         }
         o.saturated = d.bool()?;
