@@ -658,12 +658,12 @@
     </ScalarVariable>
     <!-- 122 -->
     <ScalarVariable name="jumps" valueReference="121" causality="output" variability="discrete" initial="calculated"
-                    description="Jumps whose front touchdown has happened">
+                    description="Jumps whose front feet touched down on their planned stone">
       <Integer/>
     </ScalarVariable>
     <!-- 123 -->
     <ScalarVariable name="done" valueReference="122" causality="output" variability="discrete" initial="calculated"
-                    description="Standing on the last stone after the stop gait">
+                    description="Standing on the last stone after every planned landing (false after a failure)">
       <Boolean/>
     </ScalarVariable>
     <!-- 124 -->
@@ -776,6 +776,16 @@
                     description="The joint PD (12) is closed by the motor drivers (tau_* is the feed-forward, q_des_*/dq_des_*/kp_*/kd_* the PD), as on the A1, so actuation latency does not delay the PD loop; false: the tracker closes it and sends pure torques">
       <Boolean start="true"/>
     </ScalarVariable>
+    <!-- 146 -->
+    <ScalarVariable name="failed" valueReference="145" causality="output" variability="discrete" initial="calculated"
+                    description="The jumps were abandoned (failure_code says why) and the robot stops where it is instead of jumping on">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 147 -->
+    <ScalarVariable name="failure_code" valueReference="146" causality="output" variability="discrete" initial="calculated"
+                    description="Why the jumps were abandoned: 0 none, 1 the front feet touched down off the planned stone, 2 the rear feet of a landing touched down off the stone the front feet landed on">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -817,6 +827,8 @@
       <Unknown index="142" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="143" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="144" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="146" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="147" dependencies="86 87 88 92 93 94 95 100 101"/>
     </Outputs>
     <InitialUnknowns>
       <!-- At initialization the outputs depend on the same inputs (and on the parameters). -->
@@ -855,6 +867,8 @@
       <Unknown index="142" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="143" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="144" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="146" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="147" dependencies="86 87 88 92 93 94 95 100 101"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -105,6 +105,36 @@ pub fn kind_from_code(code: i32) -> Option<GaitKind> {
     }
 }
 
+/// Why a run of jumps was abandoned ([`ScheduleState::failure`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Failure {
+    /// The front feet touched down off the planned stone: on another stone, on the stone
+    /// they left, or in a gap.
+    MissedStone,
+    /// The rear feet of a landing touched down off the stone the front feet landed on
+    /// (typically back on the stone they left, after a short jump).
+    RearMissedStone,
+}
+
+impl Failure {
+    /// Stable integer code for an FMU output (0 is "no failure").
+    pub fn code(self) -> i32 {
+        match self {
+            Failure::MissedStone => 1,
+            Failure::RearMissedStone => 2,
+        }
+    }
+
+    /// The failure of integer code `code` (0 and unknown codes: none).
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            1 => Some(Failure::MissedStone),
+            2 => Some(Failure::RearMissedStone),
+            _ => None,
+        }
+    }
+}
+
 /// What the MPC needs to know of the schedule (the Tracker → MPC signals).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GaitCommand {
@@ -220,8 +250,13 @@ pub struct ScheduleState {
     pub segment: Segment,
     /// Event counter ([`GaitCommand::seq`]).
     pub seq: u32,
-    /// Standing on the last stone after the stop gait.
+    /// Standing after a stop gait: on the last stone, or where a failed landing left the
+    /// robot ([`ScheduleState::failure`]). The jumps are complete when this is set and there is
+    /// no failure ([`ScheduleState::finished`]).
     pub done: bool,
+    /// Why the jumps were abandoned, if they were: the robot then stops where it is (a stop
+    /// gait placed at the measured foothold) instead of jumping on.
+    pub failure: Option<Failure>,
     /// The reference is frozen this sample.
     pub hold: bool,
     /// Landing measured at this sample, if any.
@@ -231,6 +266,11 @@ pub struct ScheduleState {
 }
 
 impl ScheduleState {
+    /// Standing on the last stone after every planned landing.
+    pub fn finished(&self) -> bool {
+        self.done && self.failure.is_none()
+    }
+
     /// Gait time (s, ≥ 0).
     pub fn gait_time_s(&self, period_s: f64) -> f64 {
         self.segment.ticks.max(0) as f64 * period_s
@@ -403,6 +443,7 @@ impl Scheduler {
             },
             seq: 0,
             done: false,
+            failure: None,
             hold: true,
             landing: None,
             jumps: 0,
@@ -461,6 +502,20 @@ impl Scheduler {
             if input.contact[1] {
                 seg.rear_down = true;
                 s.seq = s.seq.wrapping_add(1);
+                if s.failure.is_none() && self.stones.stone_at(input.foot_m[1].x) != Some(seg.stone)
+                {
+                    // Straddling two stones (or with a foot in a gap) the next jump has no
+                    // foothold: finish this landing as a stop and stand.
+                    let (playback, origin_m, clamped) =
+                        self.place(GaitKind::Stop, input.foot_m[0], None, p.distance_m())?;
+                    seg.playback = Arc::new(playback);
+                    seg.origin_m = origin_m;
+                    seg.clamped = clamped;
+                    seg.ticks = 0;
+                    seg.wait_ticks = 0;
+                    s.failure = Some(Failure::RearMissedStone);
+                    return Ok(s);
+                }
                 if let Some(target) = self.stones.rear_target_m(seg.stone) {
                     s.landing = Some(Landing {
                         stone: seg.stone,
@@ -491,6 +546,25 @@ impl Scheduler {
             let open = t >= t_pre - self.config.touchdown_window_s;
             if open && input.contact[0] {
                 let stone = seg.stone + 1;
+                // Where the front feet really are: a touchdown off the planned stone (short
+                // onto the stone left, long, or into a gap) ends the run of jumps; the robot
+                // stops there rather than aim the next jump from a foothold it does not have.
+                if self.stones.stone_at(input.foot_m[0].x) != Some(stone) {
+                    let (playback, origin_m, clamped) =
+                        self.place(GaitKind::Stop, input.foot_m[0], None, p.distance_m())?;
+                    s.segment = Segment {
+                        rear_down: playback.rear_landing_s().is_none(),
+                        playback: Arc::new(playback),
+                        origin_m,
+                        stone: self.stones.stone_at(input.foot_m[0].x).unwrap_or(seg.stone),
+                        ticks: 0,
+                        wait_ticks: 0,
+                        clamped,
+                    };
+                    s.failure = Some(Failure::MissedStone);
+                    s.seq = s.seq.wrapping_add(1);
+                    return Ok(s);
+                }
                 let last = stone >= self.stones.last();
                 let (kind, target) = if last {
                     (GaitKind::Stop, None)

@@ -50,6 +50,13 @@ fn check(name: &str, r: &RunResult) {
         r.max_friction_ratio
     );
     assert!(r.standing_still);
+    // The tracker's own account agrees: every jump counted, done, no failure flagged.
+    assert_eq!(
+        r.tracker_failure, None,
+        "{name}: the tracker flagged a failure"
+    );
+    assert!(r.tracker_finished, "{name}: the tracker is not done");
+    assert_eq!(r.tracker_jumps, 10, "{name}: the tracker's jump count");
 }
 
 #[test]
@@ -74,4 +81,34 @@ fn case_ii_unknown_stone_heights() {
 fn case_iii_unknown_payload() {
     let lib = library();
     check("Case III", &run(&RunConfig::case(3), &lib));
+}
+
+/// A jump the library cannot make: the third gap is 1.3 m (the library ends at 1.0 m, so the
+/// jump is clamped and falls short). The tracker must see that its front feet came down off
+/// the planned stone, say so (`failure`, not `done`), not count the jump, and stop there
+/// instead of jumping on from a foothold it does not have.
+#[test]
+fn a_missed_stone_is_detected_and_the_robot_stops() {
+    use fmu_controller::schedule::Failure;
+    let lib = library();
+    let mut cfg = RunConfig::case(1);
+    cfg.course.distances_m[2] = 1.3;
+    cfg.stop_on_failure = false;
+    let r = run(&cfg, &lib);
+    assert!(!r.success, "a 1.3 m gap cannot be jumped");
+    let shown = report("1.3 m gap", &r);
+    let (t, why) = r
+        .tracker_failure
+        .expect("the tracker flags the missed stone");
+    // The clamped 1.0 m jump brings the front feet onto the near edge of the third stone and
+    // the rear feet down short of it.
+    assert!(
+        matches!(why, Failure::MissedStone | Failure::RearMissedStone),
+        "{why:?}"
+    );
+    assert_eq!(r.stones_landed, 2, "{shown}");
+    // At the third landing, after two landings of about 0.6 s each.
+    assert!((1.5..3.5).contains(&t), "flagged at t = {t:.3} s: {shown}");
+    assert!(!r.tracker_finished, "a failed run is never done");
+    assert!(r.tracker_jumps <= 3, "{shown}");
 }

@@ -129,7 +129,8 @@ struct Loop {
     base: Vec<String>,
     forces: Vec<String>,
     gait_reals: Vec<String>,
-    taus: Vec<String>,
+    /// The motor commands: torques and the joint PD's setpoints and gains.
+    commands: Vec<String>,
     // The FMUs must outlive their instances.
     _fmus: [Fmu; 3],
 }
@@ -201,12 +202,12 @@ impl Loop {
                 "gait_origin_x",
                 "gait_origin_z",
             ]),
-            taus: names(&[
-                "tau_front_hip",
-                "tau_front_knee",
-                "tau_rear_hip",
-                "tau_rear_knee",
-            ]),
+            commands: ["tau", "q_des", "dq_des", "kp", "kd"]
+                .iter()
+                .flat_map(|p| {
+                    ["front_hip", "front_knee", "rear_hip", "rear_knee"].map(|j| format!("{p}_{j}"))
+                })
+                .collect(),
             _fmus: fmus,
         }
     }
@@ -238,8 +239,8 @@ impl Loop {
         mpc.set_bool("gait_hold", hold);
         let f = mpc.get_reals(&self.forces);
         self.tracker.set_reals(&self.forces, &f);
-        let tau = self.tracker.get_reals(&self.taus);
-        self.plant.set_reals(&self.taus, &tau);
+        let cmd = self.tracker.get_reals(&self.commands);
+        self.plant.set_reals(&self.commands, &cmd);
         let obs = Observation {
             contact,
             stone: [

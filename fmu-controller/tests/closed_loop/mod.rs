@@ -242,6 +242,12 @@ pub struct RunResult {
     /// The MPC problems posed, if recorded: `(x_t, horizon)`.
     pub qps: Vec<(SrbState, Vec<Stage>)>,
     pub final_q: [f64; 7],
+    /// The tracker's own verdict: when it abandoned the jumps, and why.
+    pub tracker_failure: Option<(f64, fmu_controller::schedule::Failure)>,
+    /// The tracker's `done` at the end: standing on the last stone after every landing.
+    pub tracker_finished: bool,
+    /// The tracker's jump count at the end.
+    pub tracker_jumps: u32,
 }
 
 pub fn library() -> Arc<Library> {
@@ -500,6 +506,11 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
                 foot: out.foot_positions_m,
             });
         }
+        if res.tracker_failure.is_none() {
+            res.tracker_failure = s.failure.map(|f| (t, f));
+        }
+        res.tracker_finished = s.finished();
+        res.tracker_jumps = s.jumps;
         held = Some((robot, cmd));
         state = Some(s);
 

@@ -36,7 +36,7 @@ use fmi2::export::{
 use fmu_controller::clock::SampleClock;
 use fmu_controller::pd::{CartesianGains, JointGains};
 use fmu_controller::schedule::{
-    kind_from_code, kind_to_code, ScheduleState, Scheduler, SchedulerConfig, Segment,
+    kind_from_code, kind_to_code, Failure, ScheduleState, Scheduler, SchedulerConfig, Segment,
 };
 use fmu_controller::srb::LegForces;
 use fmu_controller::stones::{KnownStone, StoneMap, STONE_CAPACITY};
@@ -273,6 +273,7 @@ struct ScheduleOutputs {
     stone_index: i32,
     jumps: i32,
     done: bool,
+    failure_code: i32,
     clamped: bool,
     landing_error: f64,
 }
@@ -374,7 +375,8 @@ impl A1JumpTrackerFmu {
             seq: cmd.seq as i32,
             stone_index: i32_of(s.segment.stone),
             jumps: i32_of(s.jumps),
-            done: s.done,
+            done: s.finished(),
+            failure_code: s.failure.map_or(0, |f| f.code()),
             clamped: s.segment.clamped,
             landing_error,
         }
@@ -615,6 +617,7 @@ impl Model for A1JumpTrackerFmu {
             vr::GAIT_SEQ => Ok(s.seq),
             vr::STONE_INDEX => Ok(s.stone_index),
             vr::JUMPS => Ok(s.jumps),
+            vr::FAILURE_CODE => Ok(s.failure_code),
             _ => Err(format!("no Integer variable with value reference {r}")),
         }
     }
@@ -638,6 +641,7 @@ impl Model for A1JumpTrackerFmu {
             vr::TAU_SATURATED => Ok(self.outputs()?.saturated),
             vr::GAIT_HOLD => Ok(self.schedule_only()?.hold),
             vr::DONE => Ok(self.schedule_only()?.done),
+            vr::FAILED => Ok(self.schedule_only()?.failure_code != 0),
             vr::DISTANCE_CLAMPED => Ok(self.schedule_only()?.clamped),
             _ => Err(format!("no Boolean variable with value reference {r}")),
         }
@@ -710,6 +714,7 @@ impl Model for A1JumpTrackerFmu {
                 out.bool(seg.clamped);
                 out.u32(s.seq);
                 out.bool(s.done);
+                out.i32(s.failure.map_or(0, |f| f.code()));
                 out.bool(s.hold);
                 out.u32(s.jumps);
             }
@@ -737,6 +742,7 @@ impl Model for A1JumpTrackerFmu {
         out.i32(s.stone_index);
         out.i32(s.jumps);
         out.bool(s.done);
+        out.i32(s.failure_code);
         out.bool(s.clamped);
     }
 
@@ -796,6 +802,7 @@ impl Model for A1JumpTrackerFmu {
             let clamped = d.bool()?;
             let seq = d.u32()?;
             let done = d.bool()?;
+            let failure = Failure::from_code(d.i32()?);
             let hold = d.bool()?;
             let jumps = d.u32()?;
             let kind = kind_from_code(code).ok_or_else(|| d.error("unknown gait kind"))?;
@@ -818,6 +825,7 @@ impl Model for A1JumpTrackerFmu {
                 },
                 seq,
                 done,
+                failure,
                 hold,
                 landing: None,
                 jumps,
@@ -842,6 +850,7 @@ impl Model for A1JumpTrackerFmu {
         s.stone_index = d.i32()?;
         s.jumps = d.i32()?;
         s.done = d.bool()?;
+        s.failure_code = d.i32()?;
         s.clamped = d.bool()?;
         let mut clock = SampleClock::new(period, start_time);
         if has_last {
