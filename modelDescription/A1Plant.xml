@@ -974,6 +974,31 @@
                     description="Joint PD damping of each rear knee motor (0: pure torque command)">
       <Real unit="N.m.s/rad" start="0.0" min="0.0"/>
     </ScalarVariable>
+    <!-- 185 -->
+    <ScalarVariable name="noise_seed" valueReference="176" causality="parameter" variability="fixed"
+                    description="Seed of the sensor noise (the noise is a function of seed, internal step and channel: rollback reproduces it)">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 186 -->
+    <ScalarVariable name="joint_noise_std" valueReference="177" causality="parameter" variability="fixed"
+                    description="Standard deviation of the white Gaussian encoder noise on q_* (0: none)">
+      <Real unit="rad" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 187 -->
+    <ScalarVariable name="joint_rate_noise_std" valueReference="178" causality="parameter" variability="fixed"
+                    description="Standard deviation of the white Gaussian noise on dq_* (0: none)">
+      <Real unit="rad/s" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 188 -->
+    <ScalarVariable name="imu_gyro_noise_std" valueReference="179" causality="parameter" variability="fixed"
+                    description="Standard deviation of the white Gaussian gyroscope noise on imu_pitch_rate (0: none)">
+      <Real unit="rad/s" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 189 -->
+    <ScalarVariable name="imu_acc_noise_std" valueReference="180" causality="parameter" variability="fixed"
+                    description="Standard deviation of the white Gaussian accelerometer noise on imu_acc_x and imu_acc_z (0: none)">
+      <Real unit="m/s2" start="0.0" min="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -61,12 +61,14 @@ pub mod collide;
 pub mod contact;
 pub mod fmu;
 pub mod joints;
+pub mod noise;
 pub mod outputs;
 pub mod plant;
 pub mod terrain;
 
 pub use contact::ContactParams;
 pub use joints::{JointLimitParams, MotorParams, SpeedTorqueLimit};
+pub use noise::SensorNoise;
 pub use outputs::{Imu, PlantOutputs};
 pub use plant::{
     initial_configuration, EnergyBreakdown, InitialPose, MotorCommand, Plant, PlantConfig,

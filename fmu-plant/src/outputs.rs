@@ -2,6 +2,7 @@
 
 use a1_model::{idx, FootState, Leg, Poses, Twists, NJ};
 
+use crate::noise::{Channel, SensorNoise};
 use crate::plant::Plant;
 
 /// IMU-like signals of the trunk.
@@ -113,6 +114,27 @@ impl Plant {
             pitch_rate_rad_s: st.qd[idx::PITCH],
             accel_body_m_s2: [c_th * fx - s_th * fz, s_th * fx + c_th * fz],
         };
+        let noise = &self.config().sensor_noise;
+        if noise.is_on() {
+            add_noise(&mut o, noise, st.substeps);
+        }
         o
+    }
+}
+
+/// The sensor noise of internal step `step` on the outputs a robot's encoders and IMU report;
+/// the base pose and the contact signals stay exact (a test bench's truth).
+fn add_noise(o: &mut PlantOutputs, noise: &SensorNoise, step: u64) {
+    for k in 0..NJ {
+        let c = k as u8;
+        o.joint_angles_rad[k] +=
+            noise.joint_angle_std_rad * noise.normal(step, Channel::JointAngle(c));
+        o.joint_rates_rad_s[k] +=
+            noise.joint_rate_std_rad_s * noise.normal(step, Channel::JointRate(c));
+    }
+    o.imu.pitch_rate_rad_s += noise.gyro_std_rad_s * noise.normal(step, Channel::Gyro);
+    for a in 0..2 {
+        o.imu.accel_body_m_s2[a] +=
+            noise.accel_std_m_s2 * noise.normal(step, Channel::Accel(a as u8));
     }
 }

@@ -20,6 +20,7 @@
 //! Hunt–Crossley damping c = d F ≈ 10³ N s/m gives cΔt/m ≈ 0.27. Joint stops:
 //! ωΔt ≈ 0.04.
 
+use crate::noise::SensorNoise;
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -197,6 +198,8 @@ pub struct PlantConfig {
     pub internal_step_s: f64,
     /// Start pose.
     pub initial: InitialPose,
+    /// Noise on the sensor outputs (none by default).
+    pub sensor_noise: SensorNoise,
 }
 
 impl Default for PlantConfig {
@@ -209,6 +212,7 @@ impl Default for PlantConfig {
             motor: MotorParams::default(),
             internal_step_s: DEFAULT_INTERNAL_STEP_S,
             initial: InitialPose::default(),
+            sensor_noise: SensorNoise::default(),
         }
     }
 }

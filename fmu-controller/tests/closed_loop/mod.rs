@@ -157,6 +157,8 @@ pub struct RunConfig {
     /// The joint PD is closed by the motor drivers on the plant's current state (as the
     /// A1's motor boards do); only `τ_ff`, setpoints and gains pass the latency.
     pub motor_pd: bool,
+    /// Noise on the plant's sensor outputs.
+    pub sensor_noise: fmu_plant::SensorNoise,
 }
 
 impl RunConfig {
@@ -178,6 +180,7 @@ impl RunConfig {
             actuation_latency_ms: 0,
             sensing_latency_ms: 0,
             motor_pd: true,
+            sensor_noise: fmu_plant::SensorNoise::default(),
         }
     }
 }
@@ -275,6 +278,7 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
     let mut pc = PlantConfig::on(terrain);
     pc.params.payload.mass_kg = cfg.payload_kg;
     pc.contact.friction_coefficient = cfg.ground_mu;
+    pc.sensor_noise = cfg.sensor_noise;
     // Feet on their targets: the trunk origin midway between them.
     pc.initial = InitialPose {
         x_m: Some(cfg.initial_x_m),
@@ -321,9 +325,15 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
         let (q_true, qd_true) = robot_q(&plant);
         let out = plant.outputs();
         let contact_true = out.foot_contact;
+        // What the controllers read: the plant's outputs, noise included.
+        let (mut q_out, mut qd_out) = (q_true, qd_true);
+        for k in 0..4 {
+            q_out[idx::JOINTS + k] = out.joint_angles_rad[k];
+            qd_out[idx::JOINTS + k] = out.joint_rates_rad_s[k];
+        }
         sensed.push_back(MeasuredRobot {
-            q: q_true,
-            qd: qd_true,
+            q: q_out,
+            qd: qd_out,
             contact: contact_true,
         });
         while sensed.len() > cfg.sensing_latency_ms + 1 {
@@ -734,6 +744,12 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     if let Some(v) = env("STAGES") {
         cfg.mpc.plan.stages = v as usize;
         cfg.mpc.solver.stages = v as usize;
+    }
+    if let Some(v) = env("JOINT_NOISE") {
+        cfg.sensor_noise.joint_angle_std_rad = v;
+    }
+    if let Some(v) = env("JOINT_RATE_NOISE") {
+        cfg.sensor_noise.joint_rate_std_rad_s = v;
     }
     if let Some(v) = env("TD_WINDOW") {
         cfg.scheduler.touchdown_window_s = v;

@@ -232,6 +232,9 @@ impl Model for A1PlantFmu {
         if r == vr::STONE_COUNT {
             return Ok(self.params.stone_count);
         }
+        if r == vr::NOISE_SEED {
+            return Ok(self.params.noise_seed);
+        }
         self.plant()?;
         match r {
             vr::STONE_FRONT => Ok(self.out.foot_stone_index[0]),
@@ -243,6 +246,7 @@ impl Model for A1PlantFmu {
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
         match r {
             vr::STONE_COUNT => self.params.stone_count = v,
+            vr::NOISE_SEED => self.params.noise_seed = v,
             _ => return Err(format!("Integer variable {r} cannot be set")),
         }
         self.param_changed()
@@ -283,6 +287,7 @@ impl Model for A1PlantFmu {
             out.f64(p.real(r).unwrap_or(f64::NAN));
         }
         out.bool(p.init_on_first_stone);
+        out.i32(p.noise_seed);
         for row in command_rows(&self.cmd) {
             for v in row {
                 out.f64(*v);
@@ -315,6 +320,7 @@ impl Model for A1PlantFmu {
             }
         }
         params.init_on_first_stone = input.bool()?;
+        params.noise_seed = input.i32()?;
         let mut cmd = MotorCommand::default();
         for row in [
             &mut cmd.torque_n_m,

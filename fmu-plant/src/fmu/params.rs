@@ -5,7 +5,9 @@
 use a1_model::{Drivetrain, Payload, PlantParams};
 
 use super::md::vr;
-use crate::{ContactParams, InitialPose, PlantConfig, PlantError, Stone, Terrain, TerrainError};
+use crate::{
+    ContactParams, InitialPose, PlantConfig, PlantError, SensorNoise, Stone, Terrain, TerrainError,
+};
 
 /// Stone capacity of the FMU interface (`stone[0]` … `stone[31]`).
 pub const STONE_CAPACITY: usize = 32;
@@ -40,6 +42,11 @@ pub(crate) struct FmuParams {
     pub(crate) init_x: f64,
     pub(crate) init_foot_clearance: f64,
     pub(crate) internal_step: f64,
+    pub(crate) noise_seed: i32,
+    pub(crate) joint_noise_std: f64,
+    pub(crate) joint_rate_noise_std: f64,
+    pub(crate) imu_gyro_noise_std: f64,
+    pub(crate) imu_acc_noise_std: f64,
 }
 
 impl Default for FmuParams {
@@ -68,6 +75,11 @@ impl Default for FmuParams {
             init_x: 0.0,
             init_foot_clearance: 0.0,
             internal_step: 0.0,
+            noise_seed: 0,
+            joint_noise_std: 0.0,
+            joint_rate_noise_std: 0.0,
+            imu_gyro_noise_std: 0.0,
+            imu_acc_noise_std: 0.0,
         }
     }
 }
@@ -118,6 +130,10 @@ macro_rules! real_slot {
                 vr::INIT_PITCH => Some(&$($m)? $p.init_pitch),
                 vr::INIT_X => Some(&$($m)? $p.init_x),
                 vr::INIT_FOOT_CLEARANCE => Some(&$($m)? $p.init_foot_clearance),
+                vr::JOINT_NOISE_STD => Some(&$($m)? $p.joint_noise_std),
+                vr::JOINT_RATE_NOISE_STD => Some(&$($m)? $p.joint_rate_noise_std),
+                vr::IMU_GYRO_NOISE_STD => Some(&$($m)? $p.imu_gyro_noise_std),
+                vr::IMU_ACC_NOISE_STD => Some(&$($m)? $p.imu_acc_noise_std),
                 vr::INTERNAL_STEP => Some(&$($m)? $p.internal_step),
                 _ => None,
             }
@@ -183,6 +199,14 @@ impl FmuParams {
                 pitch_rad: self.init_pitch,
                 x_m: (!self.init_on_first_stone).then_some(self.init_x),
                 foot_clearance_m: self.init_foot_clearance,
+            },
+            sensor_noise: SensorNoise {
+                // The seed's bits as they are: any Integer is a valid seed.
+                seed: u64::from(self.noise_seed as u32),
+                joint_angle_std_rad: self.joint_noise_std,
+                joint_rate_std_rad_s: self.joint_rate_noise_std,
+                gyro_std_rad_s: self.imu_gyro_noise_std,
+                accel_std_m_s2: self.imu_acc_noise_std,
             },
             ..PlantConfig::default()
         })
