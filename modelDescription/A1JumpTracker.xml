@@ -434,22 +434,22 @@
     <!-- 77 -->
     <ScalarVariable name="kp_cartesian_x" valueReference="76" causality="parameter" variability="fixed"
                     description="Cartesian swing PD stiffness along world x, per foot">
-      <Real unit="N/m" start="1000.0" min="0.0"/>
+      <Real unit="N/m" start="1500.0" min="0.0"/>
     </ScalarVariable>
     <!-- 78 -->
     <ScalarVariable name="kp_cartesian_z" valueReference="77" causality="parameter" variability="fixed"
                     description="Cartesian swing PD stiffness along world z, per foot">
-      <Real unit="N/m" start="1000.0" min="0.0"/>
+      <Real unit="N/m" start="1500.0" min="0.0"/>
     </ScalarVariable>
     <!-- 79 -->
     <ScalarVariable name="kd_cartesian_x" valueReference="78" causality="parameter" variability="fixed"
                     description="Cartesian swing PD damping along world x, per foot">
-      <Real unit="N.s/m" start="10.0" min="0.0"/>
+      <Real unit="N.s/m" start="15.0" min="0.0"/>
     </ScalarVariable>
     <!-- 80 -->
     <ScalarVariable name="kd_cartesian_z" valueReference="79" causality="parameter" variability="fixed"
                     description="Cartesian swing PD damping along world z, per foot">
-      <Real unit="N.s/m" start="10.0" min="0.0"/>
+      <Real unit="N.s/m" start="15.0" min="0.0"/>
     </ScalarVariable>
     <!-- 81 -->
     <ScalarVariable name="mpc_enabled" valueReference="80" causality="parameter" variability="fixed"

@@ -50,7 +50,7 @@ pub struct TrackerGains {
 impl Default for TrackerGains {
     /// Per sagittal joint (twice the per-motor values): stance `K_p = 100 N m/rad`,
     /// `K_d = 12 N m s/rad`; swing `K_p = 120 N m/rad`, `K_d = 9 N m s/rad`; Cartesian
-    /// `K_p = 2000 N/m`, `K_d = 20 N s/m` per sagittal foot pair. Tuned in closed loop with
+    /// `K_p = 3000 N/m`, `K_d = 30 N s/m` per sagittal foot pair. Tuned in closed loop with
     /// the plant (`examples/course.rs --sweep`): the stance stiffness is a compromise
     /// between tracking the gait's joint trajectory (softer legs let the landing impact
     /// push the body off the reference) and complying when the body is off it (a stiffer leg
@@ -60,6 +60,10 @@ impl Default for TrackerGains {
     /// unknown heights (`examples/montecarlo.rs`, 40 courses, heights ±6 cm, 2 ms actuation
     /// latency): `K_p 150 / K_d 4` landed 48 %, `100 / 12` 85 %; the damping absorbs the
     /// landing on a stone lower than planned, the lower stiffness lets the legs comply.
+    /// The Cartesian gains were then raised from `2000 / 20` to `3000 / 30` on the same kind of
+    /// sweep (60 courses, heights ±6 cm, payload 0–2 kg, 2 ms latency): 85 % → 98 % landed;
+    /// the stiffer landing leg keeps its foot on the target and its knee off a stone edge
+    /// when the stone is higher or lower than planned.
     /// Damping that high is only possible with the PD closed by the motor drivers: closed by
     /// the tracker across a 1 ms actuation delay, even the old `K_d` destabilizes the legs.
     fn default() -> Self {
@@ -73,8 +77,8 @@ impl Default for TrackerGains {
                 kd_n_m_s_per_rad: JointVec::repeat(9.0),
             },
             cartesian: CartesianGains {
-                kp_n_per_m: Vector2::repeat(2000.0),
-                kd_n_s_per_m: Vector2::repeat(20.0),
+                kp_n_per_m: Vector2::repeat(3000.0),
+                kd_n_s_per_m: Vector2::repeat(30.0),
             },
         }
     }

@@ -738,6 +738,9 @@ pub fn env_overrides(cfg: &mut RunConfig) {
         cfg.mpc.plan.weights = w;
         cfg.mpc.plan.terminal_weights = w.scaled(env("TERMINAL").unwrap_or(3.0));
     }
+    if let Some(v) = env("MPC_MU") {
+        cfg.mpc.plan.limits.friction_coefficient = v;
+    }
     if let Some(v) = env("FZ_MAX") {
         cfg.mpc.plan.limits.fz_max_n = v;
     }
