@@ -409,11 +409,11 @@ impl GaitPlayback {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use a1_model::A1Params;
     use gaits::library::Library;
-    use gaits::model::GaitModel;
 
     fn library() -> Library {
-        Library::load_dir(&Library::default_dir(), &GaitModel::nominal()).expect("library loads")
+        Library::load_dir(&Library::default_dir(), &A1Params::nominal()).expect("library loads")
     }
 
     #[test]

@@ -1,48 +1,15 @@
-//! The gait library of Nguyen, Bao, Nguyen (Section III): periodic jumps optimized offline on
-//! the full-body dynamics (problem (2)), stored as versioned data files in `gaits/library/`,
-//! and interpolated online for a measured jump distance ((3a)–(3b)).
+//! The jumping gait library at run time (Nguyen, Bao, Nguyen, Section III): the versioned
+//! gait file format ([`gait`]), loading the files of `gaits/library/` with the check that they
+//! were optimized for the current A1 parameters, the interpolation (3a)–(3b) for a measured
+//! jump distance ([`library`]), and the rule by which a gait is sampled between its knots
+//! ([`sampler`]).
 //!
-//! # Formulation (problem (2))
-//!
-//! * **Model**: `a1-model`'s 7-DoF sagittal A1, `q = [x, z, pitch, fh, fk, rh, rk]`, written
-//!   again generically over the scalar in [`model`] so that it can be differentiated, and tested
-//!   identical to `a1-model` (`tests/model_matches_a1.rs`).
-//! * **Grid**: knots every `dt = 10 ms`; the periodic gait has 63 steps (64 knots):
-//!   front-leg contact 8 steps, double contact 15, rear-leg contact 10, flight 30 (fixed,
-//!   shared by all distances so that interpolation keeps grid and schedule; see
-//!   [`problem::Schedule`]).
-//! * **Variables**: `q_k, q̇_k` at every knot, joint torques `τ_k` and the ground forces of the
-//!   feet in contact over every step (≈ 1,240 variables for a periodic gait).
-//! * **Dynamics (1), (2e)**: central differences (second order),
-//!   `q_{k+1} = q_k + dt q̇_{k+1}` and
-//!   `M(q_k)(q̇_{k+1} − q̇_k)/dt + h(q_k, (q̇_k + q̇_{k+1})/2) = S τ_k + Σ J_c(q_k)ᵀ f_k`, contacts
-//!   held on positions at every stance knot ([`transcription`]).
-//! * **Feet (2b)–(2d)**: the rolling contact point of each foot sphere at `[0, 0]` (front) and
-//!   `[−d, 0]` (rear) while in contact, `z ≥ 0` otherwise; `d` = 0.366 m, the foot spacing of
-//!   the standing pose (feet below the hips, [`problem::StandingPose`]).
-//! * **Periodicity (2a)**, **pre-landing (2f)** (zero joint velocity on the last 10 knots),
-//!   **limits (2g)–(2j)** as variable bounds, **friction (2k)** `|f_x| ≤ 0.6 f_z` as linear
-//!   rows, **geometry (2l)**: knees, hips and the trunk box stay 2 cm above the stone tops
-//!   (beyond their collision radii), knees and feet stay below the trunk box, and front-leg
-//!   knee/foot stay ahead of rear-leg knee/foot in the trunk frame.
-//! * **Cost**: `Σ_k w_q ‖q_J,k − q_J,ref‖² + w_τ ‖τ_k‖²`, `w_q = 200`, `w_τ = 1`
-//!   (`w_τ = 0.005 w_q`), `q_J,ref` the standing pose, plus a small joint-acceleration
-//!   regularization `Σ_k w_a dt ‖q̈_J,k‖²`, `w_a = 1e-2` (reported separately).
-//!
-//! Start and stop gaits use the same transcription with other boundary conditions
-//! ([`problem::Boundary`]). The solver is [`sqp`]; [`generate`] runs a whole solve and
-//! [`library`] interpolates. `cargo run --release -p gaits --bin gaitgen -- all` regenerates
-//! every file; `... -- bench` (or `cargo bench -p gaits`) prints iterations and times.
-//! [`replay`] plays stored gaits in a plant (`cargo run --release -p gaits --example
-//! replay` for the `fmu-plant` physics).
+//! This is all the FMUs need, so it is kept small: the optimizer that writes the files (SQP,
+//! transcription, `gaitgen`) is the `gait-optimizer` crate, which depends on this one, so an
+//! FMU build never compiles it.
 
-pub mod convexify;
+#![deny(missing_docs)]
+#![forbid(unsafe_code)]
+
 pub mod gait;
-pub mod generate;
 pub mod library;
-pub mod model;
-pub mod problem;
-pub mod replay;
-pub mod sparse;
-pub mod sqp;
-pub mod transcription;

@@ -8,10 +8,10 @@
 
 use std::path::{Path, PathBuf};
 
+use a1_model::A1Params;
 use thiserror::Error;
 
 use crate::gait::{Gait, GaitError, GaitKind, Trajectory};
-use crate::model::GaitModel;
 
 /// Why a reference cannot be produced.
 #[derive(Debug, Error)]
@@ -116,9 +116,9 @@ impl Library {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("library")
     }
 
-    /// Loads every `*.json` gait in `dir`, refusing files made for another
-    /// model (the message says how to regenerate).
-    pub fn load_dir(dir: &Path, model: &GaitModel) -> Result<Self, LibraryError> {
+    /// Loads every `*.json` gait in `dir`, refusing files optimized for other
+    /// robot parameters than `model` (the message says how to regenerate).
+    pub fn load_dir(dir: &Path, model: &A1Params) -> Result<Self, LibraryError> {
         let entries = std::fs::read_dir(dir).map_err(|source| LibraryError::Dir {
             path: dir.display().to_string(),
             source,
@@ -139,7 +139,7 @@ impl Library {
     /// Loads gaits from `(name, JSON text)` pairs (e.g. files embedded in an FMU).
     pub fn from_texts<'a>(
         texts: impl IntoIterator<Item = (&'a str, &'a str)>,
-        model: &GaitModel,
+        model: &A1Params,
     ) -> Result<Self, LibraryError> {
         let gaits = texts
             .into_iter()

@@ -1,14 +1,18 @@
 //! Interpolation (3a)–(3b) over the checked-in library.
 
-mod common;
-
-use gaits::gait::GaitKind;
+use a1_model::{A1Params, NQ};
+use gaits::gait::{Gait, GaitKind};
 use gaits::library::{Library, LibraryError};
-use gaits::model::{GaitModel, NQ};
 
 fn library() -> Library {
-    Library::load_dir(&Library::default_dir(), &GaitModel::nominal())
+    Library::load_dir(&Library::default_dir(), &A1Params::nominal())
         .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The stored gait of `kind` and distance `d`.
+fn stored(kind: GaitKind, d: f64) -> Gait {
+    let path = Library::default_dir().join(Gait::file_name(kind, d));
+    Gait::load(&path, &A1Params::nominal()).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -30,8 +34,8 @@ fn between_library_distances_is_the_convex_combination_on_the_same_grid() {
     let lib = library();
     let d = 0.73;
     let r = lib.periodic(d).unwrap_or_else(|e| panic!("{e}"));
-    let a = common::stored(GaitKind::Periodic, 0.7);
-    let b = common::stored(GaitKind::Periodic, 0.8);
+    let a = stored(GaitKind::Periodic, 0.7);
+    let b = stored(GaitKind::Periodic, 0.8);
     assert_eq!(r.bracket_m, [0.7, 0.8]);
     let gamma = (d - 0.7) / (0.8 - 0.7); // (3a)
     assert_eq!(r.gamma, gamma);
@@ -94,8 +98,8 @@ fn distances_outside_the_library_are_errors_not_extrapolations() {
 
 #[test]
 fn gaits_with_different_schedules_are_refused_together() {
-    let a = common::stored(GaitKind::Periodic, 0.6);
-    let mut b = common::stored(GaitKind::Periodic, 0.7);
+    let a = stored(GaitKind::Periodic, 0.6);
+    let mut b = stored(GaitKind::Periodic, 0.7);
     b.trajectory.stance[0].rear = !b.trajectory.stance[0].rear;
     match Library::from_gaits(vec![a, b]) {
         Err(LibraryError::Misaligned { what, .. }) => assert_eq!(what, "the contact schedule"),

@@ -38,6 +38,7 @@ use std::cell::RefCell;
 use std::path::Path;
 use std::sync::Arc;
 
+use a1_model::A1Params;
 use a1_model::{idx, QVec};
 use fmi2::export::{
     DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
@@ -48,7 +49,6 @@ use fmu_controller::schedule::{kind_from_code, GaitCommand};
 use fmu_controller::solve::MpcSettings;
 use fmu_controller::{ForceLimits, HorizonPlan, StageWeights};
 use gaits::library::Library;
-use gaits::model::GaitModel;
 use nalgebra::Vector2;
 
 pub mod md {
@@ -61,7 +61,7 @@ pub const STATUS_INVALID_COMMAND: i32 = -7;
 
 /// Loads the gait library from `dir` (an FMU's `resources/`).
 pub fn load_library(dir: &Path) -> Result<Library, String> {
-    Library::load_dir(dir, &GaitModel::nominal())
+    Library::load_dir(dir, &A1Params::nominal())
         .map_err(|e| format!("cannot load the gait library from {}: {e}", dir.display()))
 }
 
@@ -717,7 +717,7 @@ mod tests {
             let Some(name) = p.file_name() else { continue };
             let mut text = std::fs::read_to_string(&p).expect("readable");
             if !tampered && p.extension().is_some_and(|x| x == "json") {
-                let fp = GaitModel::nominal().fingerprint_hex();
+                let fp = A1Params::nominal().fingerprint_hex();
                 text = text.replacen(&fp, "0123456789abcdef", 1);
                 tampered = true;
             }

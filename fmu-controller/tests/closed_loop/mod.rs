@@ -26,7 +26,6 @@ use fmu_controller::tracker::{Tracker, TrackerConfig, TrackerInput};
 use fmu_controller::Stage;
 use fmu_plant::{InitialPose, Plant, PlantConfig, Stone, Terrain};
 use gaits::library::Library;
-use gaits::model::GaitModel;
 
 /// The paper's stone-to-stone distances (m).
 pub const PAPER_DISTANCES_M: [f64; 10] =
@@ -233,7 +232,7 @@ pub struct RunResult {
 
 pub fn library() -> Arc<Library> {
     Arc::new(
-        Library::load_dir(&Library::default_dir(), &GaitModel::nominal())
+        Library::load_dir(&Library::default_dir(), &a1_model::A1Params::nominal())
             .expect("the gait library loads"),
     )
 }

@@ -29,6 +29,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use a1_model::model::LEGS_PER_SAGITTAL_LEG;
+use a1_model::A1Params;
 use a1_model::{idx, JointVec, PlanarModel, QVec};
 use fmi2::export::{
     DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
@@ -42,7 +43,6 @@ use fmu_controller::srb::LegForces;
 use fmu_controller::stones::{KnownStone, StoneMap, STONE_CAPACITY};
 use fmu_controller::tracker::{Tracker, TrackerConfig, TrackerGains, TrackerInput};
 use gaits::library::Library;
-use gaits::model::GaitModel;
 use nalgebra::Vector2;
 
 pub mod md {
@@ -56,7 +56,7 @@ pub const STONE_FIELDS: u32 = 2;
 
 /// Loads the gait library from `dir` (an FMU's `resources/`).
 pub fn load_library(dir: &Path) -> Result<Library, String> {
-    Library::load_dir(dir, &GaitModel::nominal())
+    Library::load_dir(dir, &A1Params::nominal())
         .map_err(|e| format!("cannot load the gait library from {}: {e}", dir.display()))
 }
 
@@ -820,7 +820,7 @@ mod tests {
             let p = e.expect("entry").path();
             let Some(name) = p.file_name() else { continue };
             let text = std::fs::read_to_string(&p).expect("readable");
-            let fp = GaitModel::nominal().fingerprint_hex();
+            let fp = A1Params::nominal().fingerprint_hex();
             std::fs::write(dir.path().join(name), text.replace(&fp, "fedcba9876543210"))
                 .expect("writable");
         }

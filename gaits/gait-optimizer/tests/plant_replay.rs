@@ -1,13 +1,13 @@
 //! Issue item 4b: every stored periodic gait, and every start gait (a run
 //! starts standing), replayed in the `fmu-plant` physics — its torques as
-//! feed-forward plus the joint PD on its joint trajectory (`gaits::replay`,
+//! feed-forward plus the joint PD on its joint trajectory (`gait_optimizer::replay`,
 //! default settings: K_p = 200 N m/rad, K_d = 4 N m s/rad per sagittal joint,
 //! 1 ms control step, torques held over `[t_k − dt/2, t_k + dt/2)`) — on
 //! stones at exactly its nominal distance, for one jump.
 //!
 //! Asserted, for every gait:
 //! * the front feet land within 3 cm of their target (the issue's bound;
-//!   measured 0–19 mm, see `cargo run --release -p gaits --example replay`);
+//!   measured 0–19 mm, see `cargo run --release -p gait-optimizer --example replay`);
 //! * front and rear feet land on the stone they target;
 //! * no knee, hip or trunk touches a stone and the robot does not fall.
 //!
@@ -24,9 +24,11 @@
 mod common;
 
 use common::plant::FmuPlant;
+use gait_optimizer::model::{GaitModel, NJ, NQ};
+use gait_optimizer::replay::{
+    replay, PlantSample, ReplayGains, ReplayPlant, ReplaySettings, Timeline,
+};
 use gaits::gait::GaitKind;
-use gaits::model::{GaitModel, NJ, NQ};
-use gaits::replay::{replay, PlantSample, ReplayGains, ReplayPlant, ReplaySettings, Timeline};
 
 /// The issue's bound on the front feet's landing error (m).
 const FRONT_BOUND_M: f64 = 0.03;
@@ -115,7 +117,7 @@ impl ReplayPlant for Recorder {
     }
 }
 
-/// The replay method of `gaits::replay`, checked on its commands: it starts
+/// The replay method of `gait_optimizer::replay`, checked on its commands: it starts
 /// at `t = −dt/2` in `(q_0 − (dt/2) q̇_0, q̇_0)` and, without PD, commands the
 /// per-motor torque `τ_k / 2` exactly over `[t_k − dt/2, t_k + dt/2)`, held
 /// over each 1 ms control step of ten 0.1 ms plant steps.

@@ -1,4 +1,4 @@
-//! `gaits::replay::ReplayPlant` for the `fmu-plant` physics, and the plant of
+//! `gait_optimizer::replay::ReplayPlant` for the `fmu-plant` physics, and the plant of
 //! a replay: the default plant configuration (nominal robot, ideal
 //! drivetrain, Hunt–Crossley contact with stick–slip friction μ = 0.8, 0.1 ms
 //! internal step) on the timeline's stones. Shared by `tests/plant_replay.rs`
@@ -6,8 +6,8 @@
 
 use a1_model::QVec;
 use fmu_plant::{Plant, PlantConfig, Stone, Terrain};
-use gaits::model::{NJ, NQ};
-use gaits::replay::{PlantSample, ReplayPlant, Timeline};
+use gait_optimizer::model::{NJ, NQ};
+use gait_optimizer::replay::{PlantSample, ReplayPlant, Timeline};
 
 /// The `fmu-plant` physics behind [`ReplayPlant`].
 pub struct FmuPlant(pub Plant);

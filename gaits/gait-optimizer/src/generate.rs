@@ -4,11 +4,11 @@
 
 use thiserror::Error;
 
-use crate::gait::{Gait, GaitKind, Trajectory, FORMAT_VERSION, INTEGRATION};
 use crate::model::{GaitModel, NJ, NQ};
 use crate::problem::{Boundary, GaitSpec, KnotState, Schedule, Settings};
 use crate::sqp::{Solution, SolveStats, Sqp, SqpSettings};
 use crate::transcription::Transcription;
+use gaits::gait::{Gait, GaitKind, Trajectory, FORMAT_VERSION, INTEGRATION};
 
 /// A solve that did not produce a usable gait.
 #[derive(Debug, Error)]
@@ -155,7 +155,7 @@ pub fn package(
         distance_m: distance,
         model_fingerprint: t.model.fingerprint_hex(),
         command: command.into(),
-        generator: format!("gaits {}", env!("CARGO_PKG_VERSION")),
+        generator: format!("{} {}", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION")),
         dt_s: dt,
         integration: INTEGRATION.into(),
         foot_distance_m: t.stand.foot_distance,

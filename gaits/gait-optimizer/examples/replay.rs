@@ -1,6 +1,6 @@
-//! `cargo run --release -p gaits --example replay`: replays every stored
+//! `cargo run --release -p gait-optimizer --example replay`: replays every stored
 //! periodic gait and every start gait in the `fmu-plant` physics (feed-forward
-//! torques plus the joint PD, `gaits::replay`) and prints where the feet land.
+//! torques plus the joint PD, `gait_optimizer::replay`) and prints where the feet land.
 //!
 //! Options: `--kp K --kd K` override the PD gains (per sagittal joint),
 //! `--library DIR` replays another library folder, `--trace KIND D` also
@@ -18,10 +18,10 @@ mod plant;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use gait_optimizer::model::GaitModel;
+use gait_optimizer::replay::{replay, Landing, ReplaySettings, Timeline, TracePoint};
 use gaits::gait::GaitKind;
 use gaits::library::Library;
-use gaits::model::GaitModel;
-use gaits::replay::{replay, Landing, ReplaySettings, Timeline, TracePoint};
 
 struct Args {
     settings: ReplaySettings,
@@ -76,7 +76,7 @@ fn main() -> ExitCode {
         }
     };
     let model = GaitModel::nominal();
-    let lib = match Library::load_dir(&args.library, &model) {
+    let lib = match Library::load_dir(&args.library, &model.params) {
         Ok(l) => l,
         Err(e) => {
             eprintln!("{e}");

@@ -4,48 +4,9 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use gaits::gait::{Phase, Settings, Stance};
+
 use crate::model::{GaitModel, NJ, NQ, NTH};
-
-/// Contact state of a phase: which feet the ground holds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Stance {
-    /// Front feet on their stone point (2b).
-    pub front: bool,
-    /// Rear feet on their stone point (2c).
-    pub rear: bool,
-}
-
-impl Stance {
-    /// Whether leg `l` (0 front, 1 rear) is held.
-    pub fn has(&self, l: usize) -> bool {
-        if l == 0 {
-            self.front
-        } else {
-            self.rear
-        }
-    }
-}
-
-/// One phase of the contact schedule.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Phase {
-    /// Name, for people reading the files.
-    pub name: String,
-    /// Which feet are on the ground.
-    pub stance: Stance,
-    /// Number of integration steps (of `dt`) in the phase.
-    pub steps: usize,
-}
-
-impl Phase {
-    fn new(name: &str, front: bool, rear: bool, steps: usize) -> Self {
-        Self {
-            name: name.into(),
-            stance: Stance { front, rear },
-            steps,
-        }
-    }
-}
 
 /// A full state at one knot.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -76,77 +37,6 @@ pub enum Boundary {
         /// Initial state.
         start: KnotState,
     },
-}
-
-/// The design constants of problem (2). Defaults are documented field by field.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Settings {
-    /// Knot spacing (s): 10 ms, as in the CasADi reference.
-    pub dt: f64,
-    /// Joint-angle weight `w_q` of the cost: 200 (the paper's `w_τ = 0.005 w_q = 1`).
-    pub w_q: f64,
-    /// Torque weight `w_τ`: 1.
-    pub w_tau: f64,
-    /// `q_J,ref` of the cost: the standing pose `(0.9, −1.8, 0.9, −1.8)` rad
-    /// (issue 3's standing pose, feet straight below the hips).
-    pub q_ref: [f64; NJ],
-    /// (2j) minimum normal force per sagittal foot pair in contact (N): 0.
-    pub f_min: f64,
-    /// (2j) maximum normal force per sagittal foot pair (N): 6 m g. Touchdown
-    /// in a rigid transcription is an impulse spread over one 10 ms step, so
-    /// this bound also limits the landing velocity of the feet.
-    pub f_max_body_weights: f64,
-    /// (2k) friction coefficient the optimizer assumes: 0.6 (the plant's
-    /// ground has 0.8).
-    pub mu: f64,
-    /// (2f) number of knots before touchdown with zero joint velocity: 10.
-    pub prelanding_knots: usize,
-    /// (2l) clearance of knees, hips and the trunk box above the stone tops
-    /// beyond their collision radii (m): 0.02.
-    pub terrain_clearance: f64,
-    /// (2l) minimal trunk-frame x distance between a front-leg point (knee or
-    /// foot centre) and a rear-leg point, beyond their radii (m): 0.02.
-    pub leg_separation: f64,
-    /// (2l) trunk-frame margin of knees and feet below the trunk box, beyond
-    /// their radii (m): 0.
-    pub trunk_margin: f64,
-    /// Joint-acceleration regularization `w_a` (cost units per (rad/s²)² s):
-    /// the cost gets `Σ_k w_a dt ‖q̈_J,k‖²` ([`crate::transcription`]).
-    /// 1e-2: a joint accelerating at 1000 rad/s² for one 10 ms step costs as
-    /// much as a 0.7 rad deviation from `q_J,ref` at one knot. It removes the
-    /// within-step leg velocity reversals (up to 42 rad/s per step at the
-    /// 21 rad/s limits, unregularized) and raises the paper's cost by 2–3 %.
-    pub w_acc: f64,
-    /// Contact-force-rate regularization `w_f`: the cost gets
-    /// `Σ w_f ‖(f_k+1 − f_k)/(m g)‖²` over consecutive stance knots of each
-    /// foot pair and `w_f ‖f_K/(m g)‖²` at its last knot before lift-off
-    /// ([`crate::transcription`]). 300: a change of one body weight between
-    /// two knots costs as much as a 1.2 rad joint deviation at one knot. It
-    /// spreads the take-off push over several steps (peak rear force
-    /// 0.29–0.47 kN instead of 0.48–0.61 kN) for 3–7 % more of the paper's
-    /// cost, and brings the plant replay's landings from up to 4.4 cm to
-    /// within 1.9 cm of their targets.
-    pub w_force_rate: f64,
-}
-
-impl Default for Settings {
-    fn default() -> Self {
-        Self {
-            dt: 0.01,
-            w_q: 200.0,
-            w_tau: 1.0,
-            q_ref: [0.9, -1.8, 0.9, -1.8],
-            f_min: 0.0,
-            f_max_body_weights: 6.0,
-            mu: 0.6,
-            prelanding_knots: 10,
-            terrain_clearance: 0.02,
-            leg_separation: 0.02,
-            trunk_margin: 0.0,
-            w_acc: 1e-2,
-            w_force_rate: 300.0,
-        }
-    }
 }
 
 /// Phase durations of the periodic gait, in steps of `dt`. They are fixed

@@ -13,11 +13,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
+use gait_optimizer::generate::{bench, library_gaits, solve, spec, BenchRow, LIBRARY_DISTANCES};
+use gait_optimizer::model::GaitModel;
+use gait_optimizer::sqp::SqpSettings;
 use gaits::gait::{Gait, GaitKind, REGENERATE_COMMAND};
-use gaits::generate::{bench, library_gaits, solve, spec, BenchRow, LIBRARY_DISTANCES};
 use gaits::library::Library;
-use gaits::model::GaitModel;
-use gaits::sqp::SqpSettings;
 
 #[derive(Parser)]
 #[command(about = "Trajectory optimization of the A1 jumping gait library")]
@@ -119,7 +119,7 @@ fn main() -> ExitCode {
             } else {
                 let path =
                     Library::default_dir().join(Gait::file_name(GaitKind::Periodic, distance));
-                match Gait::load(&path, &model) {
+                match Gait::load(&path, &model.params) {
                     Ok(g) => Some(g),
                     Err(e) => {
                         eprintln!("{e}");
@@ -128,7 +128,7 @@ fn main() -> ExitCode {
                 }
             };
             let command = format!(
-                "cargo run --release -p gaits --bin gaitgen -- one --kind {} --distance {distance}",
+                "cargo run --release -p gait-optimizer --bin gaitgen -- one --kind {} --distance {distance}",
                 kind.name()
             );
             let sp = spec(kind, distance, periodic.as_ref());

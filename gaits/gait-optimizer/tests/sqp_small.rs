@@ -1,7 +1,7 @@
 //! The SQP solver on small problems with known solutions.
 
-use gaits::convexify::project_psd;
-use gaits::sqp::{ExitStatus, Nlp, NlpDims, Sqp, SqpSettings};
+use gait_optimizer::convexify::project_psd;
+use gait_optimizer::sqp::{ExitStatus, Nlp, NlpDims, Sqp, SqpSettings};
 use nalgebra::DMatrix;
 
 /// Hock–Schittkowski problem 71: min x1 x4 (x1 + x2 + x3) + x3 s.t. x1 x2 x3 x4 ≥ 25,

@@ -3,10 +3,10 @@
 
 mod common;
 
+use gait_optimizer::generate::{solve, spec};
+use gait_optimizer::model::GaitModel;
+use gait_optimizer::sqp::SqpSettings;
 use gaits::gait::{Gait, GaitError, GaitKind, FORMAT_VERSION, REGENERATE_COMMAND};
-use gaits::generate::{solve, spec};
-use gaits::model::GaitModel;
-use gaits::sqp::SqpSettings;
 
 /// Two solutions of one problem that both meet the solver tolerances
 /// (violation 1e-8, stationarity 1e-6) differ by at most about those
@@ -82,6 +82,15 @@ fn regenerating_the_0_6_m_periodic_and_stop_gaits_matches_their_files() {
     assert_eq!(fresh_stop.gait.command, REGENERATE_COMMAND);
 }
 
+/// The command a stored file names is the one that regenerates it, so that it cannot go stale
+/// when the crate that makes the files moves.
+#[test]
+fn every_stored_file_names_the_current_regenerate_command() {
+    for (path, gait) in common::stored_gaits() {
+        assert_eq!(gait.command, REGENERATE_COMMAND, "{path}");
+    }
+}
+
 #[test]
 fn solving_twice_is_bit_identical() {
     let model = GaitModel::nominal();
@@ -114,7 +123,7 @@ fn a_gait_for_another_model_is_refused_with_the_regenerate_command() {
     let mut params = a1_model::A1Params::nominal();
     params.calf.mass_kg *= 1.01;
     let other = GaitModel::from_params(&params).expect("valid parameters");
-    match Gait::from_json(&text, "periodic_0.70.json", &other) {
+    match Gait::from_json(&text, "periodic_0.70.json", &other.params) {
         Err(e @ GaitError::ModelMismatch { .. }) => {
             let msg = e.to_string();
             assert!(msg.contains(REGENERATE_COMMAND), "{msg}");
@@ -131,7 +140,7 @@ fn a_gait_for_another_model_is_refused_with_the_regenerate_command() {
     );
     for v in [FORMAT_VERSION - 1, 99] {
         let other = text.replacen(&current, &format!("\"format_version\": {v}"), 1);
-        let err = Gait::from_json(&other, "x.json", &GaitModel::nominal())
+        let err = Gait::from_json(&other, "x.json", &GaitModel::nominal().params)
             .err()
             .map(|e| e.to_string());
         assert!(

@@ -53,7 +53,6 @@
 //!   saves the last QP when they already certify the new point. There is no
 //!   time limit, so a solve is a deterministic function of its inputs.
 
-use std::fmt;
 use std::time::Instant;
 
 use clarabel::algebra::CscMatrix;
@@ -64,6 +63,8 @@ use clarabel::solver::{
 use serde::{Deserialize, Serialize};
 
 use clarabel::qdldl::{QDLDLFactorisation, QDLDLSettings};
+
+pub use gaits::gait::{ExitStatus, SolveStats};
 
 use crate::sparse::Pattern;
 
@@ -186,89 +187,6 @@ impl Default for SqpSettings {
             soc_contraction: 0.99,
             verbose: false,
         }
-    }
-}
-
-/// How a solve ended.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ExitStatus {
-    /// All convergence tolerances met.
-    Converged,
-    /// Iteration limit reached first.
-    MaxIterations,
-    /// The line search could not decrease the merit function.
-    LineSearchFailed,
-    /// The elastic QP converged to a point that minimizes infeasibility
-    /// without reaching feasibility.
-    LocallyInfeasible,
-    /// A QP subproblem failed (clarabel's status).
-    QpFailed(String),
-    /// The problem produced a non-finite value.
-    NonFinite,
-}
-
-impl fmt::Display for ExitStatus {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ExitStatus::Converged => write!(f, "converged"),
-            ExitStatus::MaxIterations => write!(f, "NOT CONVERGED (iteration limit)"),
-            ExitStatus::LineSearchFailed => write!(f, "NOT CONVERGED (line search failed)"),
-            ExitStatus::LocallyInfeasible => write!(f, "NOT CONVERGED (locally infeasible)"),
-            ExitStatus::QpFailed(s) => write!(f, "NOT CONVERGED (QP failed: {s})"),
-            ExitStatus::NonFinite => write!(f, "NOT CONVERGED (non-finite value)"),
-        }
-    }
-}
-
-/// What every solve reports.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SolveStats {
-    /// Exit status.
-    pub status: ExitStatus,
-    /// SQP iterations (QPs solved for steps, not counting corrections).
-    pub iterations: usize,
-    /// Interior-point iterations summed over all QPs.
-    pub qp_iterations: usize,
-    /// Second-order corrections accepted.
-    pub soc_steps: usize,
-    /// Iterations whose QP was solved in elastic mode.
-    pub elastic_steps: usize,
-    /// Iterations that used the exact (augmented) Hessian.
-    pub exact_hessian_steps: usize,
-    /// Wall time of the solve (s). The only non-deterministic figure.
-    pub wall_time_s: f64,
-    /// Final max-norm constraint violation (in the NLP's constraint units).
-    pub constraint_violation: f64,
-    /// Final scaled stationarity.
-    pub stationarity: f64,
-    /// Final objective value (the NLP's, i.e. scaled).
-    pub objective: f64,
-}
-
-impl SolveStats {
-    /// Whether the solve met its tolerances.
-    pub fn converged(&self) -> bool {
-        self.status == ExitStatus::Converged
-    }
-}
-
-impl fmt::Display for SolveStats {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{}: {} iterations ({} exact-Hessian, {} QP iterations, {} SOC, {} elastic), \
-             {:.3} s, violation {:.2e}, stationarity {:.2e}, objective {:.6e}",
-            self.status,
-            self.iterations,
-            self.exact_hessian_steps,
-            self.qp_iterations,
-            self.soc_steps,
-            self.elastic_steps,
-            self.wall_time_s,
-            self.constraint_violation,
-            self.stationarity,
-            self.objective
-        )
     }
 }
 

@@ -12,9 +12,9 @@
 mod common;
 
 use a1_model::{A1Params, Leg, PlanarModel, Poses, QVec};
+use gait_optimizer::model::{GaitModel, NQ};
+use gait_optimizer::problem::StandingPose;
 use gaits::gait::{GaitKind, INTEGRATION};
-use gaits::model::{GaitModel, NQ};
-use gaits::problem::StandingPose;
 use nalgebra::{SymmetricEigen, Vector2};
 
 const TOL_FEAS: f64 = 1e-8;

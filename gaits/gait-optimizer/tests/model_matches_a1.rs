@@ -1,10 +1,10 @@
-//! The optimizer's generic formulation ([`gaits::model`]) against `a1-model`'s CRBA/RNEA and
+//! The optimizer's generic formulation ([`gait_optimizer::model`]) against `a1-model`'s CRBA/RNEA and
 //! kinematics at random states. Both are exact formulations of the same tree evaluated in
 //! different operation orders, so they agree to rounding: 1e-12 relative to the magnitudes
 //! involved (forces up to ~1e3 N, so ~1e-10 absolute is allowed there).
 
 use a1_model::{Leg, PlanarModel, Poses, QVec};
-use gaits::model::{GaitModel, NQ};
+use gait_optimizer::model::{GaitModel, NQ};
 
 /// Deterministic xorshift so the test states are reproducible.
 struct Rng(u64);

@@ -4,7 +4,7 @@
 //!
 //! The replay is plant-agnostic ([`ReplayPlant`]); the tests drive the
 //! `fmu-plant` physics with it (`tests/plant_replay.rs`,
-//! `cargo run --release -p gaits --example replay`).
+//! `cargo run --release -p gait-optimizer --example replay`).
 //!
 //! # Reference and control law
 //!
@@ -12,7 +12,7 @@
 //! or the start gait then the periodic gait) so that the rear feet, which land
 //! one front-leg phase after the front feet, land inside the timeline too.
 //! The gaits satisfy central differences on a 10 ms grid
-//! ([`crate::transcription`], [`crate::gait`]): `q_k` is the configuration at
+//! ([`crate::transcription`], [`gaits::gait`]): `q_k` is the configuration at
 //! `t_k`, `q̇_k` the mean velocity of the step before it (the velocity at
 //! `t_k − dt/2`), and `τ_k` acts over `[t_k − dt/2, t_k + dt/2]`. The replay
 //! samples exactly that, at every control instant `t`:
@@ -59,8 +59,8 @@ use std::fmt;
 
 use thiserror::Error;
 
-use crate::gait::{Gait, GaitKind};
 use crate::model::{GaitModel, NJ, NQ};
+use gaits::gait::{Gait, GaitKind};
 
 /// Joint PD gains per sagittal joint (both motors of a pair).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,9 +1,9 @@
-//! `cargo bench -p gaits`: iterations and wall time per periodic library gait,
+//! `cargo bench -p gait-optimizer`: iterations and wall time per periodic library gait,
 //! from the simple initial guess and warm-started from the neighbouring gait.
 
-use gaits::generate::{bench, BenchRow};
-use gaits::model::GaitModel;
-use gaits::sqp::SqpSettings;
+use gait_optimizer::generate::{bench, BenchRow};
+use gait_optimizer::model::GaitModel;
+use gait_optimizer::sqp::SqpSettings;
 
 fn main() {
     let model = GaitModel::nominal();

@@ -4,11 +4,11 @@
 //! balances them near 1e-9 relative, so agreement is asserted to 1e-6 relative
 //! to the magnitude of the compared vectors.
 
-use gaits::model::GaitModel;
-use gaits::problem::GaitSpec;
-use gaits::sparse::Pattern;
-use gaits::sqp::Nlp;
-use gaits::transcription::Transcription;
+use gait_optimizer::model::GaitModel;
+use gait_optimizer::problem::GaitSpec;
+use gait_optimizer::sparse::Pattern;
+use gait_optimizer::sqp::Nlp;
+use gait_optimizer::transcription::Transcription;
 
 struct Rng(u64);
 impl Rng {

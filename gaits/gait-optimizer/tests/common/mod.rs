@@ -3,9 +3,9 @@
 
 pub mod plant;
 
+use gait_optimizer::model::GaitModel;
 use gaits::gait::{Gait, GaitKind};
 use gaits::library::Library;
-use gaits::model::GaitModel;
 
 /// Every gait file of the checked-in library, loaded against the current model.
 pub fn stored_gaits() -> Vec<(String, Gait)> {
@@ -20,7 +20,7 @@ pub fn stored_gaits() -> Vec<(String, Gait)> {
     paths
         .into_iter()
         .map(|p| {
-            let g = Gait::load(&p, &model).unwrap_or_else(|e| panic!("{e}"));
+            let g = Gait::load(&p, &model.params).unwrap_or_else(|e| panic!("{e}"));
             (p.display().to_string(), g)
         })
         .collect()
@@ -29,5 +29,5 @@ pub fn stored_gaits() -> Vec<(String, Gait)> {
 /// The stored gait of `kind` and distance `d`.
 pub fn stored(kind: GaitKind, d: f64) -> Gait {
     let path = Library::default_dir().join(Gait::file_name(kind, d));
-    Gait::load(&path, &GaitModel::nominal()).unwrap_or_else(|e| panic!("{e}"))
+    Gait::load(&path, &GaitModel::nominal().params).unwrap_or_else(|e| panic!("{e}"))
 }
