@@ -398,6 +398,89 @@ struct HessianChoice {
     bound_target: Vec<f64>,
 }
 
+/// Everything a solve carries from one iteration to the next.
+struct SolveState {
+    /// The iterate and its multipliers (equalities, then inequalities).
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Objective and constraints at `x`, and at the line search's trial point.
+    cur: Point,
+    trial: Point,
+    /// Derivative values at `x` (structure order).
+    grad: Vec<f64>,
+    jac: Vec<f64>,
+    hess: Vec<f64>,
+    /// Fixed variables (`l = u`), whose multipliers are free.
+    fixed: Vec<usize>,
+    /// Bound multipliers of the previous QP, per candidate.
+    zb_prev: Vec<f64>,
+    /// Gradient of the augmented bound term of the previous exact step, the
+    /// number of bound rows of its QP, and whether the step taken from it was
+    /// a full (possibly corrected) QP step.
+    bound_grad: Vec<f64>,
+    n_bound_rows: usize,
+    full_prev: bool,
+    /// ℓ1 merit penalty `ν`.
+    penalty: f64,
+    /// Proximal weight `ρ`.
+    prox: f64,
+    /// Augmented-Lagrangian weight σ and inertia correction δ of the last
+    /// exact Hessian (δ = 0: none needed).
+    sigma: f64,
+    delta: f64,
+    /// Damping floor of δ after rejected exact steps, and whether the next
+    /// iteration retries the exact Hessian with it.
+    exact_damping: f64,
+    exact_retry: bool,
+    /// Max-norm of the last step, for the working set's reach.
+    last_step: f64,
+    /// Consecutive full steps.
+    full_steps: usize,
+    /// Violation below which the exact Hessian is tried; tightened each time
+    /// an exact step needs a shortened line search.
+    switch: f64,
+    /// Trust warm-start multipliers enough for the exact Hessian from the start.
+    trust_warm: bool,
+    /// The last QP's layout, reused while the working set does not change.
+    layout: Option<QpLayout>,
+    stats: SolveStats,
+}
+
+/// Why a solve ends, and the multipliers to report if they are not the
+/// iterate's (the converged QP's).
+struct Stop {
+    status: ExitStatus,
+    y: Option<Vec<f64>>,
+}
+
+impl Stop {
+    fn new(status: ExitStatus) -> Self {
+        Self { status, y: None }
+    }
+}
+
+/// The QP of one iteration, solved.
+struct QpOutcome {
+    /// The clarabel solver, kept for the second-order corrections.
+    solver: DefaultSolver<f64>,
+    step: QpStep,
+    /// Solved in elastic mode.
+    elastic: bool,
+    /// With the augmented exact Hessian (false after a fallback to the PSD one).
+    exact: bool,
+}
+
+/// KKT measures at the iterate with the QP's multipliers.
+#[derive(Clone, Copy)]
+struct Kkt {
+    viol_inf: f64,
+    viol1: f64,
+    stat: f64,
+    compl: f64,
+    /// Max-norm of the QP step.
+    dnorm: f64,
+}
+
 /// Sparse SQP solver bound to one NLP.
 pub struct Sqp<'a> {
     nlp: &'a dyn Nlp,
@@ -586,59 +669,71 @@ impl<'a> Sqp<'a> {
 
     /// Solves from `x0` with initial multipliers `y0` (e.g. those of a
     /// neighbouring problem's solution; ignored if their length differs).
+    ///
+    /// Each iteration is the sequence of named steps of [`Self::iterate`];
+    /// everything carried from one iteration to the next is in [`SolveState`].
     pub fn solve_warm(&mut self, x0: &[f64], y0: Option<&[f64]>) -> Solution {
         let start = Instant::now();
+        let mut st = self.initial_state(x0, y0);
+        let stop = match self.iterate(&mut st) {
+            Ok(()) => self.iteration_limit(&mut st),
+            Err(stop) => stop,
+        };
+        let mut stats = st.stats;
+        stats.status = stop.status;
+        stats.wall_time_s = start.elapsed().as_secs_f64();
+        Solution {
+            x: st.x,
+            y: stop.y.unwrap_or(st.y),
+            stats,
+        }
+    }
+
+    /// The iterations: evaluate, test the previous multipliers, build the QP,
+    /// solve it, test convergence, line search (with second-order
+    /// corrections), take the step. `Ok` when the iteration limit is reached.
+    fn iterate(&mut self, st: &mut SolveState) -> Result<(), Stop> {
+        if !st.cur.f.is_finite() || !all_finite(&st.cur.cons) {
+            return Err(Stop::new(ExitStatus::NonFinite));
+        }
+        for it in 0..self.settings.max_iter {
+            st.stats.iterations = it;
+            self.evaluate(st)?;
+            if st.full_prev {
+                self.test_previous_multipliers(st, it)?;
+            }
+            let (ineq, bounds) = self.working_set(st);
+            let (choice, q) = self.build_qp(st)?;
+            let mut qp = self.solve_qp(st, ineq, bounds, &choice, &q)?;
+            let kkt = self.kkt_with_qp_multipliers(st, &qp, &choice);
+            self.report_iteration(st, it, &qp, &choice, &kkt);
+            self.convergence_test(&qp, &kkt)?;
+            let (alpha, xt) = self.line_search(st, &mut qp, &kkt)?;
+            self.take_step(st, qp, alpha, xt);
+            st.stats.iterations = it + 1;
+        }
+        Ok(())
+    }
+
+    /// The state at `x0` (clamped into the bounds) before the first iteration.
+    fn initial_state(&self, x0: &[f64], y0: Option<&[f64]>) -> SolveState {
         let nlp = self.nlp;
         let dims = nlp.dims();
         let m = dims.m_eq + dims.m_in;
         let (lo, hi) = nlp.bounds();
-        let s = self.settings.clone();
+        let s = &self.settings;
         let mut x = x0.to_vec();
         clamp(&mut x, lo, hi);
-        let mut y = match y0 {
+        let y = match y0 {
             Some(v) if v.len() == m => v.to_vec(),
             _ => vec![0.0; m],
         };
-        // Bound multipliers of the previous QP, per candidate.
-        let mut zb_prev = vec![0.0; self.candidates.len()];
-        // Gradient of the augmented bound term of the previous exact step,
-        // the number of bound rows of its QP, and whether the step taken from
-        // it was a full (possibly corrected) QP step.
-        let mut bound_grad = vec![0.0; dims.n];
-        let mut n_bound_rows = 0usize;
-        let mut full_prev = false;
-        let fixed: Vec<usize> = (0..dims.n).filter(|&i| lo[i] == hi[i]).collect();
         let mut cur = Point {
-            f: nlp.eval(&x, &mut vec![0.0; m]),
-            cons: vec![0.0; m],
-        };
-        cur.f = nlp.eval(&x, &mut cur.cons);
-        let mut grad = vec![0.0; dims.n];
-        let jac_structure = nlp.jacobian_structure();
-        let mut jac = vec![0.0; jac_structure.len()];
-        let nh = nlp.hessian_structure().len();
-        let mut hess = vec![0.0; nh];
-        let mut trial = Point {
             f: 0.0,
             cons: vec![0.0; m],
         };
-        let mut penalty: f64 = 1.0;
-        let mut prox = s.prox_init;
-        let mut sigma: f64 = 1e-2;
-        // Inertia correction δ of the last exact Hessian (0: none needed).
-        let mut delta: f64 = 0.0;
-        // Damping floor of δ after rejected exact steps, and whether the next
-        // iteration retries the exact Hessian with it.
-        let mut exact_damping: f64 = 0.0;
-        let mut exact_retry = false;
-        let mut last_step = f64::INFINITY;
-        let mut full_steps = 0usize;
-        // Violation below which the exact Hessian is tried; tightened each
-        // time an exact step needs a shortened line search.
-        let mut switch = s.exact_switch;
-        let mut trust_warm = y0.is_some() && s.exact_on_warm_start;
-        let mut layout: Option<QpLayout> = None;
-        let mut stats = SolveStats {
+        cur.f = nlp.eval(&x, &mut cur.cons);
+        let stats = SolveStats {
             status: ExitStatus::MaxIterations,
             iterations: 0,
             qp_iterations: 0,
@@ -650,499 +745,652 @@ impl<'a> Sqp<'a> {
             stationarity: f64::INFINITY,
             objective: cur.f,
         };
-        let finish = |mut stats: SolveStats, x: Vec<f64>, y: Vec<f64>| {
-            stats.wall_time_s = start.elapsed().as_secs_f64();
-            Solution { x, y, stats }
-        };
-        if !cur.f.is_finite() || !all_finite(&cur.cons) {
-            stats.status = ExitStatus::NonFinite;
-            return finish(stats, x, y);
+        SolveState {
+            x,
+            y,
+            cur,
+            trial: Point {
+                f: 0.0,
+                cons: vec![0.0; m],
+            },
+            grad: vec![0.0; dims.n],
+            jac: vec![0.0; nlp.jacobian_structure().len()],
+            hess: vec![0.0; nlp.hessian_structure().len()],
+            fixed: (0..dims.n).filter(|&i| lo[i] == hi[i]).collect(),
+            zb_prev: vec![0.0; self.candidates.len()],
+            bound_grad: vec![0.0; dims.n],
+            n_bound_rows: 0,
+            full_prev: false,
+            penalty: 1.0,
+            prox: s.prox_init,
+            sigma: 1e-2,
+            delta: 0.0,
+            exact_damping: 0.0,
+            exact_retry: false,
+            last_step: f64::INFINITY,
+            full_steps: 0,
+            switch: s.exact_switch,
+            trust_warm: y0.is_some() && s.exact_on_warm_start,
+            layout: None,
+            stats,
         }
-        for it in 0..s.max_iter {
-            stats.iterations = it;
-            nlp.derivatives(&x, &mut grad, &mut jac);
-            if !all_finite(&grad) || !all_finite(&jac) {
-                stats.status = ExitStatus::NonFinite;
-                return finish(stats, x, y);
-            }
-            // After a full step the previous QP's multipliers are first-order
-            // accurate at the new iterate (the QP's own stationarity is
-            // ∇f + Hd + Jᵀy = 0 at the old one, so the residual here is
-            // O(‖d‖²)): if they already satisfy the KKT tolerances, the
-            // solve ends without another QP.
-            if full_prev {
-                let (viol_inf, _) = violation(&cur.cons, dims.m_eq);
-                let bound_z: Vec<(BoundRow, f64)> = self
-                    .candidates
-                    .iter()
-                    .copied()
-                    .zip(zb_prev.iter().copied())
-                    .filter(|&(_, z)| z != 0.0)
-                    .collect();
-                let stat =
-                    self.stationarity(&grad, &jac, &y, &bound_z, &bound_grad, &fixed, n_bound_rows);
-                let mut compl: f64 = 0.0;
-                let mut dual_ok = true;
-                for i in 0..dims.m_in {
-                    let (yi, gi) = (y[dims.m_eq + i], cur.cons[dims.m_eq + i]);
-                    compl = compl.max((yi * gi).abs());
-                    dual_ok &= yi >= -s.tol_compl;
-                }
-                for &(b, z) in &bound_z {
-                    let gap = if b.sign > 0.0 {
-                        hi[b.var] - x[b.var]
-                    } else {
-                        x[b.var] - lo[b.var]
-                    };
-                    compl = compl.max((z * gap).abs());
-                    dual_ok &= z >= -s.tol_compl;
-                }
-                if dual_ok && viol_inf <= s.tol_feas && stat <= s.tol_opt && compl <= s.tol_compl {
-                    stats.constraint_violation = viol_inf;
-                    stats.stationarity = stat;
-                    stats.objective = cur.f;
-                    stats.status = ExitStatus::Converged;
-                    if s.verbose {
-                        eprintln!(
-                            "it {it:3} f {:.6e} viol {viol_inf:.2e} stat {stat:.2e} compl {compl:.1e} \
-                             (previous QP's multipliers)",
-                            cur.f
-                        );
-                    }
-                    return finish(stats, x, y);
-                }
-            }
-            // Row norms of the inequality Jacobian, for the working set.
-            let mut row_l1 = vec![0.0; m];
-            for (&(r, _), v) in jac_structure.iter().zip(&jac) {
-                row_l1[r] += v.abs();
-            }
-            let reach = (2.0 * last_step).max(1e-3);
-            // An interior-point QP leaves tiny positive multipliers on inactive
-            // rows; only clearly positive ones mark active rows.
-            let act = 1e-7 * amax(&y).max(1.0);
-            let mut ineq: Vec<usize> = (0..dims.m_in)
-                .filter(|&i| {
-                    let r = dims.m_eq + i;
-                    y[r] > act || cur.cons[r] + row_l1[r] * reach >= 0.0
-                })
-                .collect();
-            let mut bounds: Vec<BoundRow> = self
-                .candidates
-                .iter()
-                .enumerate()
-                .filter(|&(k, b)| {
-                    let gap = if b.sign > 0.0 {
-                        hi[b.var] - x[b.var]
-                    } else {
-                        x[b.var] - lo[b.var]
-                    };
-                    zb_prev[k] > act || gap <= reach
-                })
-                .map(|(_, b)| *b)
-                .collect();
+    }
 
-            // The exact Hessian only pays near a solution: far from one its
-            // indefinite curvature and stale multipliers give poor steps.
-            let near = trust_warm
-                || (violation(&cur.cons, dims.m_eq).0 <= switch
-                    && (full_steps >= 2 || exact_retry));
-            let choice = self.choose_hessian(
-                &x,
-                &y,
-                &cur.cons,
-                &jac,
-                &zb_prev,
-                prox,
-                near,
-                exact_damping,
-                &mut sigma,
-                &mut delta,
-                &mut hess,
-            );
-            let Some(choice) = choice else {
-                stats.status = ExitStatus::NonFinite;
-                return finish(stats, x, y);
-            };
-            if choice.exact {
-                stats.exact_hessian_steps += 1;
-            }
-            let mut q: Vec<f64> = grad
-                .iter()
-                .zip(&choice.q_shift)
-                .map(|(a, b)| a + b)
-                .collect();
-            let p_pat = if choice.exact {
-                self.p_ata.as_ref().unwrap_or(&self.p_plain)
+    /// Evaluate: objective gradient and constraint Jacobian at the iterate.
+    fn evaluate(&self, st: &mut SolveState) -> Result<(), Stop> {
+        self.nlp.derivatives(&st.x, &mut st.grad, &mut st.jac);
+        if !all_finite(&st.grad) || !all_finite(&st.jac) {
+            return Err(Stop::new(ExitStatus::NonFinite));
+        }
+        Ok(())
+    }
+
+    /// Convergence test with the previous QP's multipliers, after a full step.
+    /// They are first-order accurate at the new iterate (the QP's own
+    /// stationarity is ∇f + Hd + Jᵀy = 0 at the old one, so the residual here
+    /// is O(‖d‖²)): if they already satisfy the KKT tolerances, the solve
+    /// ends without another QP.
+    fn test_previous_multipliers(&self, st: &mut SolveState, it: usize) -> Result<(), Stop> {
+        let dims = self.nlp.dims();
+        let (lo, hi) = self.nlp.bounds();
+        let s = &self.settings;
+        let (viol_inf, _) = violation(&st.cur.cons, dims.m_eq);
+        let bound_z: Vec<(BoundRow, f64)> = self
+            .candidates
+            .iter()
+            .copied()
+            .zip(st.zb_prev.iter().copied())
+            .filter(|&(_, z)| z != 0.0)
+            .collect();
+        let stat = self.stationarity(
+            &st.grad,
+            &st.jac,
+            &st.y,
+            &bound_z,
+            &st.bound_grad,
+            &st.fixed,
+            st.n_bound_rows,
+        );
+        let mut compl: f64 = 0.0;
+        let mut dual_ok = true;
+        for i in 0..dims.m_in {
+            let (yi, gi) = (st.y[dims.m_eq + i], st.cur.cons[dims.m_eq + i]);
+            compl = compl.max((yi * gi).abs());
+            dual_ok &= yi >= -s.tol_compl;
+        }
+        for &(b, z) in &bound_z {
+            let gap = if b.sign > 0.0 {
+                hi[b.var] - st.x[b.var]
             } else {
-                &self.p_plain
+                st.x[b.var] - lo[b.var]
             };
-
-            // Solve the QP on the working set, growing it until the step
-            // satisfies every left-out row.
-            let mut elastic = false;
-            let mut use_exact = choice.exact;
-            let mut fallback: Option<HessianChoice> = None;
-            let mut solver;
-            let step;
-            loop {
-                let lay = match layout.take() {
-                    Some(l) if l.same_set(&ineq, &bounds, elastic) => l,
-                    _ => QpLayout::new(nlp, ineq.clone(), bounds.clone(), elastic),
-                };
-                let b = self.rhs(&lay, &x, &cur.cons);
-                let (pp, pv, qq);
-                let el_p;
-                if elastic {
-                    let n_qp = lay.n_qp;
-                    let rebuild = !matches!(&self.p_elastic, Some((n, _)) if *n == n_qp);
-                    if rebuild {
-                        let mut e: Vec<(usize, usize)> = nlp.hessian_structure().to_vec();
-                        e.extend((0..n_qp).map(|i| (i, i)));
-                        self.p_elastic = Some((n_qp, Pattern::new(n_qp, n_qp, &e)));
-                    }
-                    // Elastic mode always uses the PSD approximation.
-                    nlp.hessian(&x, &y, true, &mut hess);
-                    let mut v = hess.clone();
-                    v.extend((0..n_qp).map(|i| if i < dims.n { prox } else { 0.0 }));
-                    pv = v;
-                    let el_pen = (10.0 * penalty).max(100.0);
-                    let mut qv = grad.clone();
-                    qv.resize(n_qp, el_pen);
-                    qq = qv;
-                    el_p = self.p_elastic.as_ref().map(|(_, p)| p.clone());
-                    pp = el_p.as_ref().unwrap_or(&self.p_plain);
-                } else if let (false, Some(fb)) = (use_exact, fallback.as_ref()) {
-                    pv = fb.p_vals.clone();
-                    qq = grad.clone();
-                    pp = &self.p_plain;
-                } else {
-                    pv = choice.p_vals.clone();
-                    qq = q.clone();
-                    pp = p_pat;
-                }
-                let Some(mut sv) = self.setup(&lay, pp, &pv, &qq, &b, &jac) else {
-                    stats.status = ExitStatus::QpFailed("setup".into());
-                    return finish(stats, x, y);
-                };
-                sv.solve();
-                stats.qp_iterations += sv.solution.iterations as usize;
-                let status = sv.solution.status;
-                if !matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
-                    if use_exact {
-                        // The augmented QP is worse conditioned; retry with
-                        // the PSD approximation before anything else.
-                        if s.verbose {
-                            eprintln!("   exact-Hessian QP {status:?}, retrying with the PSD one");
-                        }
-                        use_exact = false;
-                        fallback = self.choose_hessian(
-                            &x, &y, &cur.cons, &jac, &zb_prev, prox, false, 0.0, &mut sigma,
-                            &mut delta, &mut hess,
-                        );
-                        layout = Some(lay);
-                        continue;
-                    }
-                    if elastic {
-                        stats.status = ExitStatus::QpFailed(format!("elastic {status:?}"));
-                        return finish(stats, x, y);
-                    }
-                    if matches!(
-                        status,
-                        SolverStatus::PrimalInfeasible
-                            | SolverStatus::AlmostPrimalInfeasible
-                            | SolverStatus::InsufficientProgress
-                            | SolverStatus::MaxIterations
-                            | SolverStatus::NumericalError
-                    ) {
-                        // Inconsistent linearization: elastic mode on every row.
-                        elastic = true;
-                        stats.elastic_steps += 1;
-                        ineq = (0..dims.m_in).collect();
-                        bounds = self.candidates.clone();
-                        layout = Some(lay);
-                        continue;
-                    }
-                    stats.status = ExitStatus::QpFailed(format!("{status:?}"));
-                    return finish(stats, x, y);
-                }
-                let st = self.extract(&lay, &sv);
-                // Left-out rows violated by the step join the working set.
-                let mut jd = vec![0.0; m];
-                Pattern::mul_add(jac_structure, &jac, &st.d, &mut jd);
-                let tol = s.qp_tol;
-                let mut inc = vec![false; dims.m_in];
-                ineq.iter().for_each(|&i| inc[i] = true);
-                let mut grew = false;
-                for i in 0..dims.m_in {
-                    if !inc[i] && cur.cons[dims.m_eq + i] + jd[dims.m_eq + i] > tol {
-                        inc[i] = true;
-                        grew = true;
-                    }
-                }
-                let mut new_bounds = Vec::new();
-                for b in &self.candidates {
-                    let i = b.var;
-                    let inside = if b.sign > 0.0 {
-                        x[i] + st.d[i] <= hi[i] + tol
-                    } else {
-                        x[i] + st.d[i] >= lo[i] - tol
-                    };
-                    if bounds.contains(b) || !inside {
-                        new_bounds.push(*b);
-                        grew |= !bounds.contains(b);
-                    }
-                }
-                if grew && !elastic {
-                    ineq = (0..dims.m_in).filter(|&i| inc[i]).collect();
-                    bounds = new_bounds;
-                    layout = Some(lay);
-                    continue;
-                }
-                let mut st = st;
-                if use_exact {
-                    // The augmented term's gradient belongs to the
-                    // multipliers: y_r += σ w_r (J_r d + c_r).
-                    for (r, yr) in st.y.iter_mut().enumerate() {
-                        let w = choice.row_weight[r];
-                        if w != 0.0 {
-                            *yr += w * (jd[r] + cur.cons[r]);
-                        }
-                    }
-                }
-                solver = sv;
-                step = st;
-                layout = Some(lay);
-                break;
-            }
-            let Some(lay) = layout.as_ref() else {
-                unreachable!("the QP loop leaves a layout")
-            };
-            // Bound multipliers per candidate for the next working set.
-            zb_prev.iter_mut().for_each(|z| *z = 0.0);
-            for (k, b) in lay.bounds.iter().enumerate() {
-                if let Some(c) = self.candidates.iter().position(|cb| cb == b) {
-                    zb_prev[c] = step.zb[k];
-                }
-            }
-
-            // KKT measures at x with the QP multipliers. The augmented
-            // bound term's gradient σ(d_i − target_i) acts as a bound
-            // multiplier and is kept for the test at the next iterate.
-            bound_grad.iter_mut().for_each(|g| *g = 0.0);
-            if use_exact {
-                for (i, g) in bound_grad.iter_mut().enumerate() {
-                    let w = choice.bound_weight[i];
-                    if w != 0.0 {
-                        *g = w * (step.d[i] - choice.bound_target[i]);
-                    }
-                }
-            }
-            let bound_z: Vec<(BoundRow, f64)> = lay
-                .bounds
-                .iter()
-                .copied()
-                .zip(step.zb.iter().copied())
-                .collect();
-            n_bound_rows = lay.bounds.len();
-            let stat = self.stationarity(
-                &grad,
-                &jac,
-                &step.y,
-                &bound_z,
-                &bound_grad,
-                &lay.fixed,
-                n_bound_rows,
-            );
-            let (viol_inf, viol1) = violation(&cur.cons, dims.m_eq);
-            let mut compl: f64 = 0.0;
-            for i in 0..dims.m_in {
-                compl = compl.max((step.y[dims.m_eq + i] * cur.cons[dims.m_eq + i]).abs());
-            }
-            stats.constraint_violation = viol_inf;
-            stats.stationarity = stat;
-            stats.objective = cur.f;
-            let dnorm = amax(&step.d);
+            compl = compl.max((z * gap).abs());
+            dual_ok &= z >= -s.tol_compl;
+        }
+        if dual_ok && viol_inf <= s.tol_feas && stat <= s.tol_opt && compl <= s.tol_compl {
+            st.stats.constraint_violation = viol_inf;
+            st.stats.stationarity = stat;
+            st.stats.objective = st.cur.f;
             if s.verbose {
                 eprintln!(
                     "it {it:3} f {:.6e} viol {viol_inf:.2e} stat {stat:.2e} compl {compl:.1e} \
-                     |d| {dnorm:.2e} rho {prox:.0e} nu {penalty:.1e} {} rows {}+{} qp {}{}",
-                    cur.f,
-                    if choice.exact {
-                        format!("exact σ {sigma:.0e} δ {delta:.0e}")
-                    } else {
-                        "psd".into()
-                    },
-                    lay.ineq.len(),
-                    lay.bounds.len(),
-                    solver.solution.iterations,
-                    if elastic { " elastic" } else { "" }
+                     (previous QP's multipliers)",
+                    st.cur.f
                 );
             }
-            if !elastic && viol_inf <= s.tol_feas && stat <= s.tol_opt && compl <= s.tol_compl {
-                stats.status = ExitStatus::Converged;
-                return finish(stats, x, step.y);
-            }
-            if elastic && dnorm <= 1e-12 && step.lin_viol > s.tol_feas {
-                stats.status = ExitStatus::LocallyInfeasible;
-                return finish(stats, x, y);
-            }
+            return Err(Stop::new(ExitStatus::Converged));
+        }
+        Ok(())
+    }
 
-            // ℓ1 merit line search.
-            penalty = penalty.max(1.1 * amax(&step.y) + 1e-8);
-            let phi = |p: &Point, nu: f64| p.f + nu * violation(&p.cons, dims.m_eq).1;
-            let phi0 = phi(&cur, penalty);
-            let gd: f64 = grad.iter().zip(&step.d).map(|(g, d)| g * d).sum();
-            let mut slope = gd + penalty * (step.lin_viol - viol1);
-            if slope >= 0.0 {
-                // Only possible through QP inexactness; a tiny forced descent
-                // requirement keeps the test meaningful.
-                slope = -1e-12 * (1.0 + phi0.abs());
+    /// The working set: inequality and bound rows that are active or can
+    /// become active within twice the last step.
+    fn working_set(&self, st: &SolveState) -> (Vec<usize>, Vec<BoundRow>) {
+        let dims = self.nlp.dims();
+        let (lo, hi) = self.nlp.bounds();
+        let m = dims.m_eq + dims.m_in;
+        // Row norms of the inequality Jacobian.
+        let mut row_l1 = vec![0.0; m];
+        for (&(r, _), v) in self.nlp.jacobian_structure().iter().zip(&st.jac) {
+            row_l1[r] += v.abs();
+        }
+        let reach = (2.0 * st.last_step).max(1e-3);
+        // An interior-point QP leaves tiny positive multipliers on inactive
+        // rows; only clearly positive ones mark active rows.
+        let act = 1e-7 * amax(&st.y).max(1.0);
+        let ineq: Vec<usize> = (0..dims.m_in)
+            .filter(|&i| {
+                let r = dims.m_eq + i;
+                st.y[r] > act || st.cur.cons[r] + row_l1[r] * reach >= 0.0
+            })
+            .collect();
+        let bounds: Vec<BoundRow> = self
+            .candidates
+            .iter()
+            .enumerate()
+            .filter(|&(k, b)| {
+                let gap = if b.sign > 0.0 {
+                    hi[b.var] - st.x[b.var]
+                } else {
+                    st.x[b.var] - lo[b.var]
+                };
+                st.zb_prev[k] > act || gap <= reach
+            })
+            .map(|(_, b)| *b)
+            .collect();
+        (ineq, bounds)
+    }
+
+    /// Build the QP: its Hessian (exact near a solution, else the PSD
+    /// approximation) and linear term.
+    fn build_qp(&self, st: &mut SolveState) -> Result<(HessianChoice, Vec<f64>), Stop> {
+        let m_eq = self.nlp.dims().m_eq;
+        // The exact Hessian only pays near a solution: far from one its
+        // indefinite curvature and stale multipliers give poor steps.
+        let near = st.trust_warm
+            || (violation(&st.cur.cons, m_eq).0 <= st.switch
+                && (st.full_steps >= 2 || st.exact_retry));
+        let choice = self.choose_hessian(
+            &st.x,
+            &st.y,
+            &st.cur.cons,
+            &st.jac,
+            &st.zb_prev,
+            st.prox,
+            near,
+            st.exact_damping,
+            &mut st.sigma,
+            &mut st.delta,
+            &mut st.hess,
+        );
+        let Some(choice) = choice else {
+            return Err(Stop::new(ExitStatus::NonFinite));
+        };
+        if choice.exact {
+            st.stats.exact_hessian_steps += 1;
+        }
+        let q: Vec<f64> = st
+            .grad
+            .iter()
+            .zip(&choice.q_shift)
+            .map(|(a, b)| a + b)
+            .collect();
+        Ok((choice, q))
+    }
+
+    /// Solve the QP on the working set, growing it until the step satisfies
+    /// every left-out row; an exact-Hessian QP clarabel cannot solve is redone
+    /// with the PSD approximation, an inconsistent one in elastic mode.
+    fn solve_qp(
+        &mut self,
+        st: &mut SolveState,
+        mut ineq: Vec<usize>,
+        mut bounds: Vec<BoundRow>,
+        choice: &HessianChoice,
+        q: &[f64],
+    ) -> Result<QpOutcome, Stop> {
+        let nlp = self.nlp;
+        let dims = nlp.dims();
+        let m = dims.m_eq + dims.m_in;
+        let (lo, hi) = nlp.bounds();
+        let jac_structure = nlp.jacobian_structure();
+        let verbose = self.settings.verbose;
+        let tol = self.settings.qp_tol;
+        let p_pat = if choice.exact {
+            self.p_ata.as_ref().unwrap_or(&self.p_plain)
+        } else {
+            &self.p_plain
+        };
+        let mut elastic = false;
+        let mut use_exact = choice.exact;
+        let mut fallback: Option<HessianChoice> = None;
+        loop {
+            let lay = match st.layout.take() {
+                Some(l) if l.same_set(&ineq, &bounds, elastic) => l,
+                _ => QpLayout::new(nlp, ineq.clone(), bounds.clone(), elastic),
+            };
+            let b = self.rhs(&lay, &st.x, &st.cur.cons);
+            let (pp, pv, qq);
+            let el_p;
+            if elastic {
+                let n_qp = lay.n_qp;
+                let rebuild = !matches!(&self.p_elastic, Some((n, _)) if *n == n_qp);
+                if rebuild {
+                    let mut e: Vec<(usize, usize)> = nlp.hessian_structure().to_vec();
+                    e.extend((0..n_qp).map(|i| (i, i)));
+                    self.p_elastic = Some((n_qp, Pattern::new(n_qp, n_qp, &e)));
+                }
+                // Elastic mode always uses the PSD approximation.
+                nlp.hessian(&st.x, &st.y, true, &mut st.hess);
+                let mut v = st.hess.clone();
+                v.extend((0..n_qp).map(|i| if i < dims.n { st.prox } else { 0.0 }));
+                pv = v;
+                let el_pen = (10.0 * st.penalty).max(100.0);
+                let mut qv = st.grad.clone();
+                qv.resize(n_qp, el_pen);
+                qq = qv;
+                el_p = self.p_elastic.as_ref().map(|(_, p)| p.clone());
+                pp = el_p.as_ref().unwrap_or(&self.p_plain);
+            } else if let (false, Some(fb)) = (use_exact, fallback.as_ref()) {
+                pv = fb.p_vals.clone();
+                qq = st.grad.clone();
+                pp = &self.p_plain;
+            } else {
+                pv = choice.p_vals.clone();
+                qq = q.to_vec();
+                pp = p_pat;
             }
-            let eta = 1e-4;
-            let mut alpha = 1.0;
-            let mut accepted = false;
-            let mut xt = vec![0.0; dims.n];
-            let mut soc_tried = false;
-            while alpha >= 1e-10 {
-                for i in 0..dims.n {
-                    xt[i] = x[i] + alpha * step.d[i];
-                }
-                clamp(&mut xt, lo, hi);
-                trial.f = nlp.eval(&xt, &mut trial.cons);
-                let ok_val = trial.f.is_finite() && all_finite(&trial.cons);
-                if ok_val && phi(&trial, penalty) <= phi0 + eta * alpha * slope {
-                    accepted = true;
-                    break;
-                }
-                // Between points that are both feasible to tolerance the
-                // penalty term only carries round-off (ν times a sum of
-                // ~1e-12 residuals can exceed the objective decrease), so
-                // there the Armijo test is made on f alone.
-                let noise = 10.0 * f64::EPSILON * cur.f.abs().max(1.0);
-                if ok_val
-                    && viol_inf <= s.tol_feas
-                    && violation(&trial.cons, dims.m_eq).0 <= s.tol_feas
-                    && trial.f <= cur.f + eta * alpha * gd.min(0.0) + noise
-                {
-                    accepted = true;
-                    break;
-                }
-                if alpha == 1.0 && !soc_tried && !elastic && ok_val {
-                    soc_tried = true;
-                    // Second-order corrections: re-solve with the constraint
-                    // values at the last trial point, linearized back to x
-                    // (c_soc = c(x + d_p) − J d_p, so that J d_{p+1} + c_soc = 0
-                    // is a chord step on c(x + d) = 0), at most `max_soc`
-                    // times and while each reduces the violation.
-                    let mut d_p = step.d.clone();
-                    let mut c_p = trial.cons.clone();
-                    let mut theta_p = violation(&c_p, dims.m_eq).1;
-                    for _ in 0..s.max_soc {
-                        let mut shifted = c_p.clone();
-                        let mut jd = vec![0.0; m];
-                        Pattern::mul_add(jac_structure, &jac, &d_p, &mut jd);
-                        for i in 0..m {
-                            shifted[i] -= jd[i];
-                        }
-                        let b = self.rhs(lay, &x, &shifted);
-                        if solver.update_b(&b).is_err() {
-                            break;
-                        }
-                        solver.solve();
-                        stats.qp_iterations += solver.solution.iterations as usize;
-                        if !matches!(
-                            solver.solution.status,
-                            SolverStatus::Solved | SolverStatus::AlmostSolved
-                        ) {
-                            break;
-                        }
-                        let corr = self.extract(lay, &solver);
-                        let mut xs = vec![0.0; dims.n];
-                        for i in 0..dims.n {
-                            xs[i] = x[i] + corr.d[i];
-                        }
-                        clamp(&mut xs, lo, hi);
-                        let mut pt = Point {
-                            f: 0.0,
-                            cons: vec![0.0; m],
-                        };
-                        pt.f = nlp.eval(&xs, &mut pt.cons);
-                        if !(pt.f.is_finite() && all_finite(&pt.cons)) {
-                            break;
-                        }
-                        let theta = violation(&pt.cons, dims.m_eq).1;
-                        if phi(&pt, penalty) <= phi0 + eta * slope {
-                            xt = xs;
-                            trial = pt;
-                            stats.soc_steps += 1;
-                            accepted = true;
-                            break;
-                        }
-                        if theta > s.soc_contraction * theta_p {
-                            break;
-                        }
-                        theta_p = theta;
-                        d_p = corr.d;
-                        c_p = pt.cons;
+            let Some(mut sv) = self.setup(&lay, pp, &pv, &qq, &b, &st.jac) else {
+                return Err(Stop::new(ExitStatus::QpFailed("setup".into())));
+            };
+            sv.solve();
+            st.stats.qp_iterations += sv.solution.iterations as usize;
+            let status = sv.solution.status;
+            if !matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+                if use_exact {
+                    // The augmented QP is worse conditioned; retry with
+                    // the PSD approximation before anything else.
+                    if verbose {
+                        eprintln!("   exact-Hessian QP {status:?}, retrying with the PSD one");
                     }
-                    if accepted {
-                        break;
+                    use_exact = false;
+                    fallback = self.choose_hessian(
+                        &st.x,
+                        &st.y,
+                        &st.cur.cons,
+                        &st.jac,
+                        &st.zb_prev,
+                        st.prox,
+                        false,
+                        0.0,
+                        &mut st.sigma,
+                        &mut st.delta,
+                        &mut st.hess,
+                    );
+                    st.layout = Some(lay);
+                    continue;
+                }
+                if elastic {
+                    return Err(Stop::new(ExitStatus::QpFailed(format!(
+                        "elastic {status:?}"
+                    ))));
+                }
+                if matches!(
+                    status,
+                    SolverStatus::PrimalInfeasible
+                        | SolverStatus::AlmostPrimalInfeasible
+                        | SolverStatus::InsufficientProgress
+                        | SolverStatus::MaxIterations
+                        | SolverStatus::NumericalError
+                ) {
+                    // Inconsistent linearization: elastic mode on every row.
+                    elastic = true;
+                    st.stats.elastic_steps += 1;
+                    ineq = (0..dims.m_in).collect();
+                    bounds = self.candidates.clone();
+                    st.layout = Some(lay);
+                    continue;
+                }
+                return Err(Stop::new(ExitStatus::QpFailed(format!("{status:?}"))));
+            }
+            let mut step = self.extract(&lay, &sv);
+            // Left-out rows violated by the step join the working set.
+            let mut jd = vec![0.0; m];
+            Pattern::mul_add(jac_structure, &st.jac, &step.d, &mut jd);
+            let mut inc = vec![false; dims.m_in];
+            ineq.iter().for_each(|&i| inc[i] = true);
+            let mut grew = false;
+            for i in 0..dims.m_in {
+                if !inc[i] && st.cur.cons[dims.m_eq + i] + jd[dims.m_eq + i] > tol {
+                    inc[i] = true;
+                    grew = true;
+                }
+            }
+            let mut new_bounds = Vec::new();
+            for b in &self.candidates {
+                let i = b.var;
+                let inside = if b.sign > 0.0 {
+                    st.x[i] + step.d[i] <= hi[i] + tol
+                } else {
+                    st.x[i] + step.d[i] >= lo[i] - tol
+                };
+                if bounds.contains(b) || !inside {
+                    new_bounds.push(*b);
+                    grew |= !bounds.contains(b);
+                }
+            }
+            if grew && !elastic {
+                ineq = (0..dims.m_in).filter(|&i| inc[i]).collect();
+                bounds = new_bounds;
+                st.layout = Some(lay);
+                continue;
+            }
+            if use_exact {
+                // The augmented term's gradient belongs to the
+                // multipliers: y_r += σ w_r (J_r d + c_r).
+                for (r, yr) in step.y.iter_mut().enumerate() {
+                    let w = choice.row_weight[r];
+                    if w != 0.0 {
+                        *yr += w * (jd[r] + st.cur.cons[r]);
                     }
                 }
-                alpha *= 0.5;
             }
-            if !accepted {
-                stats.status = ExitStatus::LineSearchFailed;
-                return finish(stats, x, y);
+            st.layout = Some(lay);
+            return Ok(QpOutcome {
+                solver: sv,
+                step,
+                elastic,
+                exact: use_exact,
+            });
+        }
+    }
+
+    /// KKT measures at the iterate with the QP's multipliers; keeps the bound
+    /// multipliers and the augmented bound term's gradient σ(d_i − target_i)
+    /// (which acts as a bound multiplier) for the next working set and the
+    /// test at the next iterate.
+    fn kkt_with_qp_multipliers(
+        &self,
+        st: &mut SolveState,
+        qp: &QpOutcome,
+        choice: &HessianChoice,
+    ) -> Kkt {
+        let dims = self.nlp.dims();
+        let Some(lay) = st.layout.as_ref() else {
+            unreachable!("solve_qp leaves a layout")
+        };
+        let step = &qp.step;
+        st.zb_prev.iter_mut().for_each(|z| *z = 0.0);
+        for (k, b) in lay.bounds.iter().enumerate() {
+            if let Some(c) = self.candidates.iter().position(|cb| cb == b) {
+                st.zb_prev[c] = step.zb[k];
             }
-            last_step = x
-                .iter()
+        }
+        st.bound_grad.iter_mut().for_each(|g| *g = 0.0);
+        if qp.exact {
+            for (i, g) in st.bound_grad.iter_mut().enumerate() {
+                let w = choice.bound_weight[i];
+                if w != 0.0 {
+                    *g = w * (step.d[i] - choice.bound_target[i]);
+                }
+            }
+        }
+        let bound_z: Vec<(BoundRow, f64)> = lay
+            .bounds
+            .iter()
+            .copied()
+            .zip(step.zb.iter().copied())
+            .collect();
+        st.n_bound_rows = lay.bounds.len();
+        let stat = self.stationarity(
+            &st.grad,
+            &st.jac,
+            &step.y,
+            &bound_z,
+            &st.bound_grad,
+            &lay.fixed,
+            st.n_bound_rows,
+        );
+        let (viol_inf, viol1) = violation(&st.cur.cons, dims.m_eq);
+        let mut compl: f64 = 0.0;
+        for i in 0..dims.m_in {
+            compl = compl.max((step.y[dims.m_eq + i] * st.cur.cons[dims.m_eq + i]).abs());
+        }
+        st.stats.constraint_violation = viol_inf;
+        st.stats.stationarity = stat;
+        st.stats.objective = st.cur.f;
+        Kkt {
+            viol_inf,
+            viol1,
+            stat,
+            compl,
+            dnorm: amax(&step.d),
+        }
+    }
+
+    /// One line per iteration on stderr when `verbose`.
+    fn report_iteration(
+        &self,
+        st: &SolveState,
+        it: usize,
+        qp: &QpOutcome,
+        choice: &HessianChoice,
+        kkt: &Kkt,
+    ) {
+        if !self.settings.verbose {
+            return;
+        }
+        let Some(lay) = st.layout.as_ref() else {
+            return;
+        };
+        let Kkt {
+            viol_inf,
+            stat,
+            compl,
+            dnorm,
+            ..
+        } = *kkt;
+        let (prox, penalty, sigma, delta) = (st.prox, st.penalty, st.sigma, st.delta);
+        eprintln!(
+            "it {it:3} f {:.6e} viol {viol_inf:.2e} stat {stat:.2e} compl {compl:.1e} \
+             |d| {dnorm:.2e} rho {prox:.0e} nu {penalty:.1e} {} rows {}+{} qp {}{}",
+            st.cur.f,
+            if choice.exact {
+                format!("exact σ {sigma:.0e} δ {delta:.0e}")
+            } else {
+                "psd".into()
+            },
+            lay.ineq.len(),
+            lay.bounds.len(),
+            qp.solver.solution.iterations,
+            if qp.elastic { " elastic" } else { "" }
+        );
+    }
+
+    /// Convergence test with the QP's multipliers; an elastic QP that cannot
+    /// reduce the infeasibility ends the solve as locally infeasible.
+    fn convergence_test(&self, qp: &QpOutcome, kkt: &Kkt) -> Result<(), Stop> {
+        let s = &self.settings;
+        if !qp.elastic
+            && kkt.viol_inf <= s.tol_feas
+            && kkt.stat <= s.tol_opt
+            && kkt.compl <= s.tol_compl
+        {
+            return Err(Stop {
+                status: ExitStatus::Converged,
+                y: Some(qp.step.y.clone()),
+            });
+        }
+        if qp.elastic && kkt.dnorm <= 1e-12 && qp.step.lin_viol > s.tol_feas {
+            return Err(Stop::new(ExitStatus::LocallyInfeasible));
+        }
+        Ok(())
+    }
+
+    /// Line search: backtracking Armijo on the ℓ1 merit, with second-order
+    /// corrections of a rejected full step. Returns the step length and the
+    /// accepted point (its values in `st.trial`).
+    fn line_search(
+        &self,
+        st: &mut SolveState,
+        qp: &mut QpOutcome,
+        kkt: &Kkt,
+    ) -> Result<(f64, Vec<f64>), Stop> {
+        let nlp = self.nlp;
+        let dims = nlp.dims();
+        let (lo, hi) = nlp.bounds();
+        let s = &self.settings;
+        st.penalty = st.penalty.max(1.1 * amax(&qp.step.y) + 1e-8);
+        let penalty = st.penalty;
+        let m_eq = dims.m_eq;
+        let phi = |p: &Point, nu: f64| p.f + nu * violation(&p.cons, m_eq).1;
+        let phi0 = phi(&st.cur, penalty);
+        let gd: f64 = st.grad.iter().zip(&qp.step.d).map(|(g, d)| g * d).sum();
+        let mut slope = gd + penalty * (qp.step.lin_viol - kkt.viol1);
+        if slope >= 0.0 {
+            // Only possible through QP inexactness; a tiny forced descent
+            // requirement keeps the test meaningful.
+            slope = -1e-12 * (1.0 + phi0.abs());
+        }
+        let eta = 1e-4;
+        let mut alpha = 1.0;
+        let mut xt = vec![0.0; dims.n];
+        let mut soc_tried = false;
+        while alpha >= 1e-10 {
+            for i in 0..dims.n {
+                xt[i] = st.x[i] + alpha * qp.step.d[i];
+            }
+            clamp(&mut xt, lo, hi);
+            st.trial.f = nlp.eval(&xt, &mut st.trial.cons);
+            let ok_val = st.trial.f.is_finite() && all_finite(&st.trial.cons);
+            if ok_val && phi(&st.trial, penalty) <= phi0 + eta * alpha * slope {
+                return Ok((alpha, xt));
+            }
+            // Between points that are both feasible to tolerance the
+            // penalty term only carries round-off (ν times a sum of
+            // ~1e-12 residuals can exceed the objective decrease), so
+            // there the Armijo test is made on f alone.
+            let noise = 10.0 * f64::EPSILON * st.cur.f.abs().max(1.0);
+            if ok_val
+                && kkt.viol_inf <= s.tol_feas
+                && violation(&st.trial.cons, m_eq).0 <= s.tol_feas
+                && st.trial.f <= st.cur.f + eta * alpha * gd.min(0.0) + noise
+            {
+                return Ok((alpha, xt));
+            }
+            if alpha == 1.0 && !soc_tried && !qp.elastic && ok_val {
+                soc_tried = true;
+                let accept = |p: &Point| phi(p, penalty) <= phi0 + eta * slope;
+                if let Some((xs, pt)) = self.second_order_correction(st, qp, &accept) {
+                    st.trial = pt;
+                    return Ok((alpha, xs));
+                }
+            }
+            alpha *= 0.5;
+        }
+        Err(Stop::new(ExitStatus::LineSearchFailed))
+    }
+
+    /// Second-order corrections of a rejected full step: re-solve with the
+    /// constraint values at the last trial point, linearized back to x
+    /// (c_soc = c(x + d_p) − J d_p, so that J d_{p+1} + c_soc = 0 is a chord
+    /// step on c(x + d) = 0), at most `max_soc` times and while each reduces
+    /// the violation. The first corrected point `accept` takes, if any.
+    fn second_order_correction(
+        &self,
+        st: &mut SolveState,
+        qp: &mut QpOutcome,
+        accept: &dyn Fn(&Point) -> bool,
+    ) -> Option<(Vec<f64>, Point)> {
+        let nlp = self.nlp;
+        let dims = nlp.dims();
+        let m = dims.m_eq + dims.m_in;
+        let (lo, hi) = nlp.bounds();
+        let s = &self.settings;
+        let lay = st.layout.as_ref()?;
+        let solver = &mut qp.solver;
+        let mut d_p = qp.step.d.clone();
+        let mut c_p = st.trial.cons.clone();
+        let mut theta_p = violation(&c_p, dims.m_eq).1;
+        for _ in 0..s.max_soc {
+            let mut shifted = c_p.clone();
+            let mut jd = vec![0.0; m];
+            Pattern::mul_add(nlp.jacobian_structure(), &st.jac, &d_p, &mut jd);
+            for i in 0..m {
+                shifted[i] -= jd[i];
+            }
+            let b = self.rhs(lay, &st.x, &shifted);
+            if solver.update_b(&b).is_err() {
+                return None;
+            }
+            solver.solve();
+            st.stats.qp_iterations += solver.solution.iterations as usize;
+            if !matches!(
+                solver.solution.status,
+                SolverStatus::Solved | SolverStatus::AlmostSolved
+            ) {
+                return None;
+            }
+            let corr = self.extract(lay, solver);
+            let mut xs = vec![0.0; dims.n];
+            for i in 0..dims.n {
+                xs[i] = st.x[i] + corr.d[i];
+            }
+            clamp(&mut xs, lo, hi);
+            let mut pt = Point {
+                f: 0.0,
+                cons: vec![0.0; m],
+            };
+            pt.f = nlp.eval(&xs, &mut pt.cons);
+            if !(pt.f.is_finite() && all_finite(&pt.cons)) {
+                return None;
+            }
+            let theta = violation(&pt.cons, dims.m_eq).1;
+            if accept(&pt) {
+                st.stats.soc_steps += 1;
+                return Some((xs, pt));
+            }
+            if theta > s.soc_contraction * theta_p {
+                return None;
+            }
+            theta_p = theta;
+            d_p = corr.d;
+            c_p = pt.cons;
+        }
+        None
+    }
+
+    /// Take the step of length `alpha` to `xt` (values in `st.trial`) and
+    /// adapt the exact-Hessian damping and the proximal weight to it.
+    fn take_step(&self, st: &mut SolveState, qp: QpOutcome, alpha: f64, mut xt: Vec<f64>) {
+        let s = &self.settings;
+        st.last_step =
+            st.x.iter()
                 .zip(&xt)
                 .fold(0.0f64, |a, (p, q)| a.max((p - q).abs()));
-            std::mem::swap(&mut x, &mut xt);
-            std::mem::swap(&mut cur, &mut trial);
-            y = step.y;
-            full_steps = if alpha == 1.0 { full_steps + 1 } else { 0 };
-            full_prev = alpha == 1.0 && !elastic;
-            if use_exact && alpha < s.exact_min_step {
-                // A rejected exact step: retry with a larger proximal damping
-                // δ (a Levenberg–Marquardt / trust-region shrink of the Newton
-                // step), and only when that is exhausted go back to the PSD
-                // approximation with a tighter switch threshold.
-                if exact_damping < s.exact_damping_max {
-                    exact_damping = (exact_damping * 10.0).max(s.exact_damping_init);
-                    exact_retry = true;
-                } else {
-                    exact_damping = 0.0;
-                    exact_retry = false;
-                    switch *= 0.1;
-                    trust_warm = false;
-                }
-            } else if use_exact {
-                exact_retry = alpha == 1.0 && exact_damping > 0.0;
-                if alpha == 1.0 {
-                    exact_damping *= 0.1;
-                    if exact_damping < s.exact_damping_init {
-                        exact_damping = 0.0;
-                    }
+        std::mem::swap(&mut st.x, &mut xt);
+        std::mem::swap(&mut st.cur, &mut st.trial);
+        st.y = qp.step.y;
+        st.full_steps = if alpha == 1.0 { st.full_steps + 1 } else { 0 };
+        st.full_prev = alpha == 1.0 && !qp.elastic;
+        if qp.exact && alpha < s.exact_min_step {
+            // A rejected exact step: retry with a larger proximal damping
+            // δ (a Levenberg–Marquardt / trust-region shrink of the Newton
+            // step), and only when that is exhausted go back to the PSD
+            // approximation with a tighter switch threshold.
+            if st.exact_damping < s.exact_damping_max {
+                st.exact_damping = (st.exact_damping * 10.0).max(s.exact_damping_init);
+                st.exact_retry = true;
+            } else {
+                st.exact_damping = 0.0;
+                st.exact_retry = false;
+                st.switch *= 0.1;
+                st.trust_warm = false;
+            }
+        } else if qp.exact {
+            st.exact_retry = alpha == 1.0 && st.exact_damping > 0.0;
+            if alpha == 1.0 {
+                st.exact_damping *= 0.1;
+                if st.exact_damping < s.exact_damping_init {
+                    st.exact_damping = 0.0;
                 }
             }
-            prox = if alpha == 1.0 {
-                (prox * 0.1).max(s.prox_min)
-            } else if alpha < 0.1 {
-                (prox * 10.0).min(s.prox_max)
-            } else {
-                prox
-            };
-            q.clear();
-            stats.iterations = it + 1;
         }
-        let (viol_inf, _) = violation(&cur.cons, dims.m_eq);
-        stats.constraint_violation = viol_inf;
-        stats.objective = cur.f;
-        stats.status = ExitStatus::MaxIterations;
-        finish(stats, x, y)
+        st.prox = if alpha == 1.0 {
+            (st.prox * 0.1).max(s.prox_min)
+        } else if alpha < 0.1 {
+            (st.prox * 10.0).min(s.prox_max)
+        } else {
+            st.prox
+        };
+    }
+
+    /// The iteration limit: the statistics of the last iterate.
+    fn iteration_limit(&self, st: &mut SolveState) -> Stop {
+        let (viol_inf, _) = violation(&st.cur.cons, self.nlp.dims().m_eq);
+        st.stats.constraint_violation = viol_inf;
+        st.stats.objective = st.cur.f;
+        Stop::new(ExitStatus::MaxIterations)
     }
 
     /// The exact Hessian with the smallest working augmented-Lagrangian weight
