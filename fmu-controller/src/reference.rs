@@ -9,8 +9,9 @@
 //! and the foot positions, `q̇_k` is the mean velocity of the step *before*
 //! it (the velocity at `t_k − dt/2`), and the torque `τ_k`, the ground forces
 //! `f_k` and the stance of knot `k` act over its window
-//! `[t_k − dt/2, t_k + dt/2)`. Playback samples exactly that, as the gaits'
-//! own plant replay does (`gaits::replay`):
+//! `[t_k − dt/2, t_k + dt/2)`. Playback samples exactly that, with the rule of
+//! [`gaits::sampler`] that the gaits' own plant replay uses too
+//! (`gait_optimizer::replay`):
 //!
 //! * `q(t)` is linear between the knots, `q_k + (t − t_k) q̇_{k+1}`;
 //! * `q̇(t)` is linear between the second-order knot velocities
@@ -47,16 +48,12 @@
 use a1_model::{idx, Centroidal, FootState, JointVec, Leg, PlanarModel, Poses, QVec, Twists};
 use gaits::gait::GaitKind;
 use gaits::library::Reference;
+use gaits::sampler::{knot_velocity, position_before, GaitClock, Span};
 use nalgebra::Vector2;
 use thiserror::Error;
 
 use crate::horizon::ReferenceSample;
 use crate::srb::{srb_state, LegForces};
-
-/// Tolerance on `t / dt` when locating a step, so that a time computed as
-/// `k · 1 ms` lands in the step it names despite its rounding (far below one
-/// 1 ms tick, 1e-7 of a step).
-const GRID_SLACK: f64 = 1e-7;
 
 /// A gait that cannot be played.
 #[derive(Clone, Debug, PartialEq, Error)]
@@ -92,6 +89,7 @@ pub struct Knot {
 }
 
 impl Knot {
+    /// `(1 − w) self + w other`, the order of [`gaits::sampler::lerp`].
     fn lerp(&self, other: &Knot, w: f64) -> Knot {
         let l2 = |a: Vector2<f64>, b: Vector2<f64>| a * (1.0 - w) + b * w;
         Knot {
@@ -139,7 +137,7 @@ pub struct JointReference {
 pub struct GaitPlayback {
     kind: GaitKind,
     distance_m: f64,
-    dt_s: f64,
+    clock: GaitClock,
     prelanding_knots: usize,
     /// The state half a step before the first knot (see the module docs).
     before: Knot,
@@ -172,18 +170,8 @@ impl GaitPlayback {
         if tr.force.len() != n || tr.stance.len() != n {
             return Err(bad("step arrays do not have N entries"));
         }
-        if !(reference.dt_s.is_finite() && reference.dt_s > 0.0) {
-            return Err(bad("knot spacing is not positive"));
-        }
-        // Second-order velocity at each knot from the step means around it.
-        let step_mean = |k: usize| QVec::from(tr.v[k]);
-        let knot_velocity = |k: usize| {
-            if k < n {
-                (step_mean(k) + step_mean(k + 1)) * 0.5
-            } else {
-                (step_mean(n) * 3.0 - step_mean(n - 1)) * 0.5
-            }
-        };
+        let clock =
+            GaitClock::new(reference.dt_s, n).map_err(|_| bad("knot spacing is not positive"))?;
         let derive = |q: QVec, v: QVec| {
             let poses = Poses::new(model, &q);
             let twists = Twists::new(model, &poses, &v);
@@ -200,10 +188,12 @@ impl GaitPlayback {
             }
         };
         let knots = (0..=n)
-            .map(|k| derive(QVec::from(tr.q[k]), knot_velocity(k)))
+            .map(|k| derive(QVec::from(tr.q[k]), QVec::from(knot_velocity(&tr.v, k))))
             .collect();
-        let v0 = step_mean(0);
-        let before = derive(QVec::from(tr.q[0]) - v0 * (0.5 * reference.dt_s), v0);
+        let before = derive(
+            QVec::from(position_before(&tr.q[0], &tr.v[0], reference.dt_s)),
+            QVec::from(tr.v[0]),
+        );
         let steps = (0..n)
             .map(|k| {
                 let f = tr.force[k];
@@ -217,7 +207,7 @@ impl GaitPlayback {
         Ok(Self {
             kind: reference.kind,
             distance_m: reference.distance_m,
-            dt_s: reference.dt_s,
+            clock,
             prelanding_knots,
             before,
             knots,
@@ -237,12 +227,12 @@ impl GaitPlayback {
 
     /// Knot spacing (s).
     pub fn dt_s(&self) -> f64 {
-        self.dt_s
+        self.clock.dt_s()
     }
 
     /// Duration `T = N dt` (s).
     pub fn duration_s(&self) -> f64 {
-        self.steps.len() as f64 * self.dt_s
+        self.steps.len() as f64 * self.dt_s()
     }
 
     /// First knot.
@@ -273,7 +263,7 @@ impl GaitPlayback {
             .steps
             .iter()
             .rposition(|s| s.stance != [false, false])?;
-        Some((last as f64 + 0.5) * self.dt_s)
+        Some((last as f64 + 0.5) * self.dt_s())
     }
 
     /// Start of the pre-landing configuration (2f): the last
@@ -284,7 +274,7 @@ impl GaitPlayback {
             return None;
         }
         let k = self.steps.len().saturating_sub(self.prelanding_knots);
-        Some(k as f64 * self.dt_s)
+        Some(k as f64 * self.dt_s())
     }
 
     /// The first knot with the rear foot on the ground, if the gait begins
@@ -296,18 +286,13 @@ impl GaitPlayback {
             return None;
         }
         let k = self.steps.iter().position(|s| s.stance[1])?;
-        Some(k as f64 * self.dt_s)
+        Some(k as f64 * self.dt_s())
     }
 
     /// Index of the knot whose window `[t_k − dt/2, t_k + dt/2)` holds `t`
     /// (clamped to the grid).
     fn step_index(&self, t_s: f64) -> usize {
-        let s = t_s / self.dt_s + 0.5 + GRID_SLACK;
-        if s.is_nan() || s <= 0.0 {
-            return 0;
-        }
-        // `as` saturates for huge values; min keeps it on the grid.
-        (s.floor() as usize).min(self.steps.len() - 1)
+        self.clock.window(t_s)
     }
 
     /// Scheduled stance `[front, rear]` at `t`.
@@ -318,17 +303,11 @@ impl GaitPlayback {
     /// Knot quantities interpolated linearly at `t` (clamped to
     /// `[−dt/2, T]`, see the module docs).
     pub fn knot_at(&self, t_s: f64) -> Knot {
-        let n = self.steps.len();
-        let s = (t_s / self.dt_s).clamp(-0.5, n as f64);
-        if s.is_nan() {
-            return self.knots[0];
+        match self.clock.span(t_s) {
+            Span::Before { weight } => self.before.lerp(&self.knots[0], weight),
+            Span::Between { knot, weight } => self.knots[knot].lerp(&self.knots[knot + 1], weight),
+            Span::Undefined => self.knots[0],
         }
-        if s < 0.0 {
-            return self.before.lerp(&self.knots[0], 2.0 * (s + 0.5));
-        }
-        let i = (s.floor() as usize).min(n - 1);
-        let w = s - i as f64;
-        self.knots[i].lerp(&self.knots[i + 1], w)
     }
 
     /// The tracker's reference at `t`.
@@ -391,9 +370,9 @@ impl GaitPlayback {
             let a = if k == 0 {
                 t0_s
             } else {
-                ((k as f64 - 0.5) * self.dt_s).max(t0_s)
+                ((k as f64 - 0.5) * self.dt_s()).max(t0_s)
             };
-            let b = ((k as f64 + 0.5) * self.dt_s).min(t1_s);
+            let b = ((k as f64 + 0.5) * self.dt_s()).min(t1_s);
             if k == self.steps.len() - 1 {
                 // The last step also covers everything after the grid (clamp).
                 let b = t1_s;

@@ -13,3 +13,4 @@
 
 pub mod gait;
 pub mod library;
+pub mod sampler;

@@ -15,7 +15,8 @@
 //! ([`crate::transcription`], [`gaits::gait`]): `q_k` is the configuration at
 //! `t_k`, `q̇_k` the mean velocity of the step before it (the velocity at
 //! `t_k − dt/2`), and `τ_k` acts over `[t_k − dt/2, t_k + dt/2]`. The replay
-//! samples exactly that, at every control instant `t`:
+//! samples exactly that with [`gaits::sampler`], the rule the controller's
+//! playback uses too, at every control instant `t`:
 //!
 //! * it starts half a step early, at `t = −dt/2` in the state
 //!   `(q_0 − (dt/2) q̇_0, q̇_0)` (for a periodic gait the feet are then
@@ -25,9 +26,9 @@
 //!   (zero-order hold centred on the knots: the impulse `τ_k dt` lands where
 //!   the scheme puts it; holding it over `[t_k, t_{k+1})` instead delays every
 //!   torque by 5 ms);
-//! * joint reference `q_J,ref(t)` linear between the knots (`q_J,k + (t − t_k)
-//!   q̇_J,k+1`) and `q̇_J,ref(t)` linear between the knot velocities
-//!   `(q̇_J,k + q̇_J,k+1)/2` (the second-order estimate of `q̇(t_k)`; the
+//! * joint reference `q_J,ref(t)` linear between the knots and `q̇_J,ref(t)`
+//!   linear between the knot velocities `(q̇_J,k + q̇_J,k+1)/2` (the
+//!   second-order estimate of `q̇(t_k)`, extrapolated at the last knot; the
 //!   step-mean `q̇_J,k+1` as a rate reference is off by up to `a dt/2` within
 //!   each step, 5 rad/s at the 1000 rad/s² of a take-off, which the D term
 //!   turned into 20 N m of spurious torque);
@@ -57,10 +58,11 @@
 
 use std::fmt;
 
+use gaits::gait::{Gait, GaitKind, Trajectory};
+use gaits::sampler::TrajectorySampler;
 use thiserror::Error;
 
 use crate::model::{GaitModel, NJ, NQ};
-use gaits::gait::{Gait, GaitKind};
 
 /// Joint PD gains per sagittal joint (both motors of a pair).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -178,6 +180,9 @@ pub struct Timeline<'a> {
     dt: f64,
     distance: f64,
     foot_distance: f64,
+    /// The segments joined into one trajectory in the world frame, sampled
+    /// as the controller samples a gait.
+    sampler: TrajectorySampler,
 }
 
 impl<'a> Timeline<'a> {
@@ -209,13 +214,19 @@ impl<'a> Timeline<'a> {
             )));
         }
         let d = gait.distance_m;
+        let segments = vec![gait, periodic];
+        let offsets = vec![0.0, d];
+        let joined = join(&segments, &offsets);
+        let sampler = TrajectorySampler::new(&joined, gait.dt_s)
+            .map_err(|e| ReplayError::Timeline(e.to_string()))?;
         Ok(Self {
-            segments: vec![gait, periodic],
-            offsets: vec![0.0, d],
-            steps: vec![gait.trajectory.steps(), periodic.trajectory.steps()],
+            steps: segments.iter().map(|g| g.trajectory.steps()).collect(),
+            segments,
+            offsets,
             dt: gait.dt_s,
             distance: d,
             foot_distance: gait.foot_distance_m,
+            sampler,
         })
     }
 
@@ -240,67 +251,17 @@ impl<'a> Timeline<'a> {
         self.steps.iter().sum()
     }
 
-    /// Configuration at global knot `g` in the world frame (base x moved by
-    /// its segment's offset); the last knot for `g` past the end.
-    fn q_knot(&self, g: usize) -> [f64; NQ] {
-        let (s, ks) = self.locate(g).unwrap_or_else(|| {
-            let last = self.segments.len() - 1;
-            (last, self.steps[last])
-        });
-        let mut q = self.segments[s].trajectory.q[ks];
-        q[0] += self.offsets[s];
-        q
-    }
-
-    /// `q̇` of global knot `g`: the mean velocity of global step `g − 1`; the
-    /// last one for `g` past the end.
-    fn v_knot(&self, g: usize) -> [f64; NQ] {
-        let (s, ks) = self.locate(g).unwrap_or_else(|| {
-            let last = self.segments.len() - 1;
-            (last, self.steps[last])
-        });
-        self.segments[s].trajectory.v[ks]
-    }
-
-    /// Second-order estimate of the velocity at `t_g`, `(q̇_g + q̇_{g+1})/2`.
-    fn v_at_knot(&self, g: usize) -> [f64; NQ] {
-        let (a, b) = (self.v_knot(g), self.v_knot(g + 1));
-        std::array::from_fn(|i| 0.5 * (a[i] + b[i]))
-    }
-
     /// Reference state (world frame) and feed-forward torques at control
-    /// instant `i` of `per_knot` per step (`t = i dt / per_knot`, `i` from
-    /// `−per_knot/2`; see the module docs). `None` from the end of the last
+    /// instant `i` of `per_knot` per step, `t = i h_c` with `i` from
+    /// `−per_knot/2` (see the module docs). `None` from the end of the last
     /// torque's window, `t_N − dt/2`, on.
-    fn sample(&self, i: i64, per_knot: i64) -> Option<([f64; NQ], [f64; NQ], [f64; NJ])> {
-        let total = self.total_steps() as i64;
-        let half = per_knot / 2;
-        // Torque of the knot whose half-step window holds t.
-        let k_tau = (i + half).div_euclid(per_knot);
-        if k_tau >= total {
+    fn sample(&self, i: i64, per_knot: i64, h_c: f64) -> Option<([f64; NQ], [f64; NQ], [f64; NJ])> {
+        if (i + per_knot / 2).div_euclid(per_knot) >= self.total_steps() as i64 {
             return None;
         }
-        let (s, ks) = self.locate(usize::try_from(k_tau).ok()?)?;
-        let tau = self.segments[s].trajectory.tau[ks];
-        let dt = self.dt;
-        if i < 0 {
-            // Before t_0: moving with q̇_0, its rate reference from q̇_0 at
-            // −dt/2 to the knot estimate at 0.
-            let (q0, v0, w0) = (self.q_knot(0), self.v_knot(0), self.v_at_knot(0));
-            let t = i as f64 * dt / per_knot as f64;
-            let f = (i + half) as f64 / half as f64;
-            let q = std::array::from_fn(|j| q0[j] + t * v0[j]);
-            let v = std::array::from_fn(|j| (1.0 - f) * v0[j] + f * w0[j]);
-            return Some((q, v, tau));
-        }
-        let (k, c) = (i.div_euclid(per_knot), i.rem_euclid(per_knot));
-        let k = usize::try_from(k).ok()?;
-        let frac = c as f64 / per_knot as f64;
-        let (qk, v1) = (self.q_knot(k), self.v_knot(k + 1));
-        let (wa, wb) = (self.v_at_knot(k), self.v_at_knot(k + 1));
-        let q = std::array::from_fn(|j| qk[j] + frac * dt * v1[j]);
-        let v = std::array::from_fn(|j| (1.0 - frac) * wa[j] + frac * wb[j]);
-        Some((q, v, tau))
+        let t = i as f64 * h_c;
+        let (q, v) = self.sampler.state_at(t);
+        Some((q, v, self.sampler.tau_at(t)))
     }
 
     /// Stones `[x_start, length, top_z]` (m) for the timeline: stone 0 under
@@ -485,7 +446,7 @@ pub fn replay<P: ReplayPlant>(
     }
     let per_knot = per_knot as i64;
     let half = per_knot / 2;
-    let Some((q_start, v_start, _)) = timeline.sample(-half, per_knot) else {
+    let Some((q_start, v_start, _)) = timeline.sample(-half, per_knot, h_c) else {
         return Err(ReplayError::Timeline("empty timeline".into()));
     };
     plant
@@ -515,7 +476,7 @@ pub fn replay<P: ReplayPlant>(
     // Times are reported from the gait's t = 0, half a step after the start.
     let t_zero = prev.time_s + half as f64 * h_c;
     let mut i = -half;
-    'run: while let Some((q_ref, v_ref, tau_ff)) = timeline.sample(i, per_knot) {
+    'run: while let Some((q_ref, v_ref, tau_ff)) = timeline.sample(i, per_knot, h_c) {
         let point = TracePoint {
             time_s: prev.time_s - t_zero,
             q: prev.q,
@@ -598,4 +559,40 @@ pub fn replay<P: ReplayPlant>(
         fallen,
         trace,
     })
+}
+
+/// `segments` back to back as one trajectory in the world frame: each moved
+/// along x by its offset, its first knot replacing the previous segment's last
+/// (the gaits join there).
+fn join(segments: &[&Gait], offsets: &[f64]) -> Trajectory {
+    let mut out = Trajectory {
+        t: Vec::new(),
+        stance: Vec::new(),
+        q: Vec::new(),
+        v: Vec::new(),
+        tau: Vec::new(),
+        force: Vec::new(),
+        foot_centre: Vec::new(),
+        foot_contact: Vec::new(),
+    };
+    let moved = |p: &[[f64; 2]; 2], dx: f64| p.map(|[x, z]| [x + dx, z]);
+    for (s, (g, &dx)) in segments.iter().zip(offsets).enumerate() {
+        let tr = &g.trajectory;
+        let last = s + 1 == segments.len();
+        let knots = if last { tr.steps() + 1 } else { tr.steps() };
+        let t0 = out.tau.len() as f64 * g.dt_s;
+        for k in 0..knots {
+            let mut q = tr.q[k];
+            q[0] += dx;
+            out.q.push(q);
+            out.v.push(tr.v[k]);
+            out.t.push(t0 + tr.t[k]);
+            out.foot_centre.push(moved(&tr.foot_centre[k], dx));
+            out.foot_contact.push(moved(&tr.foot_contact[k], dx));
+        }
+        out.tau.extend_from_slice(&tr.tau);
+        out.force.extend_from_slice(&tr.force);
+        out.stance.extend_from_slice(&tr.stance);
+    }
+    out
 }
