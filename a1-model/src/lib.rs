@@ -15,7 +15,9 @@
 //!   contact-constrained dynamics;
 //! * [`centroidal`]: CoM, momentum, energy;
 //! * [`linalg`]: fixed-size Cholesky for `M(q)`;
-//! * [`actuation`]: per-motor ↔ sagittal torques.
+//! * [`actuation`]: per-motor ↔ sagittal torques;
+//! * [`terrain`]: the stepping-stone type shared by the course, the plant's
+//!   terrain and the controller's map, and the paper's course geometry.
 //!
 //! Units are SI throughout; angles in rad about +y (MuJoCo A1 convention: a
 //! positive angle tips a frame's x-axis down, so positive pitch is nose down
@@ -32,6 +34,7 @@
 //! ```
 
 #![deny(missing_docs)]
+#![forbid(unsafe_code)]
 
 pub mod actuation;
 pub mod centroidal;
@@ -43,6 +46,7 @@ pub mod menagerie;
 pub mod model;
 pub mod params;
 pub mod planar;
+pub mod terrain;
 
 pub use centroidal::Centroidal;
 pub use dynamics::{ConstrainedSolution, DynamicsError, Stance};

@@ -18,31 +18,16 @@
 
 use thiserror::Error;
 
-/// Most stones a map holds (the FMU parameter arrays' capacity, matching the
-/// plant's `stone[i]` parameters).
-pub const STONE_CAPACITY: usize = 32;
-
-/// One stone as the controller knows it.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct KnownStone {
-    /// x of the stone's rear edge (m).
-    pub x_start_m: f64,
-    /// Length along x (m), > 0.
-    pub length_m: f64,
-}
-
-impl KnownStone {
-    /// x of the front edge (m).
-    pub fn x_end_m(&self) -> f64 {
-        self.x_start_m + self.length_m
-    }
-}
+/// One stone as the controller knows it: its x extent, not its height (the shared
+/// [`a1_model::terrain::Stone`] without `top_z_m`, see [`a1_model::terrain`]).
+pub type KnownStone = a1_model::terrain::StoneSpan;
 
 /// A stone map the controller refuses.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum StoneMapError {
-    /// Fewer than two stones (nothing to jump to) or more than the capacity.
-    #[error("stone_count is {0}; a course needs 2..={STONE_CAPACITY} stones")]
+    /// Fewer than two stones: nothing to jump to. (How many an FMU can be given is its
+    /// parameter array's length in its modelDescription.)
+    #[error("stone_count is {0}; a course needs at least 2 stones")]
     Count(usize),
     /// A non-finite or non-positive length, or a non-finite position.
     #[error("stone[{index}].{field} is {value}; must be finite (and > 0 for a length)")]
@@ -83,14 +68,14 @@ pub struct StoneMap {
 }
 
 impl StoneMap {
-    /// Checks and stores a map: 2..=32 stones, finite, positive lengths,
+    /// Checks and stores a map: at least 2 stones, finite, positive lengths,
     /// ordered along x without overlap.
     pub fn new(
         stones: &[KnownStone],
         foot_spacing_m: f64,
         landing_zone_m: f64,
     ) -> Result<Self, StoneMapError> {
-        if !(2..=STONE_CAPACITY).contains(&stones.len()) {
+        if stones.len() < 2 {
             return Err(StoneMapError::Count(stones.len()));
         }
         for (name, value) in [

@@ -8,7 +8,7 @@ mod closed_loop;
 use std::sync::Arc;
 
 use a1_model::PlanarModel;
-use closed_loop::{library, Course};
+use closed_loop::{library, Course, KnownCourse};
 use fmu_controller::schedule::{
     kind_code, kind_to_code, ScheduleInput, ScheduleState, Scheduler, SchedulerConfig,
 };

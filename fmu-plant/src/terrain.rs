@@ -8,41 +8,16 @@
 
 use core::ops::Range;
 
-use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-/// Maximum number of stones.
-pub const MAX_STONES: usize = 64;
+/// Maximum number of stones: the FMU's `stone[i]` parameter array in `A1Plant.xml`, so that
+/// every terrain the FMU can describe fits and the capacity is written in one place.
+pub const MAX_STONES: usize = crate::fmu::STONE_CAPACITY;
 /// Default floor height (m).
 pub const DEFAULT_FLOOR_Z_M: f64 = -1.0;
 
-/// One stepping stone.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Stone {
-    /// x of the stone's rear (left) face (m).
-    pub x_start_m: f64,
-    /// Length along x (m), > 0.
-    pub length_m: f64,
-    /// Height of the top face (m), above the floor.
-    pub top_z_m: f64,
-}
-
-impl Stone {
-    /// New stone.
-    pub const fn new(x_start_m: f64, length_m: f64, top_z_m: f64) -> Self {
-        Self {
-            x_start_m,
-            length_m,
-            top_z_m,
-        }
-    }
-
-    /// x of the front (right) face (m).
-    #[inline]
-    pub fn x_end_m(&self) -> f64 {
-        self.x_start_m + self.length_m
-    }
-}
+/// One stepping stone: the type the course, the plant and the controller share.
+pub use a1_model::terrain::Stone;
 
 /// Rejected terrain description.
 #[derive(Clone, Debug, PartialEq, Error)]
@@ -273,13 +248,13 @@ mod tests {
             Err(TerrainError::TopBelowFloor { index: 0, .. })
         ));
         let many = [Stone::new(0.0, 0.1, 0.0); MAX_STONES + 1];
-        assert!(matches!(
+        assert_eq!(
             Terrain::new(&many),
             Err(TerrainError::TooManyStones {
-                count: 65,
-                capacity: 64
+                count: MAX_STONES + 1,
+                capacity: MAX_STONES
             })
-        ));
+        );
         // Touching stones are allowed.
         assert!(Terrain::new(&[Stone::new(0.0, 0.5, 0.0), Stone::new(0.5, 0.5, 0.1)]).is_ok());
     }

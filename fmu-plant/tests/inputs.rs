@@ -91,7 +91,10 @@ fn terrain_errors_name_the_stone() {
     assert!(e.to_string().contains("stones[1].x_start_m"), "{e}");
     let many = vec![Stone::new(0.0, 0.01, 0.0); MAX_STONES + 1];
     let e = Terrain::new(&many).expect_err("too many");
-    assert!(e.to_string().contains("capacity is 64"), "{e}");
+    assert!(
+        e.to_string().contains(&format!("capacity is {MAX_STONES}")),
+        "{e}"
+    );
     let e = Terrain::new(&[Stone::new(0.0, f64::NAN, 0.0)]).expect_err("NaN");
     assert!(e.to_string().contains("stones[0].length_m"), "{e}");
     // A first stone too short for both feet cannot host the default start.

@@ -148,7 +148,59 @@ pub fn generate(md: &ModelDescription) -> Result<String, String> {
         seen.push((ident, &v.name));
     }
     s.push_str("}\n");
+    array_lengths(md, &mut s)?;
     Ok(s)
+}
+
+/// The number of elements of each variable array `name[i]…` (`i` from 0, every index present),
+/// so that an FMU sizes its Rust arrays from the XML instead of repeating the count.
+fn array_lengths(md: &ModelDescription, s: &mut String) -> Result<(), String> {
+    // (base, indices seen), in modelDescription order.
+    let mut arrays: Vec<(&str, Vec<usize>)> = Vec::new();
+    for v in &md.model_variables {
+        let Some((base, rest)) = v.name.split_once('[') else {
+            continue;
+        };
+        let Some(index) = rest
+            .split_once(']')
+            .and_then(|(i, _)| i.parse::<usize>().ok())
+        else {
+            continue;
+        };
+        match arrays.iter_mut().find(|(b, _)| *b == base) {
+            Some((_, seen)) => seen.push(index),
+            None => arrays.push((base, vec![index])),
+        }
+    }
+    s.push_str(
+        "\n/// Element count of each variable array `name[i]…` (UPPER_SNAKE_CASE of `name`).\n",
+    );
+    s.push_str("#[allow(dead_code)]\npub mod array_len {\n");
+    let mut idents: Vec<String> = Vec::new();
+    for (base, mut seen) in arrays {
+        seen.sort_unstable();
+        seen.dedup();
+        let len = seen.len();
+        if seen.last() != Some(&(len - 1)) {
+            return Err(format!(
+                "variable array '{base}' has {len} distinct indices but not 0..{len}"
+            ));
+        }
+        let ident = const_ident(base);
+        if idents.contains(&ident) {
+            return Err(format!(
+                "two variable arrays map to the Rust name {ident}; rename one"
+            ));
+        }
+        let _ = writeln!(
+            s,
+            "    /// `{base}[0]` … `{base}[{}]`\n    pub const {ident}: usize = {len};",
+            len - 1
+        );
+        idents.push(ident);
+    }
+    s.push_str("}\n");
+    Ok(())
 }
 
 /// `stone[3].x` → `STONE_3_X`; a leading digit gets a `V_` prefix.
@@ -221,5 +273,14 @@ mod tests {
             let lit = f64_literal(x);
             assert_eq!(lit.parse::<f64>().expect("literal"), x);
         }
+    }
+
+    #[test]
+    fn array_lengths_count_the_indexed_variables() {
+        let xml = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/A1Plant.xml"))
+            .expect("A1Plant.xml");
+        let md = crate::parse(&xml).expect("valid");
+        let code = generate(&md).expect("generates");
+        assert!(code.contains("pub const STONE: usize = 32;"), "{code}");
     }
 }

@@ -21,96 +21,25 @@ use a1_model::{idx, PlanarModel, Poses, QVec, Twists};
 use fmu_controller::gait_mpc::{GaitMpc, GaitMpcSettings, MeasuredRobot};
 use fmu_controller::schedule::{ScheduleState, Scheduler, SchedulerConfig};
 use fmu_controller::srb::{LegForces, SrbState};
-use fmu_controller::stones::{KnownStone, StoneMap};
+use fmu_controller::stones::StoneMap;
 use fmu_controller::tracker::{Tracker, TrackerConfig, TrackerInput};
 use fmu_controller::Stage;
-use fmu_plant::{InitialPose, Plant, PlantConfig, Stone, Terrain};
+use fmu_plant::{InitialPose, Plant, PlantConfig, Terrain};
 use gaits::library::Library;
 
-/// The paper's stone-to-stone distances (m).
-pub const PAPER_DISTANCES_M: [f64; 10] =
-    [0.67, 0.78, 0.71, 0.79, 0.63, 0.77, 0.70, 0.86, 0.67, 0.80];
-/// The paper's Case II heights relative to the first stone (m).
-pub const PAPER_HEIGHTS_M: [f64; 10] = [-0.04, 0.0, 0.05, 0.03, 0.0, -0.06, 0.04, 0.0, -0.05, 0.0];
-/// Foot-target spacing on a stone (m), the library's `d`.
-pub const FOOT_SPACING_M: f64 = 0.366;
+/// The course: the shared geometry of `a1_model::terrain` (the paper's distances and
+/// heights, targets centred on 0.5 m stones, 1 m first and last stones).
+pub use a1_model::terrain::{Course, FOOT_SPACING_M};
 
-/// A course with the geometry of `orchestrator::scenario::course`: targets
-/// centred on 0.5 m stones at `c_0 = 0`, `c_{i+1} = c_i + L_i`; the first
-/// and last stones 1 m long, extending outwards.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Course {
-    pub distances_m: Vec<f64>,
-    pub heights_m: Vec<f64>,
-    pub stone_length_m: f64,
-    pub end_length_m: f64,
+/// What the controller knows of a course.
+pub trait KnownCourse {
+    /// The stone map: x extents, not the heights.
+    fn known(&self) -> StoneMap;
 }
 
-impl Course {
-    pub fn paper(heights: bool) -> Self {
-        Self {
-            distances_m: PAPER_DISTANCES_M.to_vec(),
-            heights_m: if heights {
-                PAPER_HEIGHTS_M.to_vec()
-            } else {
-                Vec::new()
-            },
-            stone_length_m: 0.5,
-            end_length_m: 1.0,
-        }
-    }
-
-    pub fn centres(&self) -> Vec<f64> {
-        let mut c = vec![0.0];
-        for d in &self.distances_m {
-            c.push(c[c.len() - 1] + d);
-        }
-        c
-    }
-
-    pub fn front_target(&self, i: usize) -> f64 {
-        self.centres()[i] + 0.5 * FOOT_SPACING_M
-    }
-
-    pub fn rear_target(&self, i: usize) -> f64 {
-        self.centres()[i] - 0.5 * FOOT_SPACING_M
-    }
-
-    pub fn stones(&self) -> Vec<Stone> {
-        let c = self.centres();
-        let last = c.len() - 1;
-        let half = 0.5 * self.stone_length_m;
-        c.iter()
-            .enumerate()
-            .map(|(i, &ci)| {
-                let h = if i == 0 {
-                    0.0
-                } else {
-                    self.heights_m.get(i - 1).copied().unwrap_or(0.0)
-                };
-                let (x, l) = if i == 0 {
-                    (ci + half - self.end_length_m, self.end_length_m)
-                } else if i == last {
-                    (ci - half, self.end_length_m)
-                } else {
-                    (ci - half, self.stone_length_m)
-                };
-                Stone::new(x, l, h)
-            })
-            .collect()
-    }
-
-    /// What the controller knows: x and length, not the heights.
-    pub fn known(&self) -> StoneMap {
-        let known: Vec<KnownStone> = self
-            .stones()
-            .iter()
-            .map(|s| KnownStone {
-                x_start_m: s.x_start_m,
-                length_m: s.length_m,
-            })
-            .collect();
-        StoneMap::new(&known, FOOT_SPACING_M, self.stone_length_m).expect("valid course")
+impl KnownCourse for Course {
+    fn known(&self) -> StoneMap {
+        StoneMap::new(&self.spans(), FOOT_SPACING_M, self.stone_length_m).expect("valid course")
     }
 }
 

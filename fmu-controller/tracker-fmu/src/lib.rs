@@ -40,7 +40,7 @@ use fmu_controller::schedule::{
     kind_from_code, kind_to_code, ScheduleState, Scheduler, SchedulerConfig, Segment,
 };
 use fmu_controller::srb::LegForces;
-use fmu_controller::stones::{KnownStone, StoneMap, STONE_CAPACITY};
+use fmu_controller::stones::{KnownStone, StoneMap};
 use fmu_controller::tracker::{Tracker, TrackerConfig, TrackerGains, TrackerInput};
 use gaits::library::Library;
 use nalgebra::Vector2;
@@ -49,6 +49,9 @@ pub mod md {
     include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 }
 pub use md::{vr, MODEL_INFO, VARIABLES};
+
+/// How many stones the parameters hold: the `stone[i]` array of `A1JumpTracker.xml`.
+const STONE_CAPACITY: usize = md::array_len::STONE;
 
 /// `stone[i].x`, `stone[i].length` are consecutive Real value references, stone after stone
 /// (checked against the generated table by a test).

@@ -7,8 +7,8 @@ use a1_model::{Drivetrain, Payload, PlantParams};
 use super::md::vr;
 use crate::{ContactParams, InitialPose, PlantConfig, PlantError, Stone, Terrain, TerrainError};
 
-/// Stone capacity of the FMU interface (`stone[0]` … `stone[31]`).
-pub const STONE_CAPACITY: usize = 32;
+/// Stone capacity of the FMU interface: the length of the `stone[i]` array in `A1Plant.xml`.
+pub const STONE_CAPACITY: usize = super::md::array_len::STONE;
 
 /// `stone[i].x`, `.length`, `.height` are consecutive Real value references, stone after
 /// stone (checked against the generated table by a test).
@@ -260,5 +260,14 @@ mod tests {
         }
         assert_eq!(vr::STONE_0_X.checked_sub(1).and_then(stone_slot), None);
         assert_eq!(stone_slot(vr::STONE_0_X + 96), None);
+    }
+
+    #[test]
+    fn stone_count_is_bounded_by_the_stone_array() {
+        let v = VARIABLES
+            .iter()
+            .find(|v| v.name == "stone_count")
+            .unwrap_or_else(|| panic!("stone_count is not in A1Plant.xml"));
+        assert_eq!(v.max, Some(STONE_CAPACITY as f64));
     }
 }
