@@ -932,10 +932,8 @@ impl<'a> Sqp<'a> {
         let nlp = self.nlp;
         let dims = nlp.dims();
         let m = dims.m_eq + dims.m_in;
-        let (lo, hi) = nlp.bounds();
         let jac_structure = nlp.jacobian_structure();
         let verbose = self.settings.verbose;
-        let tol = self.settings.qp_tol;
         let p_pat = if choice.exact {
             self.p_ata.as_ref().unwrap_or(&self.p_plain)
         } else {
@@ -1037,33 +1035,15 @@ impl<'a> Sqp<'a> {
             // Left-out rows violated by the step join the working set.
             let mut jd = vec![0.0; m];
             Pattern::mul_add(jac_structure, &st.jac, &step.d, &mut jd);
-            let mut inc = vec![false; dims.m_in];
-            ineq.iter().for_each(|&i| inc[i] = true);
-            let mut grew = false;
-            for i in 0..dims.m_in {
-                if !inc[i] && st.cur.cons[dims.m_eq + i] + jd[dims.m_eq + i] > tol {
-                    inc[i] = true;
-                    grew = true;
+            if !elastic {
+                if let Some((grown_ineq, grown_bounds)) =
+                    self.grown_working_set(st, &ineq, &bounds, &step.d, &jd)
+                {
+                    ineq = grown_ineq;
+                    bounds = grown_bounds;
+                    st.layout = Some(lay);
+                    continue;
                 }
-            }
-            let mut new_bounds = Vec::new();
-            for b in &self.candidates {
-                let i = b.var;
-                let inside = if b.sign > 0.0 {
-                    st.x[i] + step.d[i] <= hi[i] + tol
-                } else {
-                    st.x[i] + step.d[i] >= lo[i] - tol
-                };
-                if bounds.contains(b) || !inside {
-                    new_bounds.push(*b);
-                    grew |= !bounds.contains(b);
-                }
-            }
-            if grew && !elastic {
-                ineq = (0..dims.m_in).filter(|&i| inc[i]).collect();
-                bounds = new_bounds;
-                st.layout = Some(lay);
-                continue;
             }
             if use_exact {
                 // The augmented term's gradient belongs to the
@@ -1083,6 +1063,44 @@ impl<'a> Sqp<'a> {
                 exact: use_exact,
             });
         }
+    }
+
+    /// The working set grown by the left-out rows the step `d` violates
+    /// (`jd = J d`), `None` if it violates none.
+    fn grown_working_set(
+        &self,
+        st: &SolveState,
+        ineq: &[usize],
+        bounds: &[BoundRow],
+        d: &[f64],
+        jd: &[f64],
+    ) -> Option<(Vec<usize>, Vec<BoundRow>)> {
+        let dims = self.nlp.dims();
+        let (lo, hi) = self.nlp.bounds();
+        let tol = self.settings.qp_tol;
+        let mut inc = vec![false; dims.m_in];
+        ineq.iter().for_each(|&i| inc[i] = true);
+        let mut grew = false;
+        for i in 0..dims.m_in {
+            if !inc[i] && st.cur.cons[dims.m_eq + i] + jd[dims.m_eq + i] > tol {
+                inc[i] = true;
+                grew = true;
+            }
+        }
+        let mut new_bounds = Vec::new();
+        for b in &self.candidates {
+            let i = b.var;
+            let inside = if b.sign > 0.0 {
+                st.x[i] + d[i] <= hi[i] + tol
+            } else {
+                st.x[i] + d[i] >= lo[i] - tol
+            };
+            if bounds.contains(b) || !inside {
+                new_bounds.push(*b);
+                grew |= !bounds.contains(b);
+            }
+        }
+        grew.then(|| ((0..dims.m_in).filter(|&i| inc[i]).collect(), new_bounds))
     }
 
     /// KKT measures at the iterate with the QP's multipliers; keeps the bound
@@ -1237,8 +1255,8 @@ impl<'a> Sqp<'a> {
         let mut xt = vec![0.0; dims.n];
         let mut soc_tried = false;
         while alpha >= 1e-10 {
-            for i in 0..dims.n {
-                xt[i] = st.x[i] + alpha * qp.step.d[i];
+            for (xi, (x0, di)) in xt.iter_mut().zip(st.x.iter().zip(&qp.step.d)) {
+                *xi = x0 + alpha * di;
             }
             clamp(&mut xt, lo, hi);
             st.trial.f = nlp.eval(&xt, &mut st.trial.cons);
@@ -1312,10 +1330,7 @@ impl<'a> Sqp<'a> {
                 return None;
             }
             let corr = self.extract(lay, solver);
-            let mut xs = vec![0.0; dims.n];
-            for i in 0..dims.n {
-                xs[i] = st.x[i] + corr.d[i];
-            }
+            let mut xs: Vec<f64> = st.x.iter().zip(&corr.d).map(|(x0, di)| x0 + di).collect();
             clamp(&mut xs, lo, hi);
             let mut pt = Point {
                 f: 0.0,
