@@ -669,9 +669,6 @@ impl<'a> Sqp<'a> {
 
     /// Solves from `x0` with initial multipliers `y0` (e.g. those of a
     /// neighbouring problem's solution; ignored if their length differs).
-    ///
-    /// Each iteration is the sequence of named steps of [`Self::iterate`];
-    /// everything carried from one iteration to the next is in [`SolveState`].
     pub fn solve_warm(&mut self, x0: &[f64], y0: Option<&[f64]>) -> Solution {
         let start = Instant::now();
         let mut st = self.initial_state(x0, y0);
@@ -689,9 +686,11 @@ impl<'a> Sqp<'a> {
         }
     }
 
-    /// The iterations: evaluate, test the previous multipliers, build the QP,
-    /// solve it, test convergence, line search (with second-order
-    /// corrections), take the step. `Ok` when the iteration limit is reached.
+    /// The iterations, each a sequence of named steps (everything carried
+    /// from one to the next is in [`SolveState`]): evaluate, test the previous
+    /// multipliers, build the QP, solve it, test convergence, line search
+    /// (with second-order corrections), take the step. `Ok` when the
+    /// iteration limit is reached.
     fn iterate(&mut self, st: &mut SolveState) -> Result<(), Stop> {
         if !st.cur.f.is_finite() || !all_finite(&st.cur.cons) {
             return Err(Stop::new(ExitStatus::NonFinite));
