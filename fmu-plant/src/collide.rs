@@ -136,7 +136,7 @@ pub fn sphere_contacts(terrain: &Terrain, center: Vector2<f64>, radius: f64) -> 
             sphere_rect(center, radius, s.x_start_m, s.x_end_m(), floor, s.top_z_m)
         {
             set.push(Contact {
-                // MAX_STONES (64) fits in u16.
+                // MAX_STONES fits in u16 (asserted at compile time in `terrain`).
                 feature: Feature::Stone(i as u16),
                 normal: n,
                 depth_m: depth,

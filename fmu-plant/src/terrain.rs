@@ -13,6 +13,8 @@ use thiserror::Error;
 /// Maximum number of stones: the FMU's `stone[i]` parameter array in `A1Plant.xml`, so that
 /// every terrain the FMU can describe fits and the capacity is written in one place.
 pub const MAX_STONES: usize = crate::fmu::STONE_CAPACITY;
+// Contacts and snapshots name a stone by a u16 index.
+const _: () = assert!(MAX_STONES <= u16::MAX as usize);
 /// Default floor height (m).
 pub const DEFAULT_FLOOR_Z_M: f64 = -1.0;
 
