@@ -39,10 +39,9 @@ use fmu_controller::schedule::{
     kind_from_code, kind_to_code, Failure, ScheduleState, Scheduler, SchedulerConfig, Segment,
 };
 use fmu_controller::srb::LegForces;
-use fmu_controller::stones::{KnownStone, StoneMap, STONE_CAPACITY};
+use fmu_controller::stones::{KnownStone, StoneMap};
 use fmu_controller::tracker::{Tracker, TrackerConfig, TrackerGains, TrackerInput};
 use gaits::library::Library;
-use gaits::model::GaitModel;
 use nalgebra::Vector2;
 
 pub mod md {
@@ -50,13 +49,16 @@ pub mod md {
 }
 pub use md::{vr, MODEL_INFO, VARIABLES};
 
+/// How many stones the parameters hold: the `stone[i]` array of `A1JumpTracker.xml`.
+const STONE_CAPACITY: usize = md::array_len::STONE;
+
 /// `stone[i].x`, `stone[i].length` are consecutive Real value references, stone after stone
 /// (checked against the generated table by a test).
 pub const STONE_FIELDS: u32 = 2;
 
 /// Loads the gait library from `dir` (an FMU's `resources/`).
 pub fn load_library(dir: &Path) -> Result<Library, String> {
-    Library::load_dir(dir, &GaitModel::nominal())
+    Library::load_dir(dir, &A1Params::nominal())
         .map_err(|e| format!("cannot load the gait library from {}: {e}", dir.display()))
 }
 
@@ -902,7 +904,7 @@ mod tests {
             let p = e.expect("entry").path();
             let Some(name) = p.file_name() else { continue };
             let text = std::fs::read_to_string(&p).expect("readable");
-            let fp = GaitModel::nominal().fingerprint_hex();
+            let fp = A1Params::nominal().fingerprint_hex();
             std::fs::write(dir.path().join(name), text.replace(&fp, "fedcba9876543210"))
                 .expect("writable");
         }
