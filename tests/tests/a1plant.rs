@@ -2,8 +2,8 @@
 //! the variable, bad torques are refused without touching the state, FMU states reproduce a
 //! trajectory bit for bit, and the communication step never changes the physics.
 
-use integration_tests::fmu;
 use orchestrator::import::{Fmu, Instance};
+use tests::fmu;
 
 fn vr(fmu: &Fmu, name: &str) -> u32 {
     fmu.model_description()

@@ -4,10 +4,10 @@
 
 use std::process::Command;
 
-use integration_tests::{model_description, packaged_fmus, python, workspace_root};
 use model_description::{Causality, VarType};
 use orchestrator::import::Fmu;
 use serde_json::Value;
+use tests::{model_description, packaged_fmus, python, workspace_root};
 
 struct FmpyRun {
     time: Vec<f64>,

@@ -10,9 +10,9 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use integration_tests::{fmu_dir, jumping_fmus, python, workspace_root};
 use orchestrator::run::{execute, load, RunOptions};
 use orchestrator::system::Overrides;
+use tests::{fmu_dir, jumping_fmus, python, workspace_root};
 
 /// Case I for 9 s (the ten jumps and the stop) with every component at 1/1000 s.
 fn single_rate_case1(dir: &Path) -> PathBuf {

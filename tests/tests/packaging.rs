@@ -3,8 +3,8 @@
 
 use std::collections::BTreeSet;
 
-use integration_tests::{model_description, packaged_fmus, zip_entry};
 use object::{Object, ObjectSymbol};
+use tests::{model_description, packaged_fmus, zip_entry};
 
 #[test]
 fn every_fmu_has_the_standard_layout() {

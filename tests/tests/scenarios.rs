@@ -9,10 +9,10 @@
 
 use std::path::{Path, PathBuf};
 
-use integration_tests::{jumping_fmus, workspace_root};
 use orchestrator::evaluate::Summary;
 use orchestrator::run::{execute, load, RunOptions};
 use orchestrator::system::{Overrides, VarRef};
+use tests::{jumping_fmus, workspace_root};
 
 /// Distance from a foot target to the nearer edge of a 0.5 m stone (m): beyond the front
 /// target, behind the rear target (both foot pairs stand on one stone, 0.366 m apart).
