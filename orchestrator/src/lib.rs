@@ -1,26 +1,24 @@
-//! The co-simulation master of the quadruped-jumping project.
+//! `orchestrator`: the workspace's co-simulation command line, which wires the generic
+//! master (`fmi-master`) and the A1 jumping task (`a1-jump`) together.
 //!
-//! Every component of the simulation is an FMI 2.0 co-simulation FMU; [`import`] is how the
-//! master opens, loads and drives them. A run is described by an SSP system ([`ssp`]) and a
-//! scenario ([`scenario`]), combined into one [`system::SystemSpec`], bound to the FMUs'
-//! interfaces ([`bind`]) and executed by the multi-rate [`master`] in exact time ([`time`]),
-//! with [`observe`]rs writing the results and [`evaluate`] judging a jumping run. [`run`]
-//! ties these together for the command line and the tests.
+//! The master runs any FMI 2.0 / SSP system; the one thing this crate adds is the list of
+//! tasks whose scenario tables the CLI understands, [`TASKS`]. A scenario with a `[course]`
+//! is judged as a jump; any other system runs with no evaluation. Tests and tools that want
+//! to load scenarios exactly as the CLI does pass [`TASKS`] to [`fmi_master::load`].
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
-pub mod bind;
-pub mod evaluate;
-pub mod import;
-pub mod info;
-pub mod interface;
-pub mod master;
-pub mod observe;
-pub mod origin;
-pub mod pacing;
-pub mod run;
-pub mod scenario;
-pub mod ssp;
-pub mod stats;
-pub mod system;
-pub mod time;
-pub mod validate;
-pub mod value;
+use fmi_master::Task;
+
+/// The tasks the CLI registers with the master.
+pub const TASKS: &[Task] = &[a1_jump::TASK];
+
+/// The importer under its old path, `orchestrator::import`, for crates not yet moved to
+/// `fmi_master` (the controller's FMU-level tests). New code uses `fmi_master` directly.
+pub mod import {
+    pub use fmi_master::{
+        directory_uri, CallError, CallErrorKind, Fmu, FmuState, ImportError, ImportErrorKind,
+        Instance, Limits, OpenOptions, Status, StatusKind, UnpackedFmu, UnsafePath, LIBRARY_SUFFIX,
+        PLATFORM,
+    };
+}

@@ -1,8 +1,11 @@
-//! `orchestrator`: the co-simulation master's command line.
+//! `orchestrator`: the co-simulation master's command line (`fmi-master` with the jumping
+//! task registered).
 //!
 //! Each subcommand is a variant of [`Command`] handled in `cli`; errors come back as
 //! `anyhow::Error` whose message already names the file, and are printed as
 //! `error: <file>: <what>` with exit code 2.
+
+#![forbid(unsafe_code)]
 
 mod cli;
 

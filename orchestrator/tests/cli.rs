@@ -1,5 +1,7 @@
 //! `orchestrator info`: what it prints for a real FMU, and how it fails.
 
+// The master's test helpers (test FMUs, SSP writers), shared rather than copied.
+#[path = "../fmi-master/tests/common/mod.rs"]
 mod common;
 
 use std::process::Command;

@@ -3,6 +3,8 @@
 //! name the file, line and field.
 #![cfg(target_os = "linux")]
 
+// The master's test helpers (test FMUs, SSP writers), shared rather than copied.
+#[path = "../fmi-master/tests/common/mod.rs"]
 mod common;
 
 use std::fs;
@@ -89,8 +91,7 @@ fn two_runs_of_a_scenario_write_identical_results_and_a_full_record() {
     }
     assert_eq!(csvs[0], csvs[1], "the two runs differ");
 
-    let (header, rows) =
-        orchestrator::observe::csv::read(&dir.path().join("one/results.csv")).unwrap();
+    let (header, rows) = fmi_master::read_csv(&dir.path().join("one/results.csv")).unwrap();
     assert_eq!(&header[..4], ["time", "A.x", "A.y", "B.T"]);
     assert!(header.contains(&"C.steps".to_string()));
     // 2 s at 1 ms, every 5th row: 401 rows including t = 0 and t = 2.
@@ -122,8 +123,7 @@ fn two_runs_of_a_scenario_write_identical_results_and_a_full_record() {
     let sha = components[0]["sha256"].as_str().unwrap();
     assert_eq!(
         sha,
-        orchestrator::observe::record::sha256_file(&dir.path().join("chain/FirstOrder.fmu"))
-            .unwrap()
+        fmi_master::sha256_file(&dir.path().join("chain/FirstOrder.fmu")).unwrap()
     );
     assert_eq!(record["parameters"]["B"]["k"], 1.5);
     assert_eq!(record["parameters"]["A"]["x0"], 1.0);
@@ -339,7 +339,7 @@ fn a_failure_mid_run_keeps_what_was_logged_and_says_where() {
     ] {
         assert!(e.contains(needle), "{needle:?} not in:\n{e}");
     }
-    let (_, rows) = orchestrator::observe::csv::read(&out.join("results.csv")).unwrap();
+    let (_, rows) = fmi_master::read_csv(&out.join("results.csv")).unwrap();
     // Rows for t = 0 .. 0.25 (the failing tick's values were read before its step).
     assert_eq!(rows.len(), 251);
     assert_eq!(rows.last().unwrap()[0], "0.25");
@@ -409,12 +409,12 @@ fn real_time_paces_the_run_and_reports_jitter() {
 /// of it when they are not packaged.
 #[test]
 fn the_shipped_scenarios_load_and_validate_reports_what_is_missing() {
-    use orchestrator::run::load;
-    use orchestrator::system::Overrides;
-    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
+    use fmi_master::{load, Overrides, ScenarioSource};
+    let scenarios = common::workspace_root().join("scenarios");
     for case in ["case1", "case2", "case3"] {
         let path = scenarios.join(format!("{case}.toml"));
-        let loaded = load(&path, &Overrides::default()).unwrap_or_else(|e| panic!("{e}"));
+        let loaded = load(&path, &Overrides::default(), orchestrator::TASKS)
+            .unwrap_or_else(|e| panic!("{e}"));
         let spec = &loaded.spec;
         let names: Vec<&str> = spec.components.iter().map(|c| c.name.as_str()).collect();
         assert_eq!(names, ["Plant", "Tracker", "MPC"]);
@@ -425,11 +425,18 @@ fn the_shipped_scenarios_load_and_validate_reports_what_is_missing() {
             .collect();
         assert_eq!(periods, ["0.001", "0.001", "1/30"]);
         assert_eq!(spec.connections.len(), 51);
-        let course = &spec.course.as_ref().unwrap().course;
+        let text = fs::read_to_string(&path).unwrap();
+        let sections = a1_jump::sections::read(&ScenarioSource {
+            file: &path,
+            text: &text,
+        })
+        .unwrap();
+        let course = &sections.course.as_ref().unwrap().course;
+        assert!(spec.evaluator.is_some(), "a course is judged");
         assert_eq!(course.jumps(), 10);
         assert!((course.target_centres()[10] - 7.38).abs() < 1e-9);
         let value = |c: &str, v: &str| parameter(spec, c, v);
-        use orchestrator::value::Literal;
+        use fmi_master::Literal;
         assert_eq!(value("Plant", "stone_count"), Some(Literal::Int(11)));
         assert_eq!(value("Tracker", "stone_count"), Some(Literal::Int(11)));
         assert_eq!(
@@ -479,11 +486,10 @@ fn the_shipped_scenarios_load_and_validate_reports_what_is_missing() {
 /// the controller's landing zone is the course's stone length.
 #[test]
 fn the_box_experiment_gives_the_box_to_the_plant_only() {
-    use orchestrator::run::load;
-    use orchestrator::system::Overrides;
-    use orchestrator::value::Literal;
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/experiment_box.toml");
-    let loaded = load(&path, &Overrides::default()).unwrap_or_else(|e| panic!("{e}"));
+    use fmi_master::{load, Literal, Overrides};
+    let path = common::workspace_root().join("scenarios/experiment_box.toml");
+    let loaded =
+        load(&path, &Overrides::default(), orchestrator::TASKS).unwrap_or_else(|e| panic!("{e}"));
     let spec = &loaded.spec;
     let value = |c: &str, v: &str| parameter(spec, c, v);
     let float = |c: &str, v: &str| match value(c, v) {
@@ -510,10 +516,10 @@ fn the_box_experiment_gives_the_box_to_the_plant_only() {
 
 /// The value `component.variable` gets (the last binding wins, as in the master).
 fn parameter(
-    spec: &orchestrator::system::SystemSpec,
+    spec: &fmi_master::SystemSpec,
     component: &str,
     variable: &str,
-) -> Option<orchestrator::value::Literal> {
+) -> Option<fmi_master::Literal> {
     spec.parameters
         .iter()
         .rev()

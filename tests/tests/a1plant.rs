@@ -2,7 +2,7 @@
 //! the variable, bad torques are refused without touching the state, FMU states reproduce a
 //! trajectory bit for bit, and the communication step never changes the physics.
 
-use orchestrator::import::{Fmu, Instance};
+use fmi_master::{Fmu, Instance};
 use tests::fmu;
 
 fn vr(fmu: &Fmu, name: &str) -> u32 {

@@ -4,8 +4,8 @@
 
 use std::process::Command;
 
+use fmi_master::Fmu;
 use model_description::{Causality, VarType};
-use orchestrator::import::Fmu;
 use serde_json::Value;
 use tests::{model_description, packaged_fmus, python, workspace_root};
 
@@ -102,7 +102,7 @@ fn fmpy_validates_and_simulates_every_fmu_and_our_importer_agrees() {
             .iter()
             .filter(|v| v.causality == Causality::Output && v.var_type != VarType::String)
             .collect();
-        let sample = |inst: &orchestrator::import::Instance| -> Vec<f64> {
+        let sample = |inst: &fmi_master::Instance| -> Vec<f64> {
             outputs
                 .iter()
                 .map(|v| {

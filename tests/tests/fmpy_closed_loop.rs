@@ -10,8 +10,8 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use orchestrator::run::{execute, load, RunOptions};
-use orchestrator::system::Overrides;
+use fmi_master::Overrides;
+use fmi_master::{execute, load, RunOptions};
 use tests::{fmu_dir, jumping_fmus, python, workspace_root};
 
 /// Case I for 9 s (the ten jumps and the stop) with every component at 1/1000 s.
@@ -67,7 +67,7 @@ fn fmpy_as_the_master_reproduces_our_case_i_bit_for_bit() {
         replace: jumping_fmus(),
         ..Overrides::default()
     };
-    let loaded = load(&scenario, &overrides).unwrap_or_else(|e| panic!("{e}"));
+    let loaded = load(&scenario, &overrides, orchestrator::TASKS).unwrap_or_else(|e| panic!("{e}"));
     let ours = dir.join("ours");
     let options = RunOptions {
         output: ours.clone(),
@@ -75,7 +75,8 @@ fn fmpy_as_the_master_reproduces_our_case_i_bit_for_bit() {
         fmu_logging: false,
     };
     let outcome = execute(&loaded, &options, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"));
-    let (summary, _) = outcome.summary.expect("evaluated");
+    let (report, _) = outcome.summary.expect("evaluated");
+    let summary = a1_jump::summary(&report).expect("a jump evaluation");
     assert!(
         summary.success,
         "our single-rate run: {:?}",

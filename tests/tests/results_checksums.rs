@@ -24,8 +24,8 @@ use std::path::{Path, PathBuf};
 
 use sha2::{Digest, Sha256};
 
-use orchestrator::run::{execute, load, RunOptions};
-use orchestrator::system::Overrides;
+use fmi_master::Overrides;
+use fmi_master::{execute, load, RunOptions};
 use tests::{jumping_fmus, workspace_root};
 
 /// The scenarios held to their checksums (files under `scenarios/`).
@@ -103,7 +103,8 @@ fn results_of(scenario: &str) -> String {
         replace: jumping_fmus(),
         ..Overrides::default()
     };
-    let loaded = load(&path, &overrides).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let loaded = load(&path, &overrides, orchestrator::TASKS)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let out = output_dir(scenario);
     let options = RunOptions {
         output: out.clone(),

@@ -9,9 +9,9 @@
 
 use std::path::{Path, PathBuf};
 
-use orchestrator::evaluate::Summary;
-use orchestrator::run::{execute, load, RunOptions};
-use orchestrator::system::{Overrides, VarRef};
+use a1_jump::Summary;
+use fmi_master::{execute, load, RunOptions};
+use fmi_master::{Overrides, VarRef};
 use tests::{jumping_fmus, workspace_root};
 
 /// Distance from a foot target to the nearer edge of a 0.5 m stone (m): beyond the front
@@ -44,7 +44,8 @@ fn run(scenario: &str, set: &[(&str, &str, &str)]) -> Summary {
             })
             .collect(),
     };
-    let loaded = load(&path, &overrides).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let loaded = load(&path, &overrides, orchestrator::TASKS)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let out = output_dir(scenario, set.len());
     let options = RunOptions {
         output: out.clone(),
@@ -53,12 +54,14 @@ fn run(scenario: &str, set: &[(&str, &str, &str)]) -> Summary {
     };
     let outcome = execute(&loaded, &options, &mut |_, _| {})
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let (summary, _) = outcome
+    let (report, _) = outcome
         .summary
         .unwrap_or_else(|| panic!("{scenario}: no evaluation: {:?}", outcome.evaluation_note));
-    println!("{scenario} {set:?}:\n{}", summary.describe());
+    println!("{scenario} {set:?}:\n{}", report.text);
     let _ = std::fs::remove_dir_all(&out);
-    summary
+    a1_jump::summary(&report)
+        .unwrap_or_else(|| panic!("{scenario}: not a jump evaluation"))
+        .clone()
 }
 
 fn output_dir(scenario: &str, variant: usize) -> PathBuf {

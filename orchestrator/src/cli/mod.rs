@@ -9,12 +9,12 @@ use std::process::ExitCode;
 
 use anyhow::{anyhow, bail, Context, Result};
 
-use orchestrator::import::{Fmu, OpenOptions, UnpackedFmu};
-use orchestrator::info::{self, BinaryCheck};
-use orchestrator::run::{execute, load, RunOptions};
-use orchestrator::system::{is_scenario, split_assignment, Overrides, VarRef};
-use orchestrator::time::Rational;
-use orchestrator::validate::{validate_fmu, validate_system};
+use fmi_master::{
+    describe_fmu, execute, is_scenario, load, split_assignment, split_variable, validate_fmu,
+    validate_system, BinaryCheck, Fmu, OpenOptions, Overrides, Rational, RunOptions, UnpackedFmu,
+    VarRef,
+};
+use orchestrator::TASKS;
 
 pub struct RunArgs {
     pub target: PathBuf,
@@ -43,7 +43,7 @@ fn overrides(stop_time: Option<&str>, replace: &[String], set: &[String]) -> Res
         .map(|s| {
             let (target, value) = split_assignment(s)
                 .ok_or_else(|| anyhow!("--set {s:?}: expected COMPONENT.VAR=VALUE"))?;
-            let (component, variable) = orchestrator::scenario::split_variable(target)
+            let (component, variable) = split_variable(target)
                 .ok_or_else(|| anyhow!("--set {s:?}: {target:?} is not COMPONENT.VAR"))?;
             Ok((
                 VarRef {
@@ -76,7 +76,7 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
         }
     }
     let overrides = overrides(args.stop_time.as_deref(), &args.replace, &args.set)?;
-    let loaded = load(&args.target, &overrides)?;
+    let loaded = load(&args.target, &overrides, TASKS)?;
     let options = RunOptions {
         output: args.output.unwrap_or_else(|| default_output(&args.target)),
         real_time: args.real_time,
@@ -109,10 +109,10 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
     if let Some(note) = &outcome.evaluation_note {
         println!("{note}");
     }
-    if let Some((summary, path)) = &outcome.summary {
-        print!("{}", summary.describe());
+    if let Some((report, path)) = &outcome.summary {
+        print!("{}", report.text);
         println!("(summary: {})", path.display());
-        if !summary.success {
+        if !report.success {
             return Ok(ExitCode::from(1));
         }
     }
@@ -132,7 +132,7 @@ pub fn info(path: &Path, check: bool) -> Result<()> {
         None
     };
     let unpacked = UnpackedFmu::open(path, &options)?;
-    print!("{}", info::describe(&unpacked, binary.as_ref()));
+    print!("{}", describe_fmu(&unpacked, binary.as_ref()));
     Ok(())
 }
 
@@ -144,7 +144,7 @@ pub fn validate(target: &Path, replace: &[String], set: &[String]) -> Result<Exi
         validate_fmu(target)
     } else {
         let overrides = overrides(None, replace, set)?;
-        validate_system(target, &overrides).with_context(|| {
+        validate_system(target, &overrides, TASKS).with_context(|| {
             if is_scenario(target) {
                 "the scenario cannot be read".to_string()
             } else {

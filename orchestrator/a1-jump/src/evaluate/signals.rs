@@ -1,0 +1,41 @@
+//! The names of the signals the evaluation reads, in one place. They follow the interfaces of
+//! issue 3 (A1Plant) and issue 6 (A1JumpMPC) as written in `scenarios/a1_jumping`; if an
+//! FMU names a signal differently, this file and the SSD are what change.
+
+/// Per-foot signals are `[front, rear]`.
+pub const FEET: [&str; 2] = ["front", "rear"];
+
+/// A1Plant outputs.
+pub mod plant {
+    /// Foot touching the terrain (Boolean).
+    pub const CONTACT: [&str; 2] = ["contact_front", "contact_rear"];
+    /// Foot sphere centre x in the world (Real, m).
+    pub const FOOT_X: [&str; 2] = ["foot_front_x", "foot_rear_x"];
+    /// Index of the stone each foot stands on, -1 if none (Integer).
+    pub const STONE: [&str; 2] = ["stone_front", "stone_rear"];
+    /// A knee, hip or the trunk touched the terrain (Boolean).
+    pub const COLLISION: &str = "collision";
+    /// Latched fall (Boolean).
+    pub const FALLEN: &str = "fallen";
+    /// Trunk velocity (Real, m/s) and pitch rate (rad/s), for "standing still".
+    pub const BASE_VX: &str = "base_vx";
+    /// Trunk vertical velocity (Real, m/s).
+    pub const BASE_VZ: &str = "base_vz";
+    /// Trunk pitch rate (Real, rad/s).
+    pub const PITCH_RATE: &str = "base_pitch_rate";
+    /// Per-motor torque inputs (Real, N m).
+    pub const TORQUE: [&str; 4] = [
+        "tau_front_hip",
+        "tau_front_knee",
+        "tau_rear_hip",
+        "tau_rear_knee",
+    ];
+}
+
+/// A1JumpMPC outputs.
+pub mod mpc {
+    /// f*_MPC per foot, world frame (Real, N): `[(Fx, Fz) front, (Fx, Fz) rear]`.
+    pub const FORCE: [(&str, &str); 2] = [("f_front_x", "f_front_z"), ("f_rear_x", "f_rear_z")];
+    /// Wall time of the last QP solve (Real, ms).
+    pub const SOLVE_TIME_MS: &str = "solve_time_ms";
+}

@@ -1,0 +1,286 @@
+//! The jumping task's scenario tables, and what the master gets from them: parameter
+//! bindings for the plant's terrain and payload and the controller's stone map, and the
+//! jump evaluation.
+//!
+//! ```toml
+//! [course]                       # the stepping stones, metres (see `course`)
+//! distances = [0.67, 0.78]       # stone-to-stone, one per jump
+//! heights = [-0.04, 0.0]         # optional: landing stones' tops relative to the first
+//! # stone_length = 0.5           # first_stone_length / last_stone_length = 1.0
+//! # foot_spacing = 0.366
+//! # blocks = [{ x = 0.1, length = 0.15, height = 0.05 }]  # boxes on stones, plant only
+//! # plant = "Plant"              # gets the stones with heights
+//! # known_to = ["Tracker"]       # get the stones without heights
+//!
+//! [payload]                      # on the plant only: the controller does not know it
+//! mass = 2.0                     # kg; x, z (m, trunk frame) default 0
+//! # component = "Plant"
+//!
+//! [evaluate]                     # which components play which role (these are defaults)
+//! plant = "Plant"
+//! tracker = "Tracker"
+//! mpc = "MPC"
+//! ```
+//!
+//! Bindings come in this order: the plant's stones, the controller's map (each of
+//! `known_to`), the payload; the scenario's `[parameters]` come after them and win.
+
+use std::sync::Arc;
+
+use fmi_master::{
+    Binding, Evaluator, Literal, Origin, ScenarioError, ScenarioSource, TaskSetup, VarRef,
+};
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::course::{self, Block, Course};
+use crate::observer::JumpObserver;
+
+/// A course, checked, with where it goes.
+#[derive(Clone, Debug)]
+pub struct CourseSpec {
+    /// The geometry.
+    pub course: Course,
+    /// The component that gets the stones with heights (the plant's terrain).
+    pub plant: String,
+    /// The components that get the stones without heights (the controller's map).
+    pub known_to: Vec<String>,
+    /// The `[course]` table.
+    pub origin: Origin,
+}
+
+/// A payload on the plant's trunk.
+#[derive(Clone, Debug)]
+pub struct Payload {
+    /// kg.
+    pub mass_kg: f64,
+    /// Position in the trunk frame (m).
+    pub x_m: f64,
+    /// Position in the trunk frame (m).
+    pub z_m: f64,
+    /// The component that carries it.
+    pub component: String,
+    /// The `[payload]` table.
+    pub origin: Origin,
+}
+
+/// The components the evaluation reads, by role.
+#[derive(Clone, Debug)]
+pub struct Roles {
+    /// The plant (terrain contact, feet, torques).
+    pub plant: String,
+    /// The tracking controller.
+    pub tracker: String,
+    /// The MPC (its forces and solve times are evaluated when it is there).
+    pub mpc: String,
+}
+
+impl Default for Roles {
+    fn default() -> Roles {
+        Roles {
+            plant: "Plant".into(),
+            tracker: "Tracker".into(),
+            mpc: "MPC".into(),
+        }
+    }
+}
+
+/// The task's tables of one scenario.
+#[derive(Clone, Debug, Default)]
+pub struct JumpSections {
+    /// `[course]`.
+    pub course: Option<CourseSpec>,
+    /// `[payload]`.
+    pub payload: Option<Payload>,
+    /// `[evaluate]`, defaults filled in.
+    pub roles: Roles,
+}
+
+// ---- the tables' shape --------------------------------------------------------------------
+
+/// Only the task's tables; the master checks the others.
+#[derive(Deserialize)]
+struct File {
+    course: Option<Spanned<CourseFile>>,
+    payload: Option<Spanned<PayloadFile>>,
+    evaluate: Option<RolesFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CourseFile {
+    distances: Vec<f64>,
+    #[serde(default)]
+    heights: Vec<f64>,
+    stone_length: Option<f64>,
+    first_stone_length: Option<f64>,
+    last_stone_length: Option<f64>,
+    foot_spacing: Option<f64>,
+    #[serde(default)]
+    blocks: Vec<BlockFile>,
+    plant: Option<String>,
+    known_to: Option<Vec<String>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BlockFile {
+    x: f64,
+    length: f64,
+    height: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PayloadFile {
+    mass: f64,
+    #[serde(default)]
+    x: f64,
+    #[serde(default)]
+    z: f64,
+    component: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RolesFile {
+    plant: Option<String>,
+    tracker: Option<String>,
+    mpc: Option<String>,
+}
+
+/// Reads the task's tables; errors name the file, line and field.
+pub fn read(source: &ScenarioSource<'_>) -> Result<JumpSections, ScenarioError> {
+    let file: File = source.parse()?;
+    let course = match &file.course {
+        None => None,
+        Some(c) => {
+            let span = c.span();
+            let c = c.get_ref();
+            let course = Course {
+                distances: c.distances.clone(),
+                heights: c.heights.clone(),
+                stone_length: c.stone_length.unwrap_or(course::STONE_LENGTH),
+                first_stone_length: c.first_stone_length.unwrap_or(course::END_STONE_LENGTH),
+                last_stone_length: c.last_stone_length.unwrap_or(course::END_STONE_LENGTH),
+                foot_spacing: c.foot_spacing.unwrap_or(course::FOOT_SPACING),
+                blocks: c
+                    .blocks
+                    .iter()
+                    .map(|b| Block {
+                        x: b.x,
+                        length: b.length,
+                        height: b.height,
+                    })
+                    .collect(),
+            };
+            course.check().map_err(|m| {
+                let (field, message) = m.split_once(": ").unwrap_or(("", &m));
+                source.error(&span, &format!("course.{field}"), message)
+            })?;
+            Some(CourseSpec {
+                course,
+                plant: c.plant.clone().unwrap_or_else(|| "Plant".into()),
+                known_to: c.known_to.clone().unwrap_or_else(|| vec!["Tracker".into()]),
+                origin: source.origin(&span, "course"),
+            })
+        }
+    };
+    let payload = match &file.payload {
+        None => None,
+        Some(p) => {
+            let span = p.span();
+            let p = p.get_ref();
+            if !(p.mass.is_finite() && p.mass >= 0.0) {
+                return Err(source.error(
+                    &span,
+                    "payload.mass",
+                    format!("{} is not a mass", p.mass),
+                ));
+            }
+            Some(Payload {
+                mass_kg: p.mass,
+                x_m: p.x,
+                z_m: p.z,
+                component: p.component.clone().unwrap_or_else(|| "Plant".into()),
+                origin: source.origin(&span, "payload"),
+            })
+        }
+    };
+    let mut roles = Roles::default();
+    if let Some(r) = &file.evaluate {
+        if let Some(p) = &r.plant {
+            roles.plant = p.clone();
+        }
+        if let Some(t) = &r.tracker {
+            roles.tracker = t.clone();
+        }
+        if let Some(m) = &r.mpc {
+            roles.mpc = m.clone();
+        }
+    }
+    Ok(JumpSections {
+        course,
+        payload,
+        roles,
+    })
+}
+
+impl JumpSections {
+    /// The parameter bindings, in the order they apply.
+    pub fn bindings(&self) -> Vec<Binding> {
+        let mut out = Vec::new();
+        let mut push = |component: &str, list: Vec<(String, Literal)>, origin: &Origin| {
+            for (variable, value) in list {
+                out.push(Binding {
+                    target: VarRef {
+                        component: component.to_string(),
+                        variable,
+                    },
+                    value,
+                    origin: origin.clone(),
+                });
+            }
+        };
+        if let Some(cs) = &self.course {
+            let (pieces, _) = cs.course.plant_stones();
+            push(
+                &cs.plant,
+                course::plant_stone_parameters(&pieces),
+                &cs.origin,
+            );
+            let stones = cs.course.stones();
+            for k in &cs.known_to {
+                push(
+                    k,
+                    course::known_stone_parameters(&stones, cs.course.stone_length),
+                    &cs.origin,
+                );
+            }
+        }
+        if let Some(p) = &self.payload {
+            push(
+                &p.component,
+                course::payload_parameters(p.mass_kg, p.x_m, p.z_m),
+                &p.origin,
+            );
+        }
+        out
+    }
+
+    /// The master's view: bindings, and the jump evaluation when there is a course.
+    pub fn setup(&self) -> TaskSetup {
+        let evaluator = self.course.as_ref().map(|cs| {
+            let course = cs.course.clone();
+            let roles = self.roles.clone();
+            let make: fmi_master::EvaluatorFactory = Arc::new(move || {
+                Box::new(JumpObserver::new(&course, &roles)) as Box<dyn Evaluator>
+            });
+            make
+        });
+        TaskSetup {
+            bindings: self.bindings(),
+            evaluator,
+        }
+    }
+}

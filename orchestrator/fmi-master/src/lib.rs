@@ -1,0 +1,93 @@
+//! `fmi-master`: a multi-rate co-simulation master for FMI 2.0 co-simulation FMUs, which
+//! knows its FMUs only through FMI and SSP.
+//!
+//! A run is an SSP 1.0 system (`SystemStructure.ssd`, folder or `.ssp`) and optionally a
+//! scenario (TOML: stop time, periods, connection latencies, parameters, logging). The
+//! master opens and checks the FMUs (the importer: safe unzip, modelDescription, libloading,
+//! a logger shim), binds the system to their interfaces, and steps them at exact rational
+//! rates in dependency order with zero-order hold, writing `results.csv` (FMPy's layout) and
+//! `run.json` (hashes, GUIDs, parameters).
+//!
+//! What a particular experiment adds (a course to jump, a verdict on the run) plugs in as a
+//! [`Task`]: scenario tables it turns into parameter [`Binding`]s, and an [`Evaluator`] that
+//! reads named signals and writes `summary.json`. The workspace's `orchestrator` CLI wires
+//! this crate and its robot-jumping task together; any other system runs with no task at
+//! all, through the same CLI.
+//!
+//! Entry points: [`load`] then [`execute`] for a whole run, [`validate_system`] /
+//! [`validate_fmu`] for checks, [`Fmu`] / [`Instance`] to drive one FMU by hand, [`Master`]
+//! to step a bound system yourself.
+#![deny(missing_docs)]
+
+// Documentation debt (issue 10): the public items of the modules marked
+// `allow(missing_docs)` predate this facade and are not all documented yet (about 400 fields,
+// variants and methods); each module has its overview doc. `task`, the extension point, is
+// held to `deny(missing_docs)` already. Remove an `allow` when its module is done.
+#[allow(missing_docs)]
+mod bind;
+#[allow(missing_docs)]
+mod import;
+#[allow(missing_docs)]
+mod info;
+#[allow(missing_docs)]
+mod interface;
+#[allow(missing_docs)]
+mod master;
+mod observe;
+#[allow(missing_docs)]
+mod origin;
+#[allow(missing_docs)]
+mod pacing;
+#[allow(missing_docs)]
+mod run;
+#[allow(missing_docs)]
+mod scenario;
+#[allow(missing_docs)]
+mod ssp;
+#[allow(missing_docs)]
+mod stats;
+#[allow(missing_docs)]
+mod system;
+mod task;
+#[allow(missing_docs)]
+mod time;
+#[allow(missing_docs)]
+mod validate;
+#[allow(missing_docs)]
+mod value;
+
+pub use bind::{bind, Bound, BoundComponent, BoundConnection, BoundParameter, Problems, VarInfo};
+pub use import::{
+    directory_uri, CallError, CallErrorKind, Fmu, FmuState, ImportError, ImportErrorKind, Instance,
+    InstanceLog, Limits, LogRecord, OpenOptions, Status, StatusKind, UnpackedFmu, UnsafePath,
+    VariableNames, LIBRARY_SUFFIX, LOG_CAPACITY, PLATFORM,
+};
+pub use info::{describe as describe_fmu, BinaryCheck};
+pub use interface::{declared_ports, differences as port_differences, ports, Port};
+pub use master::{
+    evaluation_order, Due, Master, MasterConfig, RunError, SlotRef, Timing, ValueRef,
+};
+pub use observe::csv::read as read_csv;
+pub use observe::record::sha256_file;
+pub use origin::Origin;
+pub use pacing::PacingReport;
+pub use run::{
+    check_replacements, execute, load, open, ExecuteError, Loaded, Opened, Outcome, PrepareError,
+    RunOptions,
+};
+pub use scenario::{
+    split_variable, ComponentOverride, ConnectionOption, LogSpec, Scenario, ScenarioError,
+};
+pub use ssp::{Component, Connection, Connector, ConnectorKind, SspError, SystemDescription};
+pub use stats::{quantile, Spread};
+pub use system::{
+    is_scenario, split_assignment, ComponentSpec, ConnectionSpec, Overrides, ParameterSpec,
+    SpecError, SystemSpec, VarRef,
+};
+pub use task::{
+    Binding, Evaluator, EvaluatorFactory, Report, ScenarioSource, SignalGroup, Task, TaskEvaluator,
+    TaskSetup,
+};
+pub use time::{Rational, TimeError, Timebase};
+pub use validate::{validate_fmu, validate_system, Report as ValidationReport};
+pub use value::{Literal, Value};

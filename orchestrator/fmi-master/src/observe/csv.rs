@@ -1,0 +1,159 @@
+//! Results as CSV in FMPy's layout: a header of quoted names, `"time"` first, then one
+//! `"component.variable"` column per logged variable, and one row per output period.
+//!
+//! Reals are written in Rust's shortest round-trip form (`0.001`, `1e-7`, `NaN`, `inf`), so
+//! the file holds exactly the binary64 values the master read and two identical runs give
+//! identical files. Integers as integers, Booleans as `1`/`0`, Strings quoted with `""` for
+//! a quote.
+
+use std::fs::File;
+use std::io::{self, BufWriter, Write};
+use std::path::Path;
+
+use crate::master::{Master, SlotRef, ValueRef};
+
+pub struct CsvWriter {
+    out: BufWriter<File>,
+    columns: Vec<SlotRef>,
+    decimation: u32,
+    /// Output-period rows offered so far (kept or not).
+    offered: u64,
+    rows: u64,
+    last_time: Option<f64>,
+    line: String,
+}
+
+impl CsvWriter {
+    /// Creates the file and writes the header.
+    pub fn create(
+        path: &Path,
+        names: &[String],
+        columns: Vec<SlotRef>,
+        decimation: u32,
+    ) -> io::Result<CsvWriter> {
+        let mut out = BufWriter::new(File::create(path)?);
+        let mut header = String::from("\"time\"");
+        for n in names {
+            header.push(',');
+            quote(&mut header, n);
+        }
+        header.push('\n');
+        out.write_all(header.as_bytes())?;
+        Ok(CsvWriter {
+            out,
+            columns,
+            decimation: decimation.max(1),
+            offered: 0,
+            rows: 0,
+            last_time: None,
+            line: String::new(),
+        })
+    }
+
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    /// An output-period tick: written if it is one of every `decimation`.
+    pub fn offer(&mut self, time: f64, master: &Master) -> io::Result<()> {
+        let keep = self.offered.is_multiple_of(u64::from(self.decimation));
+        self.offered += 1;
+        if keep {
+            self.write_row(time, master)?;
+        }
+        Ok(())
+    }
+
+    /// The final time, written whether or not it falls on the output grid (once).
+    pub fn last(&mut self, time: f64, master: &Master) -> io::Result<()> {
+        if self.last_time != Some(time) {
+            self.write_row(time, master)?;
+        }
+        Ok(())
+    }
+
+    fn write_row(&mut self, time: f64, master: &Master) -> io::Result<()> {
+        use std::fmt::Write as _;
+        let line = &mut self.line;
+        line.clear();
+        // Writing to a String cannot fail.
+        let _ = write!(line, "{time:?}");
+        for &slot in &self.columns {
+            line.push(',');
+            match master.value(slot) {
+                ValueRef::Real(x) => {
+                    let _ = write!(line, "{x:?}");
+                }
+                ValueRef::Int(i) => {
+                    let _ = write!(line, "{i}");
+                }
+                ValueRef::Bool(b) => line.push(if b { '1' } else { '0' }),
+                ValueRef::Str(s) => quote(line, s),
+            }
+        }
+        line.push('\n');
+        self.out.write_all(line.as_bytes())?;
+        self.rows += 1;
+        self.last_time = Some(time);
+        Ok(())
+    }
+
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.out.flush()
+    }
+}
+
+fn quote(out: &mut String, s: &str) {
+    out.push('"');
+    for c in s.chars() {
+        if c == '"' {
+            out.push('"');
+        }
+        out.push(c);
+    }
+    out.push('"');
+}
+
+/// A parsed results file: header names and rows of raw fields (for tests and tools).
+pub fn read(path: &Path) -> io::Result<(Vec<String>, Vec<Vec<String>>)> {
+    let text = std::fs::read_to_string(path)?;
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .map(|h| split(h).into_iter().collect())
+        .unwrap_or_default();
+    Ok((header, lines.map(split).collect()))
+}
+
+fn split(line: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut field = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                field.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => out.push(std::mem::take(&mut field)),
+            (c, _) => field.push(c),
+        }
+    }
+    out.push(field);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quoting_round_trips() {
+        let mut s = String::new();
+        quote(&mut s, "a \"b\", c");
+        assert_eq!(s, "\"a \"\"b\"\", c\"");
+        assert_eq!(split(&format!("1.5,{s},2")), vec!["1.5", "a \"b\", c", "2"]);
+    }
+}

@@ -1,0 +1,567 @@
+//! A whole run, as the CLI and the tests do it: load the system (and scenario), check it,
+//! open the FMUs, run the master with the observers, and write `results.csv`, `run.json`
+//! and, when the scenario's task evaluates runs, `summary.json` into the output folder.
+//!
+//! When the run stops on an error, the rows logged so far are flushed and run.json records
+//! the error before any instance is freed; every instance is then freed.
+
+use std::collections::HashMap;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use crate::bind::{self, Bound, VarInfo};
+use crate::import::{Fmu, ImportError, OpenOptions, UnpackedFmu};
+use crate::interface;
+use crate::master::{Master, MasterConfig, RunError, SlotRef};
+use crate::observe::csv::CsvWriter;
+use crate::observe::record::{self, RunRecord};
+use crate::pacing::{Pacer, PacingReport};
+use crate::scenario::{Scenario, ScenarioError};
+use crate::ssp::{SspError, SystemDescription};
+use crate::system::{is_scenario, Overrides, SpecError, SystemSpec};
+use crate::task::{Evaluator, Report, Task};
+
+/// A system loaded from its files, before any FMU is opened.
+pub struct Loaded {
+    pub system: SystemDescription,
+    pub scenario: Option<Scenario>,
+    pub spec: SystemSpec,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum PrepareError {
+    #[error(transparent)]
+    Ssp(#[from] SspError),
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    #[error(transparent)]
+    Spec(#[from] SpecError),
+    #[error(transparent)]
+    Import(#[from] ImportError),
+    #[error("{}", problems.join("\n"))]
+    Problems { problems: Vec<String> },
+    #[error(
+        "--replace {component}={}: refused, its interface differs from {expected}:\n  {}",
+        fmu.display(),
+        differences.join("\n  ")
+    )]
+    Replace {
+        component: String,
+        fmu: PathBuf,
+        expected: String,
+        differences: Vec<String>,
+    },
+}
+
+/// Reads `target` (a scenario `.toml`, or a system: folder, `.ssd` or `.ssp`) and applies
+/// the overrides.
+/// `tasks` are the tasks whose scenario sections the master understands.
+pub fn load(target: &Path, overrides: &Overrides, tasks: &[Task]) -> Result<Loaded, PrepareError> {
+    let scenario = if is_scenario(target) {
+        Some(Scenario::load(target, tasks)?)
+    } else {
+        None
+    };
+    let system_path = scenario
+        .as_ref()
+        .map_or(target.to_path_buf(), |s| s.system.clone());
+    let system = SystemDescription::load(&system_path)?;
+    let spec = SystemSpec::assemble(&system, scenario.as_ref(), overrides)?;
+    Ok(Loaded {
+        system,
+        scenario,
+        spec,
+    })
+}
+
+/// Checks each replaced component's new FMU against what it replaces: the original FMU's
+/// inputs and outputs, or, when that FMU is not there, the SSP's connector declarations.
+pub fn check_replacements(
+    spec: &SystemSpec,
+    offered: &dyn Fn(&Path) -> Option<Vec<interface::Port>>,
+) -> Result<(), PrepareError> {
+    for c in &spec.components {
+        let Some(original) = &c.replaced else {
+            continue;
+        };
+        let Some(new_ports) = offered(&c.fmu) else {
+            continue; // the FMU itself fails to open, reported where it is opened
+        };
+        let (expected, ports) = match UnpackedFmu::open(original, &OpenOptions::default()) {
+            Ok(fmu) => (
+                original.display().to_string(),
+                interface::ports(fmu.model_description()),
+            ),
+            Err(_) if !c.connectors.is_empty() => (
+                format!(
+                    "the connectors {} declares for {}",
+                    spec.source.display(),
+                    c.name
+                ),
+                interface::declared_ports(&c.connectors),
+            ),
+            Err(e) => {
+                return Err(PrepareError::Problems {
+                    problems: vec![format!(
+                        "{}: cannot check the replacement of {}: the original FMU cannot be \
+                         read ({e}) and the system declares no connectors for it",
+                        c.fmu_origin, c.name
+                    )],
+                })
+            }
+        };
+        let differences = interface::differences(&ports, &new_ports);
+        if !differences.is_empty() {
+            return Err(PrepareError::Replace {
+                component: c.name.clone(),
+                fmu: c.fmu.clone(),
+                expected,
+                differences,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Output settings of a run.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    pub output: PathBuf,
+    /// `--real-time FACTOR`.
+    pub real_time: Option<f64>,
+    /// `loggingOn` for the FMUs.
+    pub fmu_logging: bool,
+}
+
+#[derive(Debug)]
+pub struct Outcome {
+    pub results: PathBuf,
+    pub record: PathBuf,
+    /// The evaluator's report and where summary.json is.
+    pub summary: Option<(Report, PathBuf)>,
+    /// Why there is no summary, for a scenario whose task evaluates runs.
+    pub evaluation_note: Option<String>,
+    /// fmi2DoStep calls per component.
+    pub steps: Vec<(String, u64)>,
+    pub rows: u64,
+    pub simulated_s: f64,
+    pub wall_time_s: f64,
+    pub pacing: Option<PacingReport>,
+    pub warnings: Vec<String>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ExecuteError {
+    #[error(transparent)]
+    Prepare(#[from] PrepareError),
+    #[error("{error}\n(results up to the error: {}; run record: {})", results.display(), record.display())]
+    Stopped {
+        error: Box<RunError>,
+        results: PathBuf,
+        record: PathBuf,
+    },
+    #[error("cannot write {}: {error}", path.display())]
+    Output {
+        path: PathBuf,
+        error: std::io::Error,
+    },
+}
+
+impl ExecuteError {
+    pub fn run_error(&self) -> Option<&RunError> {
+        match self {
+            ExecuteError::Stopped { error, .. } => Some(error.as_ref()),
+            _ => None,
+        }
+    }
+}
+
+/// The evaluator's signals resolved against the bound system: per group that is present,
+/// the group's index, its component and where its first variable is among the observed.
+struct Resolved {
+    groups: Vec<(usize, usize, usize, usize)>,
+}
+
+/// Appends the evaluator's signals to `observed`, or says why there is no evaluation.
+fn resolve_signals(
+    evaluator: &dyn Evaluator,
+    bound: &Bound,
+    observed: &mut Vec<(usize, VarInfo)>,
+) -> Result<Resolved, String> {
+    let mut vars = Vec::new();
+    let mut groups = Vec::new();
+    for (g, group) in evaluator.signals().iter().enumerate() {
+        let Some(c) = bound.component_index(&group.component) else {
+            if group.optional {
+                continue;
+            }
+            return Err(format!(
+                "evaluation skipped: the system has no component {:?}",
+                group.component
+            ));
+        };
+        let first = observed.len() + vars.len();
+        for name in &group.variables {
+            let v = bound.variable(c, name).ok_or_else(|| {
+                format!(
+                    "evaluation skipped: {} has no variable {name:?}",
+                    bound.components[c].name
+                )
+            })?;
+            vars.push((c, v));
+        }
+        groups.push((g, c, first, group.variables.len()));
+    }
+    observed.extend(vars);
+    Ok(Resolved { groups })
+}
+
+/// A loaded system with its FMUs opened (binaries loaded, nothing instantiated) and bound.
+pub struct Opened {
+    /// One per FMU file; components naming the same file share it.
+    pub fmus: HashMap<PathBuf, Fmu>,
+    pub bound: Bound,
+    pub warnings: Vec<String>,
+}
+
+impl Opened {
+    /// The FMU of each component, in order.
+    pub fn component_fmus(&self, spec: &SystemSpec) -> Vec<&Fmu> {
+        spec.components
+            .iter()
+            .filter_map(|c| self.fmus.get(&c.fmu))
+            .collect()
+    }
+}
+
+/// Opens every FMU, checks replacements and binds the system.
+pub fn open(spec: &SystemSpec) -> Result<Opened, PrepareError> {
+    let mut fmus: HashMap<PathBuf, Fmu> = HashMap::new();
+    let mut problems = Vec::new();
+    for c in &spec.components {
+        if fmus.contains_key(&c.fmu) {
+            continue;
+        }
+        if !c.fmu.is_file() {
+            problems.push(format!(
+                "{}: component {}: FMU {} not found",
+                c.fmu_origin,
+                c.name,
+                c.fmu.display()
+            ));
+            continue;
+        }
+        match Fmu::open(&c.fmu) {
+            Ok(f) => {
+                fmus.insert(c.fmu.clone(), f);
+            }
+            Err(e) => problems.push(format!("component {}: {e}", c.name)),
+        }
+    }
+    if !problems.is_empty() {
+        return Err(PrepareError::Problems { problems });
+    }
+    check_replacements(spec, &|path| {
+        fmus.get(path)
+            .map(|f| interface::ports(f.model_description()))
+    })?;
+    let descriptions: Vec<Option<&model_description::ModelDescription>> = spec
+        .components
+        .iter()
+        .map(|c| fmus.get(&c.fmu).map(|f| f.model_description()))
+        .collect();
+    let (bound, problems) = bind::bind(spec, &descriptions);
+    let Some(bound) = bound else {
+        return Err(PrepareError::Problems {
+            problems: problems.errors,
+        });
+    };
+    Ok(Opened {
+        fmus,
+        bound,
+        warnings: problems.warnings,
+    })
+}
+
+/// Opens the FMUs, binds the system to them and runs it.
+pub fn execute(
+    loaded: &Loaded,
+    options: &RunOptions,
+    progress: &mut dyn FnMut(f64, f64),
+) -> Result<Outcome, ExecuteError> {
+    let spec = &loaded.spec;
+    let opened = open(spec)?;
+    let bound = &opened.bound;
+    let warnings = opened.warnings.clone();
+
+    fs::create_dir_all(&options.output).map_err(|error| ExecuteError::Output {
+        path: options.output.clone(),
+        error,
+    })?;
+    let results = options.output.join("results.csv");
+    let record_path = options.output.join("run.json");
+    let summary_path = options.output.join("summary.json");
+    // Stale files from an earlier run would be mistaken for this one's.
+    let _ = fs::remove_file(&summary_path);
+
+    let mut observed = bound.log_columns.clone();
+    let ncols = observed.len();
+    let mut evaluation_note = None;
+    let mut evaluator = spec.evaluator.as_ref().map(|e| (e.make)());
+    let resolved = match evaluator.as_deref() {
+        None => None,
+        Some(ev) => match resolve_signals(ev, bound, &mut observed) {
+            Ok(r) => Some(r),
+            Err(note) => {
+                evaluation_note = Some(note);
+                evaluator = None;
+                None
+            }
+        },
+    };
+
+    let fmu_refs = opened.component_fmus(spec);
+    let started_at = record::utc_now();
+    let wall = Instant::now();
+    let mut record = RunRecord {
+        master: record::MasterInfo::this(),
+        started_at,
+        wall_time_s: 0.0,
+        system: spec.source.display().to_string(),
+        scenario: loaded.scenario.as_ref().map(|s| record::ScenarioInfo {
+            file: s.file.display().to_string(),
+            text: s.text.clone(),
+        }),
+        start_time_s: spec.start.to_f64(),
+        stop_time_s: bound.stop.map_or(f64::NAN, |s| s.to_f64()),
+        timebase_ticks_per_second: 0,
+        components: Vec::new(),
+        connections: bound
+            .connections
+            .iter()
+            .map(|c| record::ConnectionRecord {
+                connection: c.label.clone(),
+                latency_s: c.latency.map(|l| l.to_string()),
+            })
+            .collect(),
+        parameters: Default::default(),
+        parameters_set: bound
+            .parameters
+            .iter()
+            .map(|p| record::ParameterSetRecord {
+                variable: format!("{}.{}", bound.components[p.component].name, p.var.name),
+                value: p.value.to_json(),
+                from: p.origin.to_string(),
+            })
+            .collect(),
+        results: Some("results.csv".to_string()),
+        outcome: record::Outcome {
+            status: "failed",
+            error: None,
+            failed_component: None,
+            failed_at_s: None,
+            simulated_until_s: spec.start.to_f64(),
+        },
+    };
+    for (c, b) in spec.components.iter().zip(&bound.components) {
+        let sha256 = record::sha256_file(&c.fmu).map_err(|error| ExecuteError::Output {
+            path: c.fmu.clone(),
+            error,
+        })?;
+        record.components.push(record::ComponentRecord {
+            name: c.name.clone(),
+            fmu: c.fmu.display().to_string(),
+            sha256,
+            guid: b.description.guid.clone(),
+            model_name: b.description.model_name.clone(),
+            period_s: b.period.to_string(),
+            steps: 0,
+        });
+    }
+
+    let clocks = [bound.log_period];
+    let names: Vec<String> = bound.log_columns[..ncols]
+        .iter()
+        .map(|(c, v)| format!("{}.{}", bound.components[*c].name, v.name))
+        .collect();
+
+    let stopped = |error: RunError, record: &mut RunRecord, simulated: f64| {
+        record.outcome.error = Some(error.to_string());
+        record.outcome.failed_component = error.component().map(str::to_string);
+        record.outcome.failed_at_s = error.time();
+        record.outcome.simulated_until_s = simulated;
+        record.wall_time_s = wall.elapsed().as_secs_f64();
+        let _ = record.write(&record_path);
+        ExecuteError::Stopped {
+            error: Box::new(error),
+            results: results.clone(),
+            record: record_path.clone(),
+        }
+    };
+
+    let mut master = match Master::new(MasterConfig {
+        bound,
+        fmus: fmu_refs,
+        observed: &observed,
+        clocks: &clocks,
+        fmu_logging: options.fmu_logging,
+    }) {
+        Ok(m) => m,
+        Err(e) => {
+            // Nothing was simulated, but the header says what would have been.
+            if let Ok(mut csv) = CsvWriter::create(&results, &names, Vec::new(), 1) {
+                let _ = csv.flush();
+            }
+            return Err(stopped(e, &mut record, spec.start.to_f64()));
+        }
+    };
+    record.timebase_ticks_per_second = master.timebase().ticks_per_second();
+    let columns: Vec<SlotRef> = (0..ncols).map(|i| master.observed(i)).collect();
+    let mut csv =
+        CsvWriter::create(&results, &names, columns, bound.decimation).map_err(|error| {
+            ExecuteError::Output {
+                path: results.clone(),
+                error,
+            }
+        })?;
+    // Per resolved group: its index, its component, and its observed slots.
+    let eval_slots: Vec<(usize, usize, Vec<SlotRef>)> = resolved
+        .map(|r| {
+            r.groups
+                .iter()
+                .map(|&(g, c, first, n)| {
+                    (
+                        g,
+                        c,
+                        (first..first + n).map(|i| master.observed(i)).collect(),
+                    )
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    let mut values = Vec::new();
+    let mut pacer = options
+        .real_time
+        .map(|f| Pacer::new(f, master.start_time()));
+    let stop = master.stop_time();
+    let mut simulated = master.start_time();
+
+    let result: Result<(), RunError> = (|| {
+        master.initialize(&bound.parameters)?;
+        for (component, variable, value) in master.parameter_values()? {
+            record
+                .parameters
+                .entry(component)
+                .or_default()
+                .insert(variable, value.to_json());
+        }
+        let mut observed_tick = None;
+        loop {
+            if let (Some(p), Some(t)) = (pacer.as_mut(), master.next_time()) {
+                p.wait_for(t);
+            }
+            let due = match master.step() {
+                Ok(Some(due)) => due,
+                Ok(None) => break,
+                Err(e) => {
+                    // The failing tick's values were read before its step failed: keep them.
+                    if let Some(due) = master.evaluated().filter(|d| Some(d.n) != observed_tick) {
+                        let t = master.time(due.n);
+                        simulated = t;
+                        let _ = csv.last(t, &master);
+                    }
+                    return Err(e);
+                }
+            };
+            observed_tick = Some(due.n);
+            let t = master.time(due.n);
+            simulated = t;
+            let written = if due.clock(0) {
+                csv.offer(t, &master)
+            } else {
+                Ok(())
+            }
+            .and_then(|()| {
+                if due.last {
+                    csv.last(t, &master)
+                } else {
+                    Ok(())
+                }
+            });
+            written.map_err(|error| RunError::Output {
+                path: results.clone(),
+                error,
+            })?;
+            if let Some(ev) = evaluator.as_mut() {
+                for (g, c, slots) in &eval_slots {
+                    if due.is_due(*c) {
+                        values.clear();
+                        values.extend(slots.iter().map(|s| master.real(*s)));
+                        ev.sample(*g, t, &values);
+                    }
+                }
+            }
+            progress(t, stop);
+        }
+        master.terminate()
+    })();
+
+    for (i, c) in record.components.iter_mut().enumerate() {
+        c.steps = master.steps(i);
+    }
+    let flushed = csv.flush();
+    if let Err(e) = result {
+        drop(master);
+        return Err(stopped(e, &mut record, simulated));
+    }
+    flushed.map_err(|error| ExecuteError::Output {
+        path: results.clone(),
+        error,
+    })?;
+    let steps: Vec<(String, u64)> = (0..bound.components.len())
+        .map(|i| (bound.components[i].name.clone(), master.steps(i)))
+        .collect();
+    drop(master);
+
+    let wall_time_s = wall.elapsed().as_secs_f64();
+    record.wall_time_s = wall_time_s;
+    record.outcome = record::Outcome {
+        status: "completed",
+        error: None,
+        failed_component: None,
+        failed_at_s: None,
+        simulated_until_s: simulated,
+    };
+    record
+        .write(&record_path)
+        .map_err(|error| ExecuteError::Output {
+            path: record_path.clone(),
+            error,
+        })?;
+    let summary = match evaluator {
+        Some(ev) => {
+            let report = ev.finish(simulated - spec.start.to_f64(), wall_time_s);
+            fs::write(&summary_path, format!("{}\n", report.json)).map_err(|error| {
+                ExecuteError::Output {
+                    path: summary_path.clone(),
+                    error,
+                }
+            })?;
+            Some((report, summary_path))
+        }
+        None => None,
+    };
+    Ok(Outcome {
+        results,
+        record: record_path,
+        summary,
+        evaluation_note,
+        steps,
+        rows: csv.rows(),
+        simulated_s: simulated - spec.start.to_f64(),
+        wall_time_s,
+        pacing: pacer.map(|p| p.report()),
+        warnings,
+    })
+}
