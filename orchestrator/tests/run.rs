@@ -75,6 +75,41 @@ variables = { A = ["x", "y"], B = ["*"], C = ["y", "steps"] }
     scenario
 }
 
+/// A system that has nothing to do with jumping (FirstOrder lags in an SSP), as a scenario
+/// and as a bare .ssd, runs through the same CLI with no jump evaluation, no note about one
+/// and no warning: the jumping task only acts on scenarios with its tables.
+#[test]
+fn a_system_without_a_course_runs_with_no_evaluation_and_no_warning() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = chain(dir.path());
+    let ssd = dir.path().join("chain/SystemStructure.ssd");
+    for (target, out) in [(&scenario, "scenario"), (&ssd, "ssd")] {
+        let out = dir.path().join(out);
+        let o = orchestrator(&[
+            "run",
+            target.to_str().unwrap(),
+            "--stop-time",
+            "0.5",
+            "--output",
+            out.to_str().unwrap(),
+        ]);
+        let (stdout, stderr) = (text(&o.stdout), text(&o.stderr));
+        assert_eq!(o.status.code(), Some(0), "{stdout}{stderr}");
+        assert!(stdout.starts_with("completed:"), "{stdout}");
+        for word in ["evaluation", "stone", "summary", "warning"] {
+            assert!(
+                !stdout.to_lowercase().contains(word) && !stderr.to_lowercase().contains(word),
+                "{target:?}: {word:?} in\n{stdout}{stderr}"
+            );
+        }
+        assert!(out.join("results.csv").is_file());
+        assert!(!out.join("summary.json").exists());
+    }
+    let o = orchestrator(&["validate", scenario.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stdout));
+    assert!(!text(&o.stdout).contains("warning:"), "{}", text(&o.stdout));
+}
+
 #[test]
 fn two_runs_of_a_scenario_write_identical_results_and_a_full_record() {
     let dir = tempfile::tempdir().unwrap();
@@ -108,7 +143,8 @@ fn two_runs_of_a_scenario_write_identical_results_and_a_full_record() {
     let record: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(dir.path().join("one/run.json")).unwrap())
             .unwrap();
-    assert_eq!(record["master"]["name"], "orchestrator");
+    // The master library that ran it (the CLI is a thin layer over it).
+    assert_eq!(record["master"]["name"], "fmi-master");
     assert_eq!(record["master"]["version"], env!("CARGO_PKG_VERSION"));
     assert_eq!(record["outcome"]["status"], "completed");
     assert_eq!(record["timebase_ticks_per_second"], 3000);
@@ -425,10 +461,10 @@ fn the_shipped_scenarios_load_and_validate_reports_what_is_missing() {
             .collect();
         assert_eq!(periods, ["0.001", "0.001", "1/30"]);
         assert_eq!(spec.connections.len(), 51);
-        let text = fs::read_to_string(&path).unwrap();
+        let scenario_text = fs::read_to_string(&path).unwrap();
         let sections = a1_jump::sections::read(&ScenarioSource {
             file: &path,
-            text: &text,
+            text: &scenario_text,
         })
         .unwrap();
         let course = &sections.course.as_ref().unwrap().course;

@@ -284,3 +284,57 @@ impl JumpSections {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+
+    fn read_text(text: &str) -> Result<JumpSections, ScenarioError> {
+        read(&ScenarioSource {
+            file: Path::new("/x/s.toml"),
+            text,
+        })
+    }
+
+    #[test]
+    fn errors_name_file_line_and_field() {
+        let e = read_text("system = \"s\"\n\n[course]\ndistnces = [1.0]\n").unwrap_err();
+        let m = e.to_string();
+        assert_eq!(e.line, Some(4), "{m}");
+        assert!(m.starts_with("/x/s.toml:4: field `course.distnces`"), "{m}");
+
+        let e = read_text("system = \"s\"\n[course]\ndistances = [0.7, 0.2]\n").unwrap_err();
+        assert_eq!(e.field.as_deref(), Some("course.distances[1]"), "{e}");
+        assert_eq!(e.line, Some(2), "{e}");
+
+        let e = read_text("system = \"s\"\n[payload]\nmass = -1.0\n").unwrap_err();
+        assert_eq!(e.field.as_deref(), Some("payload.mass"), "{e}");
+    }
+
+    #[test]
+    fn bindings_come_stones_first_then_the_map_then_the_payload() {
+        let s = read_text(
+            "system = \"s\"\n[course]\ndistances = [0.7]\n[payload]\nmass = 2.0\n[evaluate]\nmpc = \"M\"\n",
+        )
+        .unwrap();
+        assert_eq!(s.roles.mpc, "M");
+        let b = s.bindings();
+        let at = |c: &str, v: &str| {
+            b.iter()
+                .position(|x| x.target.component == c && x.target.variable == v)
+                .unwrap()
+        };
+        assert!(at("Plant", "stone_count") < at("Tracker", "stone_count"));
+        assert!(at("Tracker", "landing_zone") < at("Plant", "payload_mass"));
+        assert_eq!(b[at("Plant", "payload_mass")].value, Literal::Float(2.0));
+        assert!(b
+            .iter()
+            .all(|x| x.target.component == "Plant" || !x.target.variable.contains("height")));
+        assert!(s.setup().evaluator.is_some());
+        // A payload alone is bindings, no evaluation.
+        let s = read_text("system = \"s\"\n[payload]\nmass = 1.0\n").unwrap();
+        assert!(s.setup().evaluator.is_none());
+    }
+}

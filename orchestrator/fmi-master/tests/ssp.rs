@@ -263,7 +263,7 @@ fn osp_step_size_hints_are_read_exactly() {
     // Ours wins over OSP's where both are given.
     let (p, origin) = s.components[1].period.clone().unwrap();
     assert_eq!(p, Rational::new(1, 10_000).unwrap());
-    assert!(origin.to_string().contains("a1:Component"), "{origin}");
+    assert!(origin.to_string().contains("m:Component"), "{origin}");
     assert_eq!(s.components[1].parameters[1].value, Literal::Int(69));
     assert_eq!(s.connections[1].start_connector, "p.f[1]");
     assert_eq!(s.stop_time, None);

@@ -584,7 +584,7 @@ variables = { Plant = ["x*"] }
             .unwrap()
             .3
             .to_string();
-        assert!(origin.starts_with("/x/s.toml:13"), "{origin}");
+        assert!(origin.starts_with("/x/s.toml:14"), "{origin}");
     }
 
     #[test]
