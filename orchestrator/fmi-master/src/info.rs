@@ -9,8 +9,11 @@ use crate::import::UnpackedFmu;
 
 /// What loading the binary found, when `info --check` loaded it.
 pub struct BinaryCheck {
+    /// `fmi2GetTypesPlatform()` of the loaded binary.
     pub types_platform: String,
+    /// `fmi2GetVersion()` of the loaded binary.
     pub version: String,
+    /// How many FMI 2.0 co-simulation functions resolved.
     pub functions: usize,
 }
 

@@ -8,10 +8,13 @@ use crate::ssp::{Connector, ConnectorKind};
 /// One input or output as the comparison sees it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Port {
+    /// The variable (connector) name.
     pub name: String,
+    /// `"input"` or `"output"`.
     pub causality: &'static str,
     /// `None` where an SSP connector leaves the type to the FMU.
     pub var_type: Option<String>,
+    /// The declared unit, if any.
     pub unit: Option<String>,
 }
 

@@ -21,20 +21,18 @@
 
 // Documentation debt (issue 10): the public items of the modules marked
 // `allow(missing_docs)` predate this facade and are not all documented yet (about 400 fields,
-// variants and methods); each module has its overview doc. `task`, the extension point, is
-// held to `deny(missing_docs)` already. Remove an `allow` when its module is done.
+// variants and methods); each module has its overview doc. `task` (the extension point),
+// `observe`, `origin`, `stats`, `interface` and `info` are held to `deny(missing_docs)`
+// already. Remove an `allow` when its module is done.
 #[allow(missing_docs)]
 mod bind;
 #[allow(missing_docs)]
 mod import;
-#[allow(missing_docs)]
 mod info;
-#[allow(missing_docs)]
 mod interface;
 #[allow(missing_docs)]
 mod master;
 mod observe;
-#[allow(missing_docs)]
 mod origin;
 #[allow(missing_docs)]
 mod pacing;
@@ -44,7 +42,6 @@ mod run;
 mod scenario;
 #[allow(missing_docs)]
 mod ssp;
-#[allow(missing_docs)]
 mod stats;
 #[allow(missing_docs)]
 mod system;

@@ -4,13 +4,17 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+/// Where a setting came from.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Origin {
     /// A line of a file, with the element or field there (e.g. `<ssv:Parameter name="k">` or
     /// `parameters.Plant.k`).
     File {
+        /// The file.
         file: PathBuf,
+        /// Its line (1-based), when known.
         line: Option<usize>,
+        /// The element or field there.
         what: String,
     },
     /// A command-line option, e.g. `--set Plant.k=2`.
@@ -20,6 +24,7 @@ pub enum Origin {
 }
 
 impl Origin {
+    /// A place in a file.
     pub fn file(file: &Path, line: Option<usize>, what: impl Into<String>) -> Origin {
         Origin::File {
             file: file.to_path_buf(),

@@ -15,12 +15,16 @@ pub fn quantile(values: &[f64], p: f64) -> Option<f64> {
 /// Median, 99th percentile and maximum.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Spread {
+    /// The 0.5-quantile.
     pub median: f64,
+    /// The 0.99-quantile.
     pub p99: f64,
+    /// The largest value.
     pub max: f64,
 }
 
 impl Spread {
+    /// The spread of `values` (NaNs ignored), `None` when there are none.
     pub fn of(values: &[f64]) -> Option<Spread> {
         Some(Spread {
             median: quantile(values, 0.5)?,
