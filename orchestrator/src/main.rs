@@ -12,7 +12,7 @@ mod cli;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 
 #[derive(Parser)]
 #[command(
@@ -59,6 +59,8 @@ enum Command {
         #[arg(long)]
         check: bool,
     },
+    /// Run a Monte Carlo sweep of jumping courses drawn from SPEC.toml, or merge shards.
+    Sweep(SweepArgs),
     /// Check a system, scenario or FMU without running it: connections, types, causality,
     /// units, periods, the evaluation order and any algebraic loop.
     Validate {
@@ -70,6 +72,42 @@ enum Command {
         /// As for `run`.
         #[arg(long, value_name = "COMPONENT.VAR=VALUE")]
         set: Vec<String>,
+    },
+}
+
+#[derive(Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+struct SweepArgs {
+    #[command(subcommand)]
+    command: Option<SweepCommand>,
+    /// The sweep specification (see scenarios/sweeps/).
+    #[arg(required = true)]
+    spec: Option<PathBuf>,
+    /// Folder for sweep.csv, sweep.json and courses/ [default: results/<name>, or
+    /// results/<name>/shard-K-of-N].
+    #[arg(long, value_name = "DIR")]
+    output: Option<PathBuf>,
+    /// Run only the K-th of N disjoint slices (K from 0): courses i with i % N == K.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    /// Worker threads [default: one per core].
+    #[arg(short = 'j', long = "jobs", value_name = "THREADS")]
+    jobs: Option<usize>,
+    /// As for `run`: swap a component's FMU in every course.
+    #[arg(long, value_name = "NAME=FILE.fmu")]
+    replace: Vec<String>,
+}
+
+#[derive(Subcommand)]
+enum SweepCommand {
+    /// Combine shard outputs into what the unsharded sweep writes.
+    Merge {
+        /// The shards' output folders.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        /// Folder for the merged sweep.csv and sweep.json.
+        #[arg(long, value_name = "DIR")]
+        output: PathBuf,
     },
 }
 
@@ -93,6 +131,16 @@ fn main() -> ExitCode {
             set,
             fmu_logging,
         }),
+        Command::Sweep(args) => match args.command {
+            Some(SweepCommand::Merge { shards, output }) => cli::sweep_merge(&shards, &output),
+            None => cli::sweep(cli::SweepArgs {
+                spec: args.spec.unwrap_or_default(),
+                output: args.output,
+                shard: args.shard,
+                jobs: args.jobs,
+                replace: args.replace,
+            }),
+        },
         Command::Info { fmu, check } => cli::info(&fmu, check).map(|()| ExitCode::SUCCESS),
         Command::Validate {
             target,

@@ -14,6 +14,7 @@ pub mod course;
 pub mod evaluate;
 pub mod observer;
 pub mod sections;
+pub mod sweep;
 
 use fmi_master::{Report, ScenarioError, ScenarioSource, Task, TaskSetup};
 

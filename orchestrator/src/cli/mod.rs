@@ -9,6 +9,7 @@ use std::process::ExitCode;
 
 use anyhow::{anyhow, bail, Context, Result};
 
+use a1_jump::sweep::{self, Shard, SweepOptions, SweepSpec};
 use fmi_master::{
     describe_fmu, execute, is_scenario, load, split_assignment, split_variable, validate_fmu,
     validate_system, BinaryCheck, Fmu, OpenOptions, Overrides, Rational, RunOptions, UnpackedFmu,
@@ -158,4 +159,50 @@ pub fn validate(target: &Path, replace: &[String], set: &[String]) -> Result<Exi
     } else {
         ExitCode::from(1)
     })
+}
+
+pub struct SweepArgs {
+    pub spec: PathBuf,
+    pub output: Option<PathBuf>,
+    pub shard: Option<String>,
+    pub jobs: Option<usize>,
+    pub replace: Vec<String>,
+}
+
+pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
+    let spec = SweepSpec::load(&args.spec)?;
+    let shard = args
+        .shard
+        .as_deref()
+        .map(Shard::parse)
+        .transpose()
+        .map_err(|e| anyhow!(e))?;
+    if args.jobs == Some(0) {
+        bail!("-j 0: give at least one thread");
+    }
+    let replace = overrides(None, &args.replace, &[])?.replace;
+    let output = args.output.unwrap_or_else(|| {
+        let base = default_output(&args.spec);
+        match shard {
+            Some(s) => base.join(format!("shard-{}-of-{}", s.k, s.n)),
+            None => base,
+        }
+    });
+    let options = SweepOptions {
+        output,
+        shard,
+        threads: args.jobs,
+        replace,
+    };
+    let bar = progress::Courses::new(std::io::stderr().is_terminal());
+    let outcome = sweep::run(&spec, &options, &|done, total| bar.update(done, total));
+    bar.finish();
+    print!("{}", outcome?.describe());
+    Ok(ExitCode::SUCCESS)
+}
+
+pub fn sweep_merge(shards: &[PathBuf], output: &Path) -> Result<ExitCode> {
+    let outcome = sweep::merge(shards, output)?;
+    print!("{}", outcome.describe());
+    Ok(ExitCode::SUCCESS)
 }

@@ -1,5 +1,5 @@
-//! The progress bar of `run`: shown only on a terminal, and only once a run has taken more
-//! than a second, so short runs and piped output stay quiet.
+//! The progress bars of `run` and `sweep`: shown only on a terminal; `run`'s only once a run
+//! has taken more than a second, so short runs and piped output stay quiet.
 
 use std::time::{Duration, Instant};
 
@@ -54,6 +54,41 @@ impl Progress {
 
     pub fn finish(&mut self) {
         if let Some(bar) = self.bar.take() {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+/// Courses done of a sweep; updated from the worker threads.
+pub struct Courses {
+    bar: Option<ProgressBar>,
+}
+
+impl Courses {
+    pub fn new(terminal: bool) -> Courses {
+        Courses {
+            bar: terminal.then(|| {
+                let bar = ProgressBar::new(0);
+                bar.set_style(
+                    ProgressStyle::with_template(
+                        "{bar:40} {pos}/{len} courses, {elapsed_precise} elapsed, eta {eta}",
+                    )
+                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+                );
+                bar
+            }),
+        }
+    }
+
+    pub fn update(&self, done: usize, total: usize) {
+        if let Some(bar) = &self.bar {
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+        }
+    }
+
+    pub fn finish(&self) {
+        if let Some(bar) = &self.bar {
             bar.finish_and_clear();
         }
     }

@@ -76,9 +76,57 @@ pub struct MpcSample {
     pub solve_time_ms: f64,
 }
 
+/// What kind of failure ended a run: the categories a sweep counts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FailureKind {
+    /// A knee, hip or the trunk touched the terrain.
+    Collision,
+    /// The plant's fall flag.
+    Fell,
+    /// A foot touched down in a gap, on the floor or a stone's side.
+    OffTheStones,
+    /// A foot came back down on the stone it jumped from (a jump too short).
+    CameBackDown,
+    /// A foot landed on a stone other than the next one.
+    WrongStone,
+    /// The run ended before the last stone.
+    Unfinished,
+    /// All stones landed, but not standing still on the last one at the end.
+    NotStill,
+}
+
+impl FailureKind {
+    /// Every kind, in the order reports list them.
+    pub const ALL: [FailureKind; 7] = [
+        FailureKind::Collision,
+        FailureKind::Fell,
+        FailureKind::OffTheStones,
+        FailureKind::CameBackDown,
+        FailureKind::WrongStone,
+        FailureKind::Unfinished,
+        FailureKind::NotStill,
+    ];
+
+    /// Its name in summary.json and sweep.csv.
+    pub fn name(self) -> &'static str {
+        match self {
+            FailureKind::Collision => "collision",
+            FailureKind::Fell => "fell",
+            FailureKind::OffTheStones => "off_the_stones",
+            FailureKind::CameBackDown => "came_back_down",
+            FailureKind::WrongStone => "wrong_stone",
+            FailureKind::Unfinished => "unfinished",
+            FailureKind::NotStill => "not_still",
+        }
+    }
+}
+
 /// Why a run failed, and when.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Failure {
+    /// The category.
+    pub kind: FailureKind,
     /// In words, naming the stone and the foot.
     pub reason: String,
     /// Simulated time of the event (s).
@@ -188,9 +236,10 @@ impl Evaluator {
         }
     }
 
-    fn fail(&mut self, time: f64, reason: String) {
+    fn fail(&mut self, time: f64, kind: FailureKind, reason: String) {
         if self.failure.is_none() {
             self.failure = Some(Failure {
+                kind,
                 reason,
                 time_s: time,
             });
@@ -219,11 +268,12 @@ impl Evaluator {
         if s.collision {
             self.fail(
                 s.time,
+                FailureKind::Collision,
                 "collision: a knee, hip or the trunk touched the terrain".into(),
             );
         }
         if s.fallen {
-            self.fail(s.time, "the robot fell".into());
+            self.fail(s.time, FailureKind::Fell, "the robot fell".into());
         }
         let last = self.course.jumps();
         let previous = self.previous.replace(*s);
@@ -272,6 +322,7 @@ impl Evaluator {
             if stone < 0 {
                 self.fail(
                     s.time,
+                    FailureKind::OffTheStones,
                     format!("missed stone {next}: the {name} foot touched down off the stones"),
                 );
                 return;
@@ -282,6 +333,7 @@ impl Evaluator {
                     self.landed[foot] = true;
                     self.fail(
                         s.time,
+                        FailureKind::CameBackDown,
                         format!(
                             "missed stone {next}: the {name} foot came back down on stone \
                              {stone}, {error:+.3} m from its target"
@@ -294,6 +346,7 @@ impl Evaluator {
             if stone != next || next > last {
                 self.fail(
                     s.time,
+                    FailureKind::WrongStone,
                     format!("the {name} foot landed on stone {stone}, expected stone {next}"),
                 );
                 return;
@@ -344,11 +397,13 @@ impl Evaluator {
             if self.current < total {
                 self.fail(
                     end,
+                    FailureKind::Unfinished,
                     format!("the run ended after {} of {total} stones", self.current),
                 );
             } else if !still {
                 self.fail(
                     end,
+                    FailureKind::NotStill,
                     "not standing still on the last stone at the end".into(),
                 );
             }

@@ -1,0 +1,542 @@
+//! Monte Carlo sweeps: N courses drawn from a spec's distributions ([`spec`], [`draw`]),
+//! each run as a jumping scenario through the master, in parallel, with one row per course
+//! in `sweep.csv` and the statistics in `sweep.json` ([`table`]).
+//!
+//! Each course is written out as an ordinary scenario (`courses/NNNNN/scenario.toml`, with
+//! its results, run record and summary beside it), so any course of a sweep can be rerun
+//! alone with `orchestrator run`. A shard `K/N` (K from 0) runs the courses whose index is
+//! K modulo N; [`merge`] joins the shards' files into what the unsharded run writes (all but
+//! the wall-clock column `wall_time_s`, which is each course's own).
+
+pub mod draw;
+pub mod spec;
+pub mod table;
+
+use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use fmi_master::{execute, load, Overrides, RunOptions};
+use rayon::prelude::*;
+
+use crate::evaluate::Summary;
+pub use draw::CourseDraw;
+pub use spec::{Distribution, SweepSpec};
+pub use table::{wilson_95, SweepSummary};
+
+/// The four Tracker -> Plant torque connections an actuation latency is put on.
+pub const TORQUE_CONNECTIONS: [&str; 4] = [
+    "tau_front_hip",
+    "tau_front_knee",
+    "tau_rear_hip",
+    "tau_rear_knee",
+];
+
+/// A slice of a sweep: the courses `i` with `i % n == k`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    /// This shard, `0..n`.
+    pub k: usize,
+    /// Number of shards.
+    pub n: usize,
+}
+
+impl Shard {
+    /// Parses `K/N` (K from 0, as `SLURM_ARRAY_TASK_ID` with `--array=0-(N-1)` and
+    /// `JOB_COMPLETION_INDEX` give it).
+    pub fn parse(s: &str) -> Result<Shard, String> {
+        let (k, n) = s
+            .split_once('/')
+            .ok_or_else(|| format!("--shard {s:?}: expected K/N, e.g. 0/4"))?;
+        let k: usize = k
+            .trim()
+            .parse()
+            .map_err(|_| format!("--shard {s:?}: K is not a whole number"))?;
+        let n: usize = n
+            .trim()
+            .parse()
+            .map_err(|_| format!("--shard {s:?}: N is not a whole number"))?;
+        if n == 0 || k >= n {
+            return Err(format!("--shard {s:?}: need 0 <= K < N"));
+        }
+        Ok(Shard { k, n })
+    }
+}
+
+impl std::fmt::Display for Shard {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}/{}", self.k, self.n)
+    }
+}
+
+/// How to run a sweep.
+#[derive(Clone, Debug, Default)]
+pub struct SweepOptions {
+    /// Folder for sweep.csv, sweep.json and courses/.
+    pub output: PathBuf,
+    /// Only this slice.
+    pub shard: Option<Shard>,
+    /// Worker threads (default: one per core).
+    pub threads: Option<usize>,
+    /// `--replace` for every course.
+    pub replace: Vec<(String, PathBuf)>,
+}
+
+/// A sweep's error (a course's own failure is a row, not an error).
+#[derive(Debug)]
+pub struct SweepError(pub String);
+
+impl std::fmt::Display for SweepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for SweepError {}
+
+fn io_error(path: &Path, e: std::io::Error) -> SweepError {
+    SweepError(format!("{}: {e}", path.display()))
+}
+
+/// What a sweep (or a merge) wrote.
+#[derive(Debug)]
+pub struct SweepOutcome {
+    /// sweep.csv.
+    pub csv: PathBuf,
+    /// sweep.json.
+    pub json: PathBuf,
+    /// Its content.
+    pub summary: SweepSummary,
+}
+
+impl SweepOutcome {
+    /// A few lines for the terminal.
+    pub fn describe(&self) -> String {
+        let s = &self.summary;
+        let mut out = format!(
+            "sweep: {} courses{}, {} succeeded",
+            s.courses_run,
+            s.shard
+                .as_ref()
+                .map(|k| format!(" (shard {k} of {})", s.courses))
+                .unwrap_or_default(),
+            s.successes
+        );
+        if let (Some(p), Some([lo, hi])) = (s.success_rate, s.wilson_95) {
+            let _ = write!(
+                out,
+                ": {:.1} % (95 % Wilson interval {:.1}–{:.1} %)",
+                100.0 * p,
+                100.0 * lo,
+                100.0 * hi
+            );
+        }
+        out.push('\n');
+        if !s.failures.is_empty() {
+            let f: Vec<String> = s.failures.iter().map(|(k, n)| format!("{k} {n}")).collect();
+            let _ = writeln!(out, "failures: {}", f.join(", "));
+        }
+        if let (Some(f), Some(r)) = (s.rms_front_landing_error_m, s.rms_rear_landing_error_m) {
+            let _ = writeln!(
+                out,
+                "RMS landing error over {} landings: front {f:.3} m, rear {r:.3} m",
+                s.landings
+            );
+        }
+        let _ = writeln!(out, "({}, {})", self.csv.display(), self.json.display());
+        out
+    }
+}
+
+/// The scenario text of one course.
+fn scenario_text(spec: &SweepSpec, c: &CourseDraw) -> Result<String, SweepError> {
+    let system = std::path::absolute(&spec.system).map_err(|e| io_error(&spec.system, e))?;
+    let toml_str = |s: &str| toml::Value::String(s.to_string()).to_string();
+    let list = |v: &[f64]| {
+        let items: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
+        format!("[{}]", items.join(", "))
+    };
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "# Course {} of the sweep {} (seed {}), drawn by orchestrator sweep.",
+        c.index,
+        spec.file.display(),
+        spec.seed
+    );
+    let _ = writeln!(t, "system = {}", toml_str(&system.to_string_lossy()));
+    let _ = writeln!(t, "stop_time = {}", toml_str(&spec.stop_time));
+    let _ = writeln!(t, "\n[course]\ndistances = {}", list(&c.gaps_m));
+    if !c.heights_m.is_empty() {
+        let _ = writeln!(t, "heights = {}", list(&c.heights_m));
+    }
+    if let Some([mass, x, z]) = c.payload {
+        let _ = writeln!(t, "\n[payload]\nmass = {mass:?}\nx = {x:?}\nz = {z:?}");
+    }
+    // Drawn plant parameters after the spec's own, which they replace.
+    let mut drawn: Vec<(String, String, String)> = Vec::new();
+    if let Some(mu) = c.friction_mu {
+        drawn.push(("Plant".into(), "friction_mu".into(), format!("{mu:?}")));
+    }
+    for (parameter, v) in &c.noise {
+        drawn.push(("Plant".into(), parameter.to_string(), format!("{v:?}")));
+    }
+    let mut components: Vec<&str> = spec
+        .parameters
+        .iter()
+        .map(|p| p.0.as_str())
+        .chain(drawn.iter().map(|p| p.0.as_str()))
+        .collect();
+    components.dedup();
+    components.sort_unstable();
+    components.dedup();
+    for component in components {
+        let _ = writeln!(t, "\n[parameters.{}]", toml_str(component));
+        for (c0, var, value) in spec.parameters.iter() {
+            let replaced = drawn.iter().any(|d| &d.0 == c0 && &d.1 == var);
+            if c0 == component && !replaced {
+                let _ = writeln!(t, "{} = {value}", toml_str(var));
+            }
+        }
+        for (c0, var, value) in &drawn {
+            if c0 == component {
+                let _ = writeln!(t, "{} = {value}", toml_str(var));
+            }
+        }
+    }
+    let latency_ms = c
+        .latency_s
+        .map(|l| (l / draw::LATENCY_GRID_S).round() as u64)
+        .unwrap_or(0);
+    if latency_ms > 0 {
+        for motor in TORQUE_CONNECTIONS {
+            let _ = writeln!(
+                t,
+                "\n[[connections]]\nfrom = \"Tracker.{motor}\"\nto = \"Plant.{motor}\"\nlatency = \"{latency_ms}/1000\""
+            );
+        }
+    }
+    // A thin log: the row of sweep.csv and summary.json are what a sweep is for.
+    t.push_str(
+        "\n[log]\nperiod = \"1/1000\"\ndecimation = 100\nvariables = { Plant = [\"base_x\", \"base_z\", \"base_pitch\"] }\n",
+    );
+    Ok(t)
+}
+
+/// One course's row, from its run.
+fn row(c: &CourseDraw, result: Result<(Summary, f64), String>) -> String {
+    let join = |v: &[f64]| {
+        let items: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
+        items.join(";")
+    };
+    let noise: Vec<String> = c.noise.iter().map(|(p, v)| format!("{p}={v:?}")).collect();
+    let mut f = vec![
+        c.index.to_string(),
+        join(&c.gaps_m),
+        join(&c.heights_m),
+        table::number(c.payload.map(|p| p[0])),
+        table::number(c.payload.map(|p| p[1])),
+        table::number(c.payload.map(|p| p[2])),
+        table::number(c.friction_mu),
+        table::number(c.latency_s),
+        table::field(&noise.join(";")),
+    ];
+    match result {
+        Ok((s, wall)) => {
+            let rms = |e: &dyn Fn(&crate::evaluate::Landing) -> f64| {
+                (!s.landings.is_empty()).then(|| {
+                    (s.landings.iter().map(|l| e(l).powi(2)).sum::<f64>() / s.landings.len() as f64)
+                        .sqrt()
+                })
+            };
+            let torque = s.max_abs_torque_n_m.iter().copied().fold(0.0, f64::max);
+            f.extend([
+                s.success.to_string(),
+                s.stones_landed.to_string(),
+                s.stones_total.to_string(),
+                s.failure
+                    .as_ref()
+                    .map(|x| x.kind.name().to_string())
+                    .unwrap_or_default(),
+                table::field(s.failure.as_ref().map_or("", |x| x.reason.as_str())),
+                s.landings.len().to_string(),
+                table::number(rms(&|l| l.front_error_m)),
+                table::number(rms(&|l| l.rear_error_m)),
+                table::number(Some(torque)),
+                table::number(Some(wall)),
+            ]);
+        }
+        Err(message) => f.extend([
+            "false".into(),
+            "0".into(),
+            c.gaps_m.len().to_string(),
+            "error".into(),
+            table::field(&message),
+            "0".into(),
+            String::new(),
+            String::new(),
+            String::new(),
+            String::new(),
+        ]),
+    }
+    f.join(",")
+}
+
+/// Runs one course; `Err` when the run itself stopped (an FMU error), not when it failed.
+fn run_course(
+    spec: &SweepSpec,
+    c: &CourseDraw,
+    dir: &Path,
+    overrides: &Overrides,
+) -> Result<Result<(Summary, f64), String>, SweepError> {
+    fs::create_dir_all(dir).map_err(|e| io_error(dir, e))?;
+    let path = dir.join("scenario.toml");
+    fs::write(&path, scenario_text(spec, c)?).map_err(|e| io_error(&path, e))?;
+    let loaded = load(&path, overrides, &[crate::TASK]).map_err(|e| SweepError(e.to_string()))?;
+    let options = RunOptions {
+        output: dir.to_path_buf(),
+        real_time: None,
+        fmu_logging: false,
+    };
+    Ok(match execute(&loaded, &options, &mut |_, _| {}) {
+        Ok(outcome) => match outcome
+            .summary
+            .as_ref()
+            .and_then(|(r, _)| crate::summary(r))
+        {
+            Some(s) => Ok((s.clone(), outcome.wall_time_s)),
+            None => Err(outcome
+                .evaluation_note
+                .unwrap_or_else(|| "no jump evaluation".into())),
+        },
+        Err(e) => Err(e.to_string()),
+    })
+}
+
+/// Checks, before any course runs, that the plant has the parameters the noise draws map
+/// to; the error names the spec's line.
+fn check_noise_parameters(
+    spec: &SweepSpec,
+    first: &Path,
+    overrides: &Overrides,
+) -> Result<(), SweepError> {
+    if spec.draws.noise.is_empty() {
+        return Ok(());
+    }
+    let loaded = load(first, overrides, &[crate::TASK]).map_err(|e| SweepError(e.to_string()))?;
+    let plant = loaded.spec.component("Plant").ok_or_else(|| {
+        SweepError(format!(
+            "{}: the system has no component Plant",
+            spec.system.display()
+        ))
+    })?;
+    let fmu = fmi_master::UnpackedFmu::open(&plant.fmu, &fmi_master::OpenOptions::default())
+        .map_err(|e| SweepError(e.to_string()))?;
+    for n in &spec.draws.noise {
+        let has = fmu
+            .model_description()
+            .model_variables
+            .iter()
+            .any(|v| v.name == n.parameter);
+        if !has {
+            return Err(SweepError(format!(
+                "{}:{}: field `draw.{}`: the plant FMU {} has no parameter `{}`, so this \
+                 sweep cannot draw it; remove the field, or add the parameter to the plant \
+                 (modelDescription/A1Plant.xml) first",
+                spec.file.display(),
+                n.line,
+                n.field,
+                plant.fmu.display(),
+                n.parameter
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Runs the sweep (or its shard); `progress(done, total)` after each course.
+pub fn run(
+    spec: &SweepSpec,
+    options: &SweepOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<SweepOutcome, SweepError> {
+    let indices: Vec<usize> = (0..spec.courses)
+        .filter(|i| options.shard.is_none_or(|s| i % s.n == s.k))
+        .collect();
+    let overrides = Overrides {
+        replace: options.replace.clone(),
+        ..Overrides::default()
+    };
+    let courses_dir = options.output.join("courses");
+    let dir_of = |i: usize| courses_dir.join(format!("{i:05}"));
+    if let Some(&first) = indices.first() {
+        let dir = dir_of(first);
+        fs::create_dir_all(&dir).map_err(|e| io_error(&dir, e))?;
+        let path = dir.join("scenario.toml");
+        fs::write(&path, scenario_text(spec, &draw::draw(spec, first))?)
+            .map_err(|e| io_error(&path, e))?;
+        check_noise_parameters(spec, &path, &overrides)?;
+    }
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(t) = options.threads {
+        pool = pool.num_threads(t);
+    }
+    let pool = pool
+        .build()
+        .map_err(|e| SweepError(format!("cannot start the worker threads: {e}")))?;
+    let done = AtomicUsize::new(0);
+    let total = indices.len();
+    let rows: Vec<Result<String, SweepError>> = pool.install(|| {
+        indices
+            .par_iter()
+            .map(|&i| {
+                let c = draw::draw(spec, i);
+                let r = run_course(spec, &c, &dir_of(i), &overrides).map(|r| row(&c, r));
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+                r
+            })
+            .collect()
+    });
+    let rows = rows.into_iter().collect::<Result<Vec<_>, _>>()?;
+    write_outputs(
+        &options.output,
+        spec.file.display().to_string(),
+        spec.seed,
+        spec.courses,
+        options.shard.map(|s| s.to_string()),
+        spec.text.clone(),
+        rows,
+    )
+}
+
+fn write_outputs(
+    output: &Path,
+    spec_file: String,
+    seed: u64,
+    courses: usize,
+    shard: Option<String>,
+    spec_text: String,
+    mut rows: Vec<String>,
+) -> Result<SweepOutcome, SweepError> {
+    rows.sort_by_key(|r| table::course_of(r));
+    let stats = table::statistics(&rows).map_err(SweepError)?;
+    let n = stats.rows;
+    let summary = SweepSummary {
+        spec_file,
+        seed,
+        courses,
+        shard,
+        courses_run: n,
+        successes: stats.successes,
+        success_rate: (n > 0).then(|| stats.successes as f64 / n as f64),
+        wilson_95: wilson_95(stats.successes, n),
+        failures: stats.failures,
+        landings: stats.landings,
+        rms_front_landing_error_m: stats.rms.map(|r| r[0]),
+        rms_rear_landing_error_m: stats.rms.map(|r| r[1]),
+        spec: spec_text,
+    };
+    fs::create_dir_all(output).map_err(|e| io_error(output, e))?;
+    let csv = output.join("sweep.csv");
+    let mut text = String::from(table::HEADER);
+    text.push('\n');
+    for r in &rows {
+        text.push_str(r);
+        text.push('\n');
+    }
+    fs::write(&csv, text).map_err(|e| io_error(&csv, e))?;
+    let json = output.join("sweep.json");
+    let j = serde_json::to_string_pretty(&summary)
+        .map_err(|e| SweepError(format!("{}: {e}", json.display())))?;
+    fs::write(&json, j + "\n").map_err(|e| io_error(&json, e))?;
+    Ok(SweepOutcome { csv, json, summary })
+}
+
+/// Joins shard outputs (folders with sweep.csv and sweep.json) into what the unsharded
+/// sweep writes. Refuses shards of different sweeps, a shard given twice, or a missing one.
+pub fn merge(shards: &[PathBuf], output: &Path) -> Result<SweepOutcome, SweepError> {
+    #[derive(serde::Deserialize)]
+    struct ShardJson {
+        spec_file: String,
+        seed: u64,
+        courses: usize,
+        shard: Option<String>,
+        spec: String,
+    }
+    let mut first: Option<ShardJson> = None;
+    let mut seen: Vec<usize> = Vec::new();
+    let mut count = None;
+    let mut rows = Vec::new();
+    for dir in shards {
+        let json_path = dir.join("sweep.json");
+        let text = fs::read_to_string(&json_path).map_err(|e| io_error(&json_path, e))?;
+        let j: ShardJson = serde_json::from_str(&text)
+            .map_err(|e| SweepError(format!("{}: {e}", json_path.display())))?;
+        let shard = j
+            .shard
+            .as_deref()
+            .ok_or_else(|| {
+                SweepError(format!(
+                    "{}: not a shard's output (shard is null)",
+                    json_path.display()
+                ))
+            })
+            .and_then(|s| {
+                Shard::parse(s).map_err(|e| SweepError(format!("{}: {e}", json_path.display())))
+            })?;
+        if let Some(f) = &first {
+            if (f.spec.as_str(), f.seed, f.courses, f.spec_file.as_str())
+                != (j.spec.as_str(), j.seed, j.courses, j.spec_file.as_str())
+            {
+                return Err(SweepError(format!(
+                    "{}: a shard of another sweep (spec, seed or course count differ from {})",
+                    json_path.display(),
+                    shards[0].join("sweep.json").display()
+                )));
+            }
+        }
+        if count.is_some_and(|n| n != shard.n) {
+            return Err(SweepError(format!(
+                "{}: shard {shard}, but the others are of {}",
+                json_path.display(),
+                count.unwrap_or(0)
+            )));
+        }
+        count = Some(shard.n);
+        if seen.contains(&shard.k) {
+            return Err(SweepError(format!(
+                "{}: shard {shard} given twice",
+                json_path.display()
+            )));
+        }
+        seen.push(shard.k);
+        let csv_path = dir.join("sweep.csv");
+        let csv = fs::read_to_string(&csv_path).map_err(|e| io_error(&csv_path, e))?;
+        let mut lines = csv.lines();
+        if lines.next() != Some(table::HEADER) {
+            return Err(SweepError(format!(
+                "{}: not a sweep.csv of this version (header differs)",
+                csv_path.display()
+            )));
+        }
+        rows.extend(lines.map(str::to_string));
+        if first.is_none() {
+            first = Some(j);
+        }
+    }
+    let (Some(f), Some(n)) = (first, count) else {
+        return Err(SweepError("sweep merge: no shards given".into()));
+    };
+    let missing: Vec<String> = (0..n)
+        .filter(|k| !seen.contains(k))
+        .map(|k| format!("{k}/{n}"))
+        .collect();
+    if !missing.is_empty() {
+        return Err(SweepError(format!(
+            "sweep merge: shards {} are missing",
+            missing.join(", ")
+        )));
+    }
+    write_outputs(output, f.spec_file, f.seed, f.courses, None, f.spec, rows)
+}
