@@ -22,7 +22,7 @@
 // Documentation debt (issue 10): the public items of the modules marked
 // `allow(missing_docs)` predate this facade and are not all documented yet (about 400 fields,
 // variants and methods); each module has its overview doc. `task` (the extension point),
-// `observe`, `origin`, `stats`, `interface` and `info` are held to `deny(missing_docs)`
+// `observe`, `origin`, `stats`, `interface`, `info`, `pacing`, `validate` and `value` are held to `deny(missing_docs)`
 // already. Remove an `allow` when its module is done.
 #[allow(missing_docs)]
 mod bind;
@@ -34,7 +34,6 @@ mod interface;
 mod master;
 mod observe;
 mod origin;
-#[allow(missing_docs)]
 mod pacing;
 #[allow(missing_docs)]
 mod run;
@@ -48,9 +47,7 @@ mod system;
 mod task;
 #[allow(missing_docs)]
 mod time;
-#[allow(missing_docs)]
 mod validate;
-#[allow(missing_docs)]
 mod value;
 
 pub use bind::{bind, Bound, BoundComponent, BoundConnection, BoundParameter, Problems, VarInfo};

@@ -24,18 +24,27 @@ pub struct Pacer {
     worst_overrun_s: f64,
 }
 
+/// How well a `--real-time` run kept to the wall clock.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PacingReport {
+    /// Simulated seconds per wall-clock second asked for.
     pub factor: f64,
+    /// Ticks paced.
     pub ticks: usize,
+    /// Ticks whose deadline had passed when the master was ready for them.
     pub overruns: u64,
+    /// How late the latest of them was (ms).
     pub worst_overrun_ms: f64,
+    /// How late ticks were released, median (µs).
     pub jitter_median_us: f64,
+    /// Its 99th percentile (µs).
     pub jitter_p99_us: f64,
+    /// Its maximum (µs).
     pub jitter_max_us: f64,
 }
 
 impl PacingReport {
+    /// The report in one line.
     pub fn describe(&self) -> String {
         format!(
             "real time x{}: {} ticks, {} deadline overruns (worst {:.3} ms late); release \

@@ -18,19 +18,24 @@ use crate::run::{check_replacements, load, PrepareError};
 use crate::system::Overrides;
 use crate::task::Task;
 
+/// What `validate` found.
 #[derive(Debug, Default)]
 pub struct Report {
     /// What was found, in order.
     pub lines: Vec<String>,
+    /// What keeps the system from running.
     pub errors: Vec<String>,
+    /// What runs but is probably not meant (e.g. a latency off the destination's grid).
     pub warnings: Vec<String>,
 }
 
 impl Report {
+    /// No errors.
     pub fn ok(&self) -> bool {
         self.errors.is_empty()
     }
 
+    /// The report as printed, errors and warnings last.
     pub fn render(&self) -> String {
         let mut s = String::new();
         for l in &self.lines {

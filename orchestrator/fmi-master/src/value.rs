@@ -8,17 +8,24 @@ use model_description::VarType;
 /// One value of an FMI 2.0 scalar variable. Enumerations travel as integers.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
+    /// fmi2Real.
     Real(f64),
+    /// fmi2Integer (and Enumeration).
     Integer(i32),
+    /// fmi2Boolean.
     Boolean(bool),
+    /// fmi2String.
     String(String),
 }
 
 /// A value as written by a user, before the variable's type is known.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Literal {
+    /// A TOML float.
     Float(f64),
+    /// A TOML integer.
     Int(i64),
+    /// A TOML Boolean.
     Bool(bool),
     /// Text from the command line or an attribute: parsed according to the variable's type.
     Text(String),
@@ -47,6 +54,7 @@ impl fmt::Display for Value {
 }
 
 impl Value {
+    /// The FMI type's name, for messages.
     pub fn var_type_name(&self) -> &'static str {
         match self {
             Value::Real(_) => "Real",
