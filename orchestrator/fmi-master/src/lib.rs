@@ -19,11 +19,11 @@
 //! to step a bound system yourself.
 #![deny(missing_docs)]
 
-// Documentation debt (issue 10): the public items of the modules marked
-// `allow(missing_docs)` predate this facade and are not all documented yet (about 400 fields,
-// variants and methods); each module has its overview doc. `task` (the extension point),
-// `observe`, `origin`, `stats`, `interface`, `info`, `pacing`, `validate` and `value` are held to `deny(missing_docs)`
-// already. Remove an `allow` when its module is done.
+// Documentation debt (issue 10): the public items of the modules still marked
+// `allow(missing_docs)` (bind, import, master, ssp) predate this facade and are not all
+// documented yet (254 fields, variants and methods); each has its module overview.
+// Every other module is held to `deny(missing_docs)`. Remove an `allow` when its module is
+// done.
 #[allow(missing_docs)]
 mod bind;
 #[allow(missing_docs)]
@@ -35,17 +35,13 @@ mod master;
 mod observe;
 mod origin;
 mod pacing;
-#[allow(missing_docs)]
 mod run;
-#[allow(missing_docs)]
 mod scenario;
 #[allow(missing_docs)]
 mod ssp;
 mod stats;
-#[allow(missing_docs)]
 mod system;
 mod task;
-#[allow(missing_docs)]
 mod time;
 mod validate;
 mod value;

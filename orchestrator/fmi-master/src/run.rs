@@ -24,32 +24,49 @@ use crate::task::{Evaluator, Report, Task};
 
 /// A system loaded from its files, before any FMU is opened.
 pub struct Loaded {
+    /// The SSP system as read.
     pub system: SystemDescription,
+    /// The scenario, when the target was one.
     pub scenario: Option<Scenario>,
+    /// System, scenario and command line combined.
     pub spec: SystemSpec,
 }
 
+/// Why a system cannot be run (before any FMU is instantiated).
 #[derive(Debug, thiserror::Error)]
 pub enum PrepareError {
+    /// The SSP system is invalid or unreadable.
     #[error(transparent)]
     Ssp(#[from] SspError),
+    /// The scenario is invalid or unreadable.
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
+    /// A setting names something the system does not have.
     #[error(transparent)]
     Spec(#[from] SpecError),
+    /// An FMU cannot be opened.
     #[error(transparent)]
     Import(#[from] ImportError),
+    /// Binding found these problems (each names its file and line).
     #[error("{}", problems.join("\n"))]
-    Problems { problems: Vec<String> },
+    Problems {
+        /// One message per problem.
+        problems: Vec<String>,
+    },
+    /// A `--replace` FMU does not have the interface of the one it replaces.
     #[error(
         "--replace {component}={}: refused, its interface differs from {expected}:\n  {}",
         fmu.display(),
         differences.join("\n  ")
     )]
     Replace {
+        /// The component.
         component: String,
+        /// The offered FMU.
         fmu: PathBuf,
+        /// What its interface was compared with.
         expected: String,
+        /// Each difference.
         differences: Vec<String>,
     },
 }
@@ -127,6 +144,7 @@ pub fn check_replacements(
 /// Output settings of a run.
 #[derive(Clone, Debug)]
 pub struct RunOptions {
+    /// Folder for results.csv, run.json and summary.json (created).
     pub output: PathBuf,
     /// `--real-time FACTOR`.
     pub real_time: Option<f64>,
@@ -134,9 +152,12 @@ pub struct RunOptions {
     pub fmu_logging: bool,
 }
 
+/// What a completed run wrote and measured.
 #[derive(Debug)]
 pub struct Outcome {
+    /// results.csv.
     pub results: PathBuf,
+    /// run.json.
     pub record: PathBuf,
     /// The evaluator's report and where summary.json is.
     pub summary: Option<(Report, PathBuf)>,
@@ -144,31 +165,46 @@ pub struct Outcome {
     pub evaluation_note: Option<String>,
     /// fmi2DoStep calls per component.
     pub steps: Vec<(String, u64)>,
+    /// Rows written to results.csv.
     pub rows: u64,
+    /// Simulated time (s).
     pub simulated_s: f64,
+    /// Wall time of the run (s).
     pub wall_time_s: f64,
+    /// With `--real-time`: how well the run kept to the clock.
     pub pacing: Option<PacingReport>,
+    /// Binding warnings (each names its file and line).
     pub warnings: Vec<String>,
 }
 
+/// Why a run did not complete.
 #[derive(Debug, thiserror::Error)]
 pub enum ExecuteError {
+    /// It could not start.
     #[error(transparent)]
     Prepare(#[from] PrepareError),
+    /// It stopped on an error; the results up to it and the run record were written.
     #[error("{error}\n(results up to the error: {}; run record: {})", results.display(), record.display())]
     Stopped {
+        /// The error, naming the component, call and time.
         error: Box<RunError>,
+        /// results.csv.
         results: PathBuf,
+        /// run.json.
         record: PathBuf,
     },
+    /// An output file could not be written.
     #[error("cannot write {}: {error}", path.display())]
     Output {
+        /// The file.
         path: PathBuf,
+        /// Why.
         error: std::io::Error,
     },
 }
 
 impl ExecuteError {
+    /// The master's error, when the run stopped on one.
     pub fn run_error(&self) -> Option<&RunError> {
         match self {
             ExecuteError::Stopped { error, .. } => Some(error.as_ref()),
@@ -221,7 +257,9 @@ fn resolve_signals(
 pub struct Opened {
     /// One per FMU file; components naming the same file share it.
     pub fmus: HashMap<PathBuf, Fmu>,
+    /// The system bound to the FMUs' interfaces.
     pub bound: Bound,
+    /// Binding warnings.
     pub warnings: Vec<String>,
 }
 

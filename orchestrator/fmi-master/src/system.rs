@@ -20,7 +20,9 @@ use crate::value::Literal;
 /// `COMPONENT.VARIABLE`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct VarRef {
+    /// The component's name in the system.
     pub component: String,
+    /// The FMU variable's name.
     pub variable: String,
 }
 
@@ -30,45 +32,64 @@ impl std::fmt::Display for VarRef {
     }
 }
 
+/// A component to run.
 #[derive(Clone, Debug)]
 pub struct ComponentSpec {
+    /// Its name in the system.
     pub name: String,
+    /// Its FMU.
     pub fmu: PathBuf,
+    /// Where that FMU was named.
     pub fmu_origin: Origin,
     /// The FMU the system itself names, when a scenario or `--replace` swapped it.
     pub replaced: Option<PathBuf>,
+    /// Its communication period (s) and where it was set.
     pub period: Option<(Rational, Origin)>,
     /// The SSP's connector declarations, checked against the FMU.
     pub connectors: Vec<ssp::Connector>,
+    /// Its `<ssd:Component>`.
     pub origin: Origin,
 }
 
+/// A connection to make.
 #[derive(Clone, Debug)]
 pub struct ConnectionSpec {
+    /// The source output.
     pub from: VarRef,
+    /// The destination input.
     pub to: VarRef,
+    /// `(factor, offset)` of an SSP linear transformation.
     pub linear: Option<(f64, f64)>,
+    /// A delay of one period of the source.
     pub delay: bool,
+    /// A latency (s).
     pub latency: Option<Rational>,
+    /// Where it (or its last option) was written.
     pub origin: Origin,
 }
 
 impl ConnectionSpec {
+    /// `A.y -> B.u`.
     pub fn label(&self) -> String {
         format!("{} -> {}", self.from, self.to)
     }
 }
 
+/// A value for a parameter (or an unconnected input), set before initialization.
 #[derive(Clone, Debug)]
 pub struct ParameterSpec {
+    /// The variable.
     pub target: VarRef,
+    /// The value as written; converted to the variable's type when bound.
     pub value: Literal,
+    /// Where it was written (the last binding of a variable wins).
     pub origin: Origin,
 }
 
 /// What the command line adds.
 #[derive(Clone, Debug, Default)]
 pub struct Overrides {
+    /// `--stop-time T`.
     pub stop_time: Option<Rational>,
     /// `--replace NAME=FILE.fmu`.
     pub replace: Vec<(String, PathBuf)>,
@@ -76,16 +97,24 @@ pub struct Overrides {
     pub set: Vec<(VarRef, String)>,
 }
 
+/// Everything a run needs, from the system, the scenario and the command line.
 #[derive(Clone, Debug)]
 pub struct SystemSpec {
     /// The .ssd as named in messages.
     pub source: PathBuf,
+    /// The system's name.
     pub name: String,
+    /// Its components, in document order.
     pub components: Vec<ComponentSpec>,
+    /// Its connections, in document order.
     pub connections: Vec<ConnectionSpec>,
+    /// Parameter values in the order they apply (see the module docs).
     pub parameters: Vec<ParameterSpec>,
+    /// Start time (s).
     pub start: Rational,
+    /// Stop time (s) and where it was set.
     pub stop: Option<(Rational, Origin)>,
+    /// What to log.
     pub log: LogSpec,
     /// The evaluator of the scenario's task, if it has one.
     pub evaluator: Option<TaskEvaluator>,
@@ -95,15 +124,20 @@ pub struct SystemSpec {
 #[derive(Debug, thiserror::Error)]
 #[error("{origin}: {message}")]
 pub struct SpecError {
+    /// The setting.
     pub origin: Origin,
+    /// What it names that is not there.
     pub message: String,
 }
 
 impl SystemSpec {
+    /// The component of that name.
     pub fn component(&self, name: &str) -> Option<&ComponentSpec> {
         self.components.iter().find(|c| c.name == name)
     }
 
+    /// Combines the system, the scenario and the command line (see the module docs for
+    /// which wins).
     pub fn assemble(
         system: &SystemDescription,
         scenario: Option<&Scenario>,

@@ -33,34 +33,60 @@ pub struct Rational {
 /// Why a text is not an exact time or a set of times has no usable common base.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum TimeError {
+    /// Not a number, decimal or fraction.
     #[error("{text:?} is not a time: {reason} (write e.g. \"1/30\", \"0.001\" or \"1e-3\")")]
-    Syntax { text: String, reason: &'static str },
+    Syntax {
+        /// The text.
+        text: String,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// Below zero.
     #[error("{text:?} is negative; times and periods must be >= 0")]
-    Negative { text: String },
+    Negative {
+        /// The text.
+        text: String,
+    },
+    /// Not representable as a fraction of two u64.
     #[error("{text:?} needs more than 64 bits for its numerator or denominator")]
-    TooPrecise { text: String },
+    TooPrecise {
+        /// The text.
+        text: String,
+    },
+    /// `n/0`.
     #[error("{text:?} divides by zero")]
-    ZeroDenominator { text: String },
+    ZeroDenominator {
+        /// The text.
+        text: String,
+    },
+    /// The periods' common base would not be counted exactly in binary64.
     #[error(
         "the common time base of {what} has {ticks_per_second} ticks per second, more than \
          2^53: the periods' denominators have too large a least common multiple"
     )]
     BaseTooFine {
+        /// What the base is for.
         what: String,
+        /// Its ticks per second.
         ticks_per_second: u128,
     },
+    /// The run is too long to count its ticks exactly in binary64.
     #[error(
         "{seconds} s is {ticks} ticks of 1/{ticks_per_second} s, more than 2^53, which binary64 \
          cannot count exactly; shorten the run or use periods with smaller denominators"
     )]
     TooLong {
+        /// The time (s).
         seconds: String,
+        /// It in ticks.
         ticks: u128,
+        /// The base.
         ticks_per_second: u64,
     },
 }
 
 impl Rational {
+    /// 0 s.
     pub const ZERO: Rational = Rational { num: 0, den: 1 };
 
     /// `num/den` reduced; `None` if `den` is 0.
@@ -75,18 +101,22 @@ impl Rational {
         })
     }
 
+    /// `n` seconds.
     pub fn integer(n: u64) -> Rational {
         Rational { num: n, den: 1 }
     }
 
+    /// The numerator, reduced.
     pub fn num(self) -> u64 {
         self.num
     }
 
+    /// The denominator, reduced (>= 1).
     pub fn den(self) -> u64 {
         self.den
     }
 
+    /// Whether it is 0.
     pub fn is_zero(self) -> bool {
         self.num == 0
     }
@@ -322,6 +352,7 @@ impl Timebase {
         })
     }
 
+    /// Ticks per second of this base.
     pub fn ticks_per_second(self) -> u64 {
         self.ticks_per_second
     }

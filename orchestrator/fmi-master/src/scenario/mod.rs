@@ -47,50 +47,71 @@ use crate::value::Literal;
 #[derive(Debug, thiserror::Error)]
 #[error("{}:{}: {}{message}", file.display(), line.map_or("?".to_string(), |l| l.to_string()), field.as_ref().map(|f| format!("field `{f}`: ")).unwrap_or_default())]
 pub struct ScenarioError {
+    /// The file.
     pub file: PathBuf,
+    /// The line (1-based), when the error has one.
     pub line: Option<usize>,
+    /// The dotted field, e.g. `log.decimation`.
     pub field: Option<String>,
+    /// What is wrong.
     pub message: String,
 }
 
 /// A scenario, checked and with exact times.
 #[derive(Clone, Debug)]
 pub struct Scenario {
+    /// The scenario file.
     pub file: PathBuf,
     /// The file's text, kept for run.json.
     pub text: String,
     /// The system, resolved against the scenario's folder.
     pub system: PathBuf,
+    /// `start_time` (s), replacing the SSP's.
     pub start_time: Option<Rational>,
+    /// `stop_time` (s), replacing the SSP's.
     pub stop_time: Option<Rational>,
+    /// `[components.NAME]`.
     pub components: BTreeMap<String, ComponentOverride>,
+    /// `[[connections]]`.
     pub connections: Vec<ConnectionOption>,
     /// (component, variable, value, origin), in file order per component.
     pub parameters: Vec<(String, String, Literal, Origin)>,
+    /// `[log]`.
     pub log: LogSpec,
     /// What each task made of its sections, in the order the tasks were given.
     pub tasks: Vec<(&'static str, TaskSetup)>,
 }
 
+/// `[components.NAME]`: what a scenario changes about a component.
 #[derive(Clone, Debug, Default)]
 pub struct ComponentOverride {
+    /// Its communication period (s), replacing the SSP's annotation.
     pub period: Option<(Rational, Origin)>,
+    /// Another FMU with the same interface (like `--replace`).
     pub fmu: Option<(PathBuf, Origin)>,
 }
 
+/// `[[connections]]`: options on a connection of the system.
 #[derive(Clone, Debug)]
 pub struct ConnectionOption {
+    /// (component, variable) of the source.
     pub from: (String, String),
+    /// (component, variable) of the destination.
     pub to: (String, String),
+    /// A delay of one period of the source.
     pub delay: bool,
+    /// A latency (s).
     pub latency: Option<Rational>,
+    /// Where it is written.
     pub origin: Origin,
 }
 
 /// Which variables go to the CSV, how often.
 #[derive(Clone, Debug, Default)]
 pub struct LogSpec {
+    /// The output period (s); default the fastest component's.
     pub period: Option<(Rational, Origin)>,
+    /// Keep every n-th output row (>= 1).
     pub decimation: u32,
     /// (component, name or glob, origin).
     pub variables: Vec<(String, String, Origin)>,
