@@ -18,17 +18,24 @@ use crate::value::Value;
 /// What the master needs of one variable.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VarInfo {
+    /// Its name.
     pub name: String,
+    /// Its value reference.
     pub vr: u32,
+    /// Its type.
     pub ty: VarType,
+    /// Its causality.
     pub causality: Causality,
+    /// Its variability.
     pub variability: Variability,
     /// 1-based index in ModelVariables.
     pub index: usize,
+    /// Its declared unit.
     pub unit: Option<String>,
 }
 
 impl VarInfo {
+    /// From the modelDescription's variable.
     pub fn of(v: &ScalarVariable) -> VarInfo {
         VarInfo {
             name: v.name.clone(),
@@ -42,54 +49,80 @@ impl VarInfo {
     }
 }
 
+/// A component bound to its FMU's modelDescription.
 #[derive(Clone, Debug)]
 pub struct BoundComponent {
+    /// Its name in the system.
     pub name: String,
+    /// Its FMU.
     pub fmu: std::path::PathBuf,
+    /// Its communication period (s).
     pub period: Rational,
+    /// Where the period was set.
     pub period_origin: Origin,
+    /// The FMU's modelDescription.
     pub description: ModelDescription,
 }
 
+/// A connection between two bound variables, type and causality checked.
 #[derive(Clone, Debug)]
 pub struct BoundConnection {
+    /// (component index, variable) of the output.
     pub from: (usize, VarInfo),
+    /// (component index, variable) of the input.
     pub to: (usize, VarInfo),
+    /// `(factor, offset)` applied to a Real value on the way.
     pub linear: Option<(f64, f64)>,
     /// How long after the source's sample the value reaches the input: `None` for a direct
     /// connection; `delay = true` is one period of the source component.
     pub latency: Option<Rational>,
+    /// `A.y -> B.u`, for messages.
     pub label: String,
+    /// Where it was declared.
     pub origin: Origin,
 }
 
+/// A parameter value converted to its variable's type.
 #[derive(Clone, Debug)]
 pub struct BoundParameter {
+    /// The component's index.
     pub component: usize,
+    /// The variable.
     pub var: VarInfo,
+    /// The value.
     pub value: Value,
+    /// Where it was set (the last setting).
     pub origin: Origin,
 }
 
+/// A system bound to its FMUs: everything checked that can be checked before instantiation.
 #[derive(Clone, Debug)]
 pub struct Bound {
+    /// The components, in system order.
     pub components: Vec<BoundComponent>,
+    /// The connections.
     pub connections: Vec<BoundConnection>,
     /// One value per variable, the last setting winning, in the order first set.
     pub parameters: Vec<BoundParameter>,
     /// The CSV's columns after time.
     pub log_columns: Vec<(usize, VarInfo)>,
+    /// The CSV's period (s).
     pub log_period: Rational,
+    /// Keep every n-th CSV row.
     pub decimation: u32,
+    /// Start time (s).
     pub start: Rational,
+    /// Stop time (s); `None` when nothing set one.
     pub stop: Option<Rational>,
 }
 
 impl Bound {
+    /// The index of the component of that name.
     pub fn component_index(&self, name: &str) -> Option<usize> {
         self.components.iter().position(|c| c.name == name)
     }
 
+    /// Component `component`'s variable of that name (`component` from this system).
     pub fn variable(&self, component: usize, name: &str) -> Option<VarInfo> {
         self.components[component]
             .description
@@ -101,7 +134,9 @@ impl Bound {
 /// Errors (the system cannot run) and warnings (it can, but look).
 #[derive(Clone, Debug, Default)]
 pub struct Problems {
+    /// Each names its file and line.
     pub errors: Vec<String>,
+    /// Each names its file and line.
     pub warnings: Vec<String>,
 }
 

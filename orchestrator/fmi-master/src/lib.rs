@@ -19,25 +19,21 @@
 //! to step a bound system yourself.
 #![deny(missing_docs)]
 
-// Documentation debt (issue 10): the public items of the modules still marked
-// `allow(missing_docs)` (bind, import, master, ssp) predate this facade and are not all
-// documented yet (254 fields, variants and methods); each has its module overview.
-// Every other module is held to `deny(missing_docs)`. Remove an `allow` when its module is
-// done.
-#[allow(missing_docs)]
+// Documentation debt (issue 10): the public items of `import` predate this facade and are
+// not all documented yet (146 fields, variants and methods, most of them the importer's error
+// kinds); the module has its overview. Every other module is held to `deny(missing_docs)`.
+// Remove the `allow` when it is done.
 mod bind;
 #[allow(missing_docs)]
 mod import;
 mod info;
 mod interface;
-#[allow(missing_docs)]
 mod master;
 mod observe;
 mod origin;
 mod pacing;
 mod run;
 mod scenario;
-#[allow(missing_docs)]
 mod ssp;
 mod stats;
 mod system;

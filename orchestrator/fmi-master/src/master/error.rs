@@ -22,31 +22,53 @@ pub struct LoopError {
     pub connections: Vec<String>,
 }
 
+/// Why a run stopped.
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
     /// An FMI call failed; the error names the instance, the function and the status, with
     /// what the FMU logged.
     #[error("{}: {source}", when(*time))]
     Call {
+        /// Simulated time (s); `None` during initialization.
         time: Option<f64>,
+        /// The call's error.
         #[source]
         source: CallError,
     },
+    /// A NaN reached a connection.
     #[error("{}: {message}", when(*time))]
-    NotANumber { time: Option<f64>, message: String },
+    NotANumber {
+        /// Simulated time (s); `None` during initialization.
+        time: Option<f64>,
+        /// The connection and the components.
+        message: String,
+    },
+    /// An FMU could not be instantiated.
     #[error("{0}")]
     Import(#[from] ImportError),
+    /// A parameter value was refused.
     #[error("{origin}: {message}")]
-    Parameter { origin: Origin, message: String },
+    Parameter {
+        /// Where the value was set.
+        origin: Origin,
+        /// Why it was refused.
+        message: String,
+    },
+    /// The periods, latencies or stop time have no exact common time base.
     #[error("{0}")]
     Time(#[from] TimeError),
+    /// An algebraic loop.
     #[error(transparent)]
     Loop(#[from] LoopError),
+    /// The master was built from inconsistent parts (e.g. an FMU missing for a component).
     #[error("{0}")]
     Setup(String),
+    /// An observer's output could not be written.
     #[error("cannot write {}: {error}", path.display())]
     Output {
+        /// The file.
         path: std::path::PathBuf,
+        /// Why.
         error: std::io::Error,
     },
 }
@@ -67,6 +89,7 @@ impl RunError {
         }
     }
 
+    /// The simulated time of the error, when it has one.
     pub fn time(&self) -> Option<f64> {
         match self {
             RunError::Call { time, .. } => *time,

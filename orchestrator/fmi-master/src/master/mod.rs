@@ -118,6 +118,7 @@ struct Conn {
 
 /// What the master is built from.
 pub struct MasterConfig<'a> {
+    /// The bound system.
     pub bound: &'a Bound,
     /// One loaded FMU per component of `bound`, in order (components may share one).
     pub fmus: Vec<&'a Fmu>,
@@ -250,6 +251,7 @@ impl Master {
         })
     }
 
+    /// The components' names, in system order.
     pub fn component_names(&self) -> Vec<&str> {
         self.comps.iter().map(|c| c.name.as_str()).collect()
     }
@@ -264,10 +266,12 @@ impl Master {
         self.base.seconds(self.start_ticks + n)
     }
 
+    /// The start time (s).
     pub fn start_time(&self) -> f64 {
         self.time(0)
     }
 
+    /// The stop time (s).
     pub fn stop_time(&self) -> f64 {
         self.time(self.schedule.stop())
     }
@@ -293,6 +297,7 @@ impl Master {
         self.observed[i]
     }
 
+    /// The value last read into a slot.
     pub fn value(&self, slot: SlotRef) -> ValueRef<'_> {
         match slot.kind {
             Kind::Real => ValueRef::Real(self.slots.reals[slot.index]),
@@ -302,6 +307,7 @@ impl Master {
         }
     }
 
+    /// A slot's value as f64: integers exact, Booleans 0 or 1, strings NaN.
     pub fn real(&self, slot: SlotRef) -> f64 {
         match self.value(slot) {
             ValueRef::Real(x) => x,

@@ -24,10 +24,12 @@ pub struct Due {
 }
 
 impl Due {
+    /// Whether component `c` is due at this tick.
     pub fn is_due(&self, c: usize) -> bool {
         self.components & (1 << c) != 0
     }
 
+    /// Whether observation clock `k` fires at this tick.
     pub fn clock(&self, k: usize) -> bool {
         self.clocks & (1 << k) != 0
     }

@@ -27,16 +27,22 @@ impl Kind {
 /// Where the master holds the last value read of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SlotRef {
+    /// Which slot array.
     pub kind: Kind,
+    /// The index in it.
     pub index: usize,
 }
 
 /// A value in a slot, borrowed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ValueRef<'a> {
+    /// fmi2Real.
     Real(f64),
+    /// fmi2Integer.
     Int(i32),
+    /// fmi2Boolean.
     Bool(bool),
+    /// fmi2String.
     Str(&'a str),
 }
 

@@ -7,15 +7,22 @@ use crate::time::{Rational, Timebase};
 /// The timebase, start tick and stop tick of a bound system, and every period, latency and
 /// clock in ticks.
 pub struct Timing {
+    /// The common base of every time of the system.
     pub base: Timebase,
+    /// The start time in ticks.
     pub start_ticks: u64,
+    /// The stop time in ticks.
     pub stop_ticks: u64,
+    /// Each component's period in ticks.
     pub periods: Vec<u64>,
+    /// Each connection's latency in ticks, `None` for direct.
     pub latencies: Vec<Option<u64>>,
+    /// Each observation clock's period in ticks.
     pub clocks: Vec<u64>,
 }
 
 impl Timing {
+    /// The timing of `bound` with observation clocks of these periods (s).
     pub fn of(bound: &Bound, clocks: &[Rational]) -> Result<Timing, RunError> {
         let stop = bound.stop.ok_or_else(|| {
             RunError::Setup(

@@ -3,13 +3,18 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+/// An error in an SSP file.
 #[derive(Debug, thiserror::Error)]
 pub struct SspError {
+    /// The file (for a .ssp, the archive and the entry).
     pub file: PathBuf,
+    /// The line (1-based), when known.
     pub line: Option<usize>,
     /// The element as written, e.g. `ssd:Connection`.
     pub element: Option<String>,
+    /// The attribute at fault.
     pub attribute: Option<String>,
+    /// What is wrong.
     pub message: String,
 }
 

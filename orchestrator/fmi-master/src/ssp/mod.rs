@@ -79,34 +79,49 @@ pub struct SystemDescription {
     pub name: String,
     /// `name` of `<ssd:System>`.
     pub system_name: String,
+    /// The FMU components, in document order.
     pub components: Vec<Component>,
+    /// The connections, in document order.
     pub connections: Vec<Connection>,
+    /// `<ssd:DefaultExperiment startTime>` (s).
     pub start_time: Option<Rational>,
+    /// `<ssd:DefaultExperiment stopTime>` (s).
     pub stop_time: Option<Rational>,
     /// For a .ssp: the extraction folder, kept for as long as the FMU paths are used.
     _extracted: Option<TempDir>,
 }
 
+/// An `<ssd:Component>` of FMU type.
 #[derive(Clone, Debug)]
 pub struct Component {
+    /// Its `name`.
     pub name: String,
     /// `source` as written.
     pub source: String,
     /// The FMU file it resolves to.
     pub fmu: PathBuf,
+    /// Its `<ssd:Connectors>`.
     pub connectors: Vec<Connector>,
+    /// Its communication period (s) from our annotation or OSP's, and where.
     pub period: Option<(Rational, Origin)>,
     /// Parameter values in the order the bindings give them (later ones win).
     pub parameters: Vec<Parameter>,
+    /// The line of its element.
     pub line: usize,
 }
 
+/// `kind` of an `<ssd:Connector>`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConnectorKind {
+    /// `input`.
     Input,
+    /// `output`.
     Output,
+    /// `parameter`.
     Parameter,
+    /// `calculatedParameter`.
     CalculatedParameter,
+    /// `inout`.
     Inout,
 }
 
@@ -122,6 +137,7 @@ impl ConnectorKind {
         })
     }
 
+    /// As written in SSP.
     pub fn as_str(self) -> &'static str {
         match self {
             ConnectorKind::Input => "input",
@@ -133,26 +149,39 @@ impl ConnectorKind {
     }
 }
 
+/// An `<ssd:Connector>` of a component.
 #[derive(Clone, Debug)]
 pub struct Connector {
+    /// Its `name` (the FMU variable).
     pub name: String,
+    /// Its `kind`.
     pub kind: ConnectorKind,
     /// The type element, when given (SSP allows leaving it to the FMU).
     pub var_type: Option<VarType>,
+    /// The type's `unit`.
     pub unit: Option<String>,
+    /// The line of its element.
     pub line: usize,
 }
 
+/// An `<ssd:Connection>` between two components.
 #[derive(Clone, Debug)]
 pub struct Connection {
+    /// `startElement`: the source component.
     pub start_element: String,
+    /// `startConnector`: its output.
     pub start_connector: String,
+    /// `endElement`: the destination component.
     pub end_element: String,
+    /// `endConnector`: its input.
     pub end_connector: String,
     /// `<ssc:LinearTransformation>`: `end = factor * start + offset`.
     pub linear: Option<(f64, f64)>,
+    /// Our annotation's `delay="true"`.
     pub delay: bool,
+    /// Our annotation's `latency` (s).
     pub latency: Option<Rational>,
+    /// The line of its element.
     pub line: usize,
 }
 
@@ -203,6 +232,7 @@ impl SystemDescription {
         ssd::parse_file(&ssd, display, Some(dir))
     }
 
+    /// The component of that name.
     pub fn component(&self, name: &str) -> Option<&Component> {
         self.components.iter().find(|c| c.name == name)
     }
