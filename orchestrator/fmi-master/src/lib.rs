@@ -19,12 +19,7 @@
 //! to step a bound system yourself.
 #![deny(missing_docs)]
 
-// Documentation debt (issue 10): the public items of `import` predate this facade and are
-// not all documented yet (146 fields, variants and methods, most of them the importer's error
-// kinds); the module has its overview. Every other module is held to `deny(missing_docs)`.
-// Remove the `allow` when it is done.
 mod bind;
-#[allow(missing_docs)]
 mod import;
 mod info;
 mod interface;

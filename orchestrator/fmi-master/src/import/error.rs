@@ -36,10 +36,12 @@ impl ImportError {
         &self.fmu
     }
 
+    /// What went wrong.
     pub fn kind(&self) -> &ImportErrorKind {
         &self.kind
     }
 
+    /// What went wrong, owned.
     pub fn into_kind(self) -> ImportErrorKind {
         *self.kind
     }
@@ -48,11 +50,17 @@ impl ImportError {
 /// Why an entry name of the archive cannot be extracted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UnsafePath {
+    /// The name is empty.
     Empty,
+    /// Not UTF-8.
     NotUtf8,
+    /// It holds a NUL byte.
     Nul,
+    /// An absolute path.
     Absolute,
+    /// A Windows drive prefix.
     DrivePrefix,
+    /// A `..` component.
     ParentDir,
 }
 
@@ -69,70 +77,141 @@ impl fmt::Display for UnsafePath {
     }
 }
 
+/// What went wrong opening, loading or instantiating an FMU.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ImportErrorKind {
+    /// The .fmu file cannot be read.
     #[error("cannot read the file: {0}")]
     Read(io::Error),
+    /// It is not a zip archive.
     #[error("not a valid zip archive: {0}")]
     Zip(zip::result::ZipError),
+    /// An entry cannot be read.
     #[error("cannot read entry {entry:?}: {error}")]
     Entry {
+        /// The entry name.
         entry: String,
+        /// The underlying error.
         error: zip::result::ZipError,
     },
+    /// An entry cannot be decompressed.
     #[error("cannot decompress entry {entry:?}: {error}")]
-    Decompress { entry: String, error: io::Error },
+    Decompress {
+        /// The entry name.
+        entry: String,
+        /// The underlying error.
+        error: io::Error,
+    },
+    /// An entry name would escape the extraction folder (zip slip).
     #[error("unsafe entry {entry:?} rejected: {reason}")]
-    UnsafeEntry { entry: String, reason: UnsafePath },
+    UnsafeEntry {
+        /// The entry name.
+        entry: String,
+        /// Why.
+        reason: UnsafePath,
+    },
+    /// An entry is a symbolic link.
     #[error("entry {entry:?} is a symbolic link; links are not extracted from an FMU")]
-    Symlink { entry: String },
+    Symlink {
+        /// The entry name.
+        entry: String,
+    },
+    /// An entry is a device, FIFO or other special file.
     #[error("entry {entry:?} is not a regular file or folder (unix mode {mode:o})")]
-    SpecialFile { entry: String, mode: u32 },
+    SpecialFile {
+        /// The entry name.
+        entry: String,
+        /// Its unix mode.
+        mode: u32,
+    },
+    /// Two entries have the same name.
     #[error("entry {entry:?} appears more than once")]
-    DuplicateEntry { entry: String },
+    DuplicateEntry {
+        /// The entry name.
+        entry: String,
+    },
+    /// More entries than [`Limits`] allow.
     #[error("the archive has {count} entries, more than the limit of {limit}")]
-    TooManyEntries { count: usize, limit: usize },
+    TooManyEntries {
+        /// How many.
+        count: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// The declared uncompressed size passes the limit.
     #[error(
         "the entries declare {declared} bytes uncompressed, more than the limit of {limit} \
          bytes (a zip bomb?)"
     )]
-    DeclaredTooLarge { declared: u64, limit: u64 },
+    DeclaredTooLarge {
+        /// The size it declared (bytes).
+        declared: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// The actual uncompressed size passed the limit.
     #[error(
         "uncompressed contents passed the limit of {limit} bytes while extracting entry \
          {entry:?}, which declared {declared} bytes (a zip bomb?)"
     )]
     TooLarge {
+        /// The entry name.
         entry: String,
+        /// The size it declared (bytes).
         declared: u64,
+        /// The limit.
         limit: u64,
     },
+    /// An entry expands more than the ratio limit allows.
     #[error(
         "entry {entry:?} expands more than {limit}:1 ({compressed} compressed bytes had already \
          produced {expanded}; a zip bomb?)"
     )]
     CompressionRatio {
+        /// The entry name.
         entry: String,
+        /// Compressed bytes read.
         compressed: u64,
+        /// Bytes produced from them.
         expanded: u64,
+        /// The limit.
         limit: u64,
     },
+    /// The private extraction folder cannot be created.
     #[error("cannot create a temporary folder in {}: {error}", dir.display())]
-    TempDir { dir: PathBuf, error: io::Error },
-    #[error("cannot extract entry {entry:?} to {}: {error}", path.display())]
-    Extract {
-        entry: String,
-        path: PathBuf,
+    TempDir {
+        /// The parent folder.
+        dir: PathBuf,
+        /// The underlying error.
         error: io::Error,
     },
+    /// An entry cannot be written to the extraction folder.
+    #[error("cannot extract entry {entry:?} to {}: {error}", path.display())]
+    Extract {
+        /// The entry name.
+        entry: String,
+        /// The target path.
+        path: PathBuf,
+        /// The underlying error.
+        error: io::Error,
+    },
+    /// No modelDescription.xml at the archive root.
     #[error("the archive has no modelDescription.xml at its root")]
     MissingModelDescription,
+    /// The extracted modelDescription.xml cannot be read.
     #[error("cannot read the extracted modelDescription.xml: {0}")]
     ReadModelDescription(io::Error),
+    /// modelDescription.xml is not UTF-8.
     #[error("modelDescription.xml is not UTF-8 (invalid byte at offset {offset})")]
-    ModelDescriptionEncoding { offset: usize },
+    ModelDescriptionEncoding {
+        /// The byte offset of the first invalid byte.
+        offset: usize,
+    },
+    /// modelDescription.xml is invalid (the parser names element, attribute and line).
     #[error("modelDescription.xml: {0}")]
     ModelDescription(ParseError),
+    /// The FMU has no co-simulation interface.
     #[error(
         "not a co-simulation FMU: modelDescription.xml has no <CoSimulation> element{}",
         model_exchange
@@ -140,55 +219,84 @@ pub enum ImportErrorKind {
             .map(|id| format!(" (it is ModelExchange-only, modelIdentifier {id:?})"))
             .unwrap_or_default()
     )]
-    NotCoSimulation { model_exchange: Option<String> },
+    NotCoSimulation {
+        /// Its ModelExchange modelIdentifier, when it has one.
+        model_exchange: Option<String>,
+    },
+    /// The modelIdentifier cannot name a binary.
     #[error(
         "modelDescription.xml: <CoSimulation> attribute 'modelIdentifier': {0:?} is not a C \
          identifier, so it cannot name a binary"
     )]
     ModelIdentifier(String),
+    /// The GUID cannot be passed to C.
     #[error(
         "modelDescription.xml: <fmiModelDescription> attribute 'guid': contains a NUL \
          character, which cannot be passed to fmi2Instantiate"
     )]
     GuidNul,
+    /// No binary for this platform.
     #[error(
         "no binary for this platform: {expected} is missing ({})",
         platforms_note(available)
     )]
     MissingBinary {
+        /// What was expected.
         expected: String,
+        /// The platforms it has binaries for.
         available: Vec<String>,
     },
+    /// The binary cannot be loaded.
     #[error("cannot load {}: {error}", library.display())]
     LoadLibrary {
+        /// The binary.
         library: PathBuf,
+        /// The underlying error.
         error: libloading::Error,
     },
+    /// The binary lacks FMI 2.0 functions.
     #[error("{library} does not export {}", missing.join(", "))]
     MissingSymbols {
+        /// The binary.
         library: String,
+        /// The functions it lacks.
         missing: Vec<&'static str>,
     },
+    /// A version or platform query returned what FMI 2.0 forbids.
     #[error("{function} returned {found:?} where FMI 2.0 requires {expected:?}")]
     Abi {
+        /// The FMI function.
         function: &'static str,
+        /// What it returned.
         found: String,
+        /// What was expected.
         expected: &'static str,
     },
+    /// The resources folder has no file URI.
     #[error("cannot express the resources folder {} as a file URI", .0.display())]
     ResourceLocation(PathBuf),
+    /// An earlier call into this FMU returned fmi2Fatal.
     #[error(
         "cannot create instance {instance:?}: an earlier call into this FMU returned \
          fmi2Fatal, after which FMI 2.0 allows no further calls"
     )]
-    AfterFatal { instance: String },
+    AfterFatal {
+        /// The instance name.
+        instance: String,
+    },
+    /// The instance name cannot be passed to C.
     #[error("instance name {0:?} contains a NUL character")]
     InstanceName(String),
+    /// A second instance of an FMU that allows only one per process.
     #[error(
         "cannot create instance {instance:?}: the FMU sets canBeInstantiatedOnlyOncePerProcess \
          and another instance is alive"
     )]
-    AlreadyInstantiated { instance: String },
+    AlreadyInstantiated {
+        /// The instance name.
+        instance: String,
+    },
+    /// fmi2Instantiate returned NULL.
     #[error(
         "fmi2Instantiate returned NULL for instance {instance:?} (GUID {guid} from \
          modelDescription.xml; a GUID mismatch between the XML and the binary is the usual \
@@ -196,8 +304,11 @@ pub enum ImportErrorKind {
         messages_note(messages)
     )]
     Instantiate {
+        /// The instance name.
         instance: String,
+        /// The GUID passed.
         guid: String,
+        /// What the FMU logged meanwhile.
         messages: Vec<LogRecord>,
     },
 }
@@ -243,6 +354,7 @@ impl CallError {
         }
     }
 
+    /// The instance the call was made on.
     pub fn instance(&self) -> &str {
         &self.instance
     }
@@ -252,6 +364,7 @@ impl CallError {
         self.function
     }
 
+    /// What went wrong.
     pub fn kind(&self) -> &CallErrorKind {
         &self.kind
     }
@@ -274,28 +387,48 @@ impl CallError {
     }
 }
 
+/// What went wrong in one FMI call.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum CallErrorKind {
+    /// The FMU returned an error status.
     #[error("returned {status}{}", messages_note(messages))]
     Status {
+        /// The status.
         status: Status,
+        /// What the FMU logged meanwhile.
         messages: Vec<LogRecord>,
     },
+    /// The FMU returned a number that is no fmi2Status.
     #[error(
         "returned {raw}, which is not an fmi2Status{}",
         messages_note(messages)
     )]
-    InvalidStatus { raw: i32, messages: Vec<LogRecord> },
+    InvalidStatus {
+        /// The number returned.
+        raw: i32,
+        /// What the FMU logged meanwhile.
+        messages: Vec<LogRecord>,
+    },
+    /// The call was refused before reaching the FMU: an argument is invalid.
     #[error("not called: {0}")]
     InvalidArgument(String),
+    /// An earlier call into this FMU returned fmi2Fatal.
     #[error(
         "not called: an earlier call into this FMU returned fmi2Fatal, after which FMI 2.0 \
          allows no further calls to any of its instances"
     )]
     AfterFatal,
+    /// The call needs a capability the FMU declares it lacks.
     #[error("not called: modelDescription.xml declares {capability}=\"false\"")]
-    Unsupported { capability: &'static str },
+    Unsupported {
+        /// The capability attribute.
+        capability: &'static str,
+    },
+    /// The FMU returned something unusable (e.g. a NULL string).
     #[error("returned {what}")]
-    BadOutput { what: String },
+    BadOutput {
+        /// What was wrong.
+        what: String,
+    },
 }

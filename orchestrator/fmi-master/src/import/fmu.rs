@@ -21,6 +21,7 @@ use super::uri;
 /// How to open an FMU.
 #[derive(Clone, Debug, Default)]
 pub struct OpenOptions {
+    /// Extraction limits (entries, sizes, compression ratio).
     pub limits: Limits,
     /// Where the private extraction folder is created; the system's temporary folder when
     /// `None`.
@@ -38,6 +39,8 @@ pub struct UnpackedFmu {
 }
 
 impl UnpackedFmu {
+    /// Extracts the archive safely (zip-slip and zip-bomb checks) and parses its
+    /// modelDescription.xml; loads no code.
     pub fn open(path: impl AsRef<Path>, options: &OpenOptions) -> Result<UnpackedFmu, ImportError> {
         let path = path.as_ref();
         let fail = |kind| ImportError::new(path, kind);
@@ -90,6 +93,7 @@ impl UnpackedFmu {
         &self.path
     }
 
+    /// Its parsed modelDescription.xml.
     pub fn model_description(&self) -> &ModelDescription {
         &self.description
     }
@@ -214,14 +218,17 @@ impl Fmu {
         Fmu::open_with(path, &OpenOptions::default())
     }
 
+    /// Opens, extracts and loads with these options.
     pub fn open_with(path: impl AsRef<Path>, options: &OpenOptions) -> Result<Fmu, ImportError> {
         UnpackedFmu::open(path, options)?.load()
     }
 
+    /// The `.fmu` file this came from.
     pub fn path(&self) -> &Path {
         &self.path
     }
 
+    /// Its parsed modelDescription.xml.
     pub fn model_description(&self) -> &ModelDescription {
         &self.description
     }

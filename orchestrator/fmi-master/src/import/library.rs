@@ -24,6 +24,7 @@ pub const PLATFORM: &str = if cfg!(windows) {
     "linux32"
 };
 
+/// The file extension of shared libraries on this platform (`so`, `dylib`, `dll`).
 pub const LIBRARY_SUFFIX: &str = if cfg!(windows) {
     "dll"
 } else if cfg!(target_os = "macos") {

@@ -28,6 +28,7 @@ use model_description::{ModelDescription, VarType};
 pub struct VariableNames(HashMap<(char, u32), String>);
 
 impl VariableNames {
+    /// The names of every variable of `md`.
     pub fn of(md: &ModelDescription) -> VariableNames {
         let mut map = HashMap::new();
         for v in &md.model_variables {
@@ -178,8 +179,11 @@ unsafe extern "C" fn sink(
 pub struct LogRecord {
     /// Position in the instance's log, counting from 0 and never reused.
     pub seq: u64,
+    /// The status the FMU logged it with.
     pub status: Status,
+    /// The FMU's category (`"fmi-master"` for the master's own notes).
     pub category: String,
+    /// The text, `#r123#` references replaced by variable names.
     pub message: String,
     /// The FMU's message was longer than the shim keeps (1 MiB) and was cut.
     pub truncated: bool,
@@ -231,6 +235,7 @@ impl InstanceLog {
         }
     }
 
+    /// The instance whose log this is.
     pub fn instance(&self) -> &str {
         &self.instance
     }

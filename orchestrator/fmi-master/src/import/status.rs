@@ -8,15 +8,22 @@ use fmi2::abi;
 /// refuses values outside the standard's range rather than trusting the FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Status {
+    /// `fmi2OK`.
     Ok,
+    /// `fmi2Warning`: done, but look at the log.
     Warning,
+    /// `fmi2Discard`: the step was not completed (e.g. rejected by the FMU).
     Discard,
+    /// `fmi2Error`: the instance may not be used further except to free it.
     Error,
+    /// `fmi2Fatal`: no further calls to any instance of the FMU.
     Fatal,
+    /// `fmi2Pending`: an asynchronous step is running.
     Pending,
 }
 
 impl Status {
+    /// The status of a C value, `None` outside the standard's range.
     pub fn from_raw(raw: abi::fmi2Status) -> Option<Status> {
         Some(match raw {
             abi::fmi2OK => Status::Ok,
@@ -29,6 +36,7 @@ impl Status {
         })
     }
 
+    /// As the C ABI carries it.
     pub fn to_raw(self) -> abi::fmi2Status {
         match self {
             Status::Ok => abi::fmi2OK,
@@ -62,13 +70,18 @@ impl fmt::Display for Status {
 /// `fmi2StatusKind`: which status the `fmi2Get*Status` functions are asked about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum StatusKind {
+    /// `fmi2DoStepStatus`.
     DoStep,
+    /// `fmi2PendingStatus`.
     Pending,
+    /// `fmi2LastSuccessfulTime`.
     LastSuccessfulTime,
+    /// `fmi2Terminated`.
     Terminated,
 }
 
 impl StatusKind {
+    /// As the C ABI carries it.
     pub fn to_raw(self) -> abi::fmi2StatusKind {
         match self {
             StatusKind::DoStep => abi::fmi2DoStepStatus,
@@ -78,6 +91,7 @@ impl StatusKind {
         }
     }
 
+    /// The name the standard's header gives it.
     pub fn as_str(self) -> &'static str {
         match self {
             StatusKind::DoStep => "fmi2DoStepStatus",

@@ -214,6 +214,7 @@ impl std::fmt::Debug for Instance {
 }
 
 impl Instance {
+    /// The instance name given to fmi2Instantiate.
     pub fn name(&self) -> &str {
         &self.name
     }
@@ -224,6 +225,7 @@ impl Instance {
         &self.log
     }
 
+    /// `fmi2SetDebugLogging`.
     pub fn set_debug_logging(
         &mut self,
         logging_on: bool,
@@ -270,6 +272,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2EnterInitializationMode`.
     pub fn enter_initialization_mode(&mut self) -> Result<(), CallError> {
         // SAFETY: the instance invariants.
         self.call("fmi2EnterInitializationMode", |f, c| unsafe {
@@ -277,6 +280,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2ExitInitializationMode`.
     pub fn exit_initialization_mode(&mut self) -> Result<(), CallError> {
         // SAFETY: the instance invariants.
         self.call("fmi2ExitInitializationMode", |f, c| unsafe {
@@ -284,11 +288,13 @@ impl Instance {
         })
     }
 
+    /// `fmi2Terminate`.
     pub fn terminate(&mut self) -> Result<(), CallError> {
         // SAFETY: the instance invariants.
         self.call("fmi2Terminate", |f, c| unsafe { (f.terminate)(c) })
     }
 
+    /// `fmi2Reset`.
     pub fn reset(&mut self) -> Result<(), CallError> {
         // SAFETY: the instance invariants.
         self.call("fmi2Reset", |f, c| unsafe { (f.reset)(c) })
@@ -309,11 +315,13 @@ impl Instance {
         })
     }
 
+    /// `fmi2CancelStep`.
     pub fn cancel_step(&mut self) -> Result<(), CallError> {
         // SAFETY: the instance invariants.
         self.call("fmi2CancelStep", |f, c| unsafe { (f.cancel_step)(c) })
     }
 
+    /// `fmi2GetStatus`.
     pub fn get_status(&self, kind: StatusKind) -> Result<Status, CallError> {
         const F: &str = "fmi2GetStatus";
         let mut raw = abi::fmi2OK;
@@ -326,6 +334,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2GetRealStatus` (e.g. the last successful time after a discarded step).
     pub fn get_real_status(&self, kind: StatusKind) -> Result<f64, CallError> {
         let mut value = 0.0;
         self.call("fmi2GetRealStatus", |f, c| {
@@ -335,6 +344,7 @@ impl Instance {
         Ok(value)
     }
 
+    /// `fmi2GetIntegerStatus`.
     pub fn get_integer_status(&self, kind: StatusKind) -> Result<i32, CallError> {
         let mut value = 0;
         self.call("fmi2GetIntegerStatus", |f, c| {
@@ -344,6 +354,7 @@ impl Instance {
         Ok(value)
     }
 
+    /// `fmi2GetBooleanStatus`.
     pub fn get_boolean_status(&self, kind: StatusKind) -> Result<bool, CallError> {
         let mut value = abi::fmi2False;
         self.call("fmi2GetBooleanStatus", |f, c| {
@@ -353,6 +364,7 @@ impl Instance {
         Ok(value != abi::fmi2False)
     }
 
+    /// `fmi2GetStringStatus`.
     pub fn get_string_status(&self, kind: StatusKind) -> Result<String, CallError> {
         const F: &str = "fmi2GetStringStatus";
         let mut value: abi::fmi2String = ptr::null();

@@ -51,6 +51,7 @@ impl Instance {
         Ok(())
     }
 
+    /// `fmi2SetFMUstate`: rolls the instance back to `state`.
     pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<(), CallError> {
         const F: &str = "fmi2SetFMUstate";
         self.require(
@@ -78,6 +79,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2SerializedFMUstateSize` and `fmi2SerializeFMUstate`: the state as bytes.
     pub fn serialize_fmu_state(&mut self, state: &FmuState) -> Result<Vec<u8>, CallError> {
         self.require(
             "fmi2SerializedFMUstateSize",
@@ -105,6 +107,7 @@ impl Instance {
         Ok(bytes)
     }
 
+    /// `fmi2DeSerializeFMUstate`: a state from bytes of the same FMU.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState, CallError> {
         const F: &str = "fmi2DeSerializeFMUstate";
         self.require(

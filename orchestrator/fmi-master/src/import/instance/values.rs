@@ -9,6 +9,7 @@ use super::{fmi_bool, Instance};
 use crate::import::error::{CallError, CallErrorKind};
 
 impl Instance {
+    /// `fmi2GetReal`: `values[i]` of `vrs[i]`.
     pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), CallError> {
         const F: &str = "fmi2GetReal";
         self.same_len(F, vrs.len(), values.len())?;
@@ -18,6 +19,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2GetInteger`: `values[i]` of `vrs[i]`.
     pub fn get_integer(&self, vrs: &[u32], values: &mut [i32]) -> Result<(), CallError> {
         const F: &str = "fmi2GetInteger";
         self.same_len(F, vrs.len(), values.len())?;
@@ -27,6 +29,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2GetBoolean`: `values[i]` of `vrs[i]`.
     pub fn get_boolean(&self, vrs: &[u32], values: &mut [bool]) -> Result<(), CallError> {
         const F: &str = "fmi2GetBoolean";
         self.same_len(F, vrs.len(), values.len())?;
@@ -69,6 +72,7 @@ impl Instance {
             .collect()
     }
 
+    /// `fmi2SetReal`: `vrs[i]` to `values[i]`.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), CallError> {
         const F: &str = "fmi2SetReal";
         self.same_len(F, vrs.len(), values.len())?;
@@ -78,6 +82,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2SetInteger`: `vrs[i]` to `values[i]`.
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), CallError> {
         const F: &str = "fmi2SetInteger";
         self.same_len(F, vrs.len(), values.len())?;
@@ -87,6 +92,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2SetBoolean`: `vrs[i]` to `values[i]`.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), CallError> {
         const F: &str = "fmi2SetBoolean";
         self.same_len(F, vrs.len(), values.len())?;
@@ -97,6 +103,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2SetString`: `vrs[i]` to `values[i]` (no NUL characters).
     pub fn set_string<S: AsRef<str>>(
         &mut self,
         vrs: &[u32],
@@ -157,6 +164,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2SetRealInputDerivatives` (only for an FMU that declares `canInterpolateInputs`).
     pub fn set_real_input_derivatives(
         &mut self,
         vrs: &[u32],
@@ -185,6 +193,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2GetRealOutputDerivatives` (only for an FMU that declares `maxOutputDerivativeOrder` > 0).
     pub fn get_real_output_derivatives(
         &self,
         vrs: &[u32],
