@@ -1,6 +1,8 @@
 //! Cross-crate tests of the packaged FMUs (`target/fmu/*.fmu`, made by `cargo xtask fmus`).
 //! This library holds only what the tests share: where the workspace, the FMUs and the
 //! project's Python environment are, and how to read an entry of an FMU archive.
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use std::io::Read;
 use std::path::{Path, PathBuf};

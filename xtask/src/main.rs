@@ -6,6 +6,7 @@
 //! - `cargo xtask test`  the whole test suite (venv, FMUs, `cargo test --workspace`, the
 //!   rust-fmi cross-check);
 //! - `cargo xtask run`   builds everything and runs the main job.
+#![forbid(unsafe_code)]
 
 mod fmus;
 mod run;
