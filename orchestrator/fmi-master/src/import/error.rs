@@ -131,7 +131,7 @@ pub enum ImportErrorKind {
         /// The entry name.
         entry: String,
     },
-    /// More entries than [`Limits`] allow.
+    /// More entries than [`crate::Limits`] allow.
     #[error("the archive has {count} entries, more than the limit of {limit}")]
     TooManyEntries {
         /// How many.
