@@ -1,6 +1,8 @@
 //! The shipped jumping scenarios give exactly the results they gave when their checksums were
 //! blessed: the SHA-256 of each run's `results.csv`, without its wall-clock columns, is held
-//! to the value stored in `tests/golden/results.sha256`.
+//! to the value stored in `tests/golden/results.sha256`; so is the `sweep.csv` (without its
+//! wall-clock column) of a four-course sweep, which holds the success count, failure kinds
+//! and landing errors of random courses to their blessed values too.
 //!
 //! This is what holds refactors to "bit-identical results" (issue 10), and what an
 //! intentional change of behaviour (a controller or plant change) re-blesses, in one command:
@@ -24,6 +26,7 @@ use std::path::{Path, PathBuf};
 
 use sha2::{Digest, Sha256};
 
+use a1_jump::sweep::{self, SweepOptions, SweepSpec};
 use fmi_master::Overrides;
 use fmi_master::{execute, load, RunOptions};
 use tests::{jumping_fmus, workspace_root};
@@ -84,6 +87,10 @@ fn canonical(csv: &str) -> (String, usize, usize) {
 
 fn checksum(csv: &str) -> Checksum {
     let (text, rows, columns) = canonical(csv);
+    digest(&text, rows, columns)
+}
+
+fn digest(text: &str, rows: usize, columns: usize) -> Checksum {
     let digest = Sha256::digest(text.as_bytes());
     let mut sha256 = String::new();
     for b in digest {
@@ -128,6 +135,58 @@ fn output_dir(scenario: &str) -> PathBuf {
             .unwrap_or("run"),
         std::process::id()
     ))
+}
+
+/// The sweep held to its checksum: four courses of three jumps, latency and friction drawn.
+const SWEEP: &str = "sweep-small";
+const SWEEP_SPEC: &str = r#"
+system = "../a1_jumping"
+stop_time = 6
+courses = 4
+seed = 2
+jumps = 3
+[draw]
+gap_m = { uniform = [0.60, 0.90] }
+height_m = { uniform = [-0.06, 0.06] }
+payload_mass_kg = { uniform = [0.0, 2.0] }
+friction_mu = { uniform = [0.5, 0.9] }
+latency_s = { uniform = [0.0, 0.002] }
+[parameters.Plant]
+init_on_first_stone = false
+init_x = 0.0
+"#;
+
+/// The canonical sweep.csv: every row without its last field, `wall_time_s`.
+fn sweep_csv() -> String {
+    let file = workspace_root().join("scenarios/sweeps/checksum.toml");
+    let spec = SweepSpec::parse(&file, SWEEP_SPEC.to_string()).unwrap_or_else(|e| panic!("{e}"));
+    let output = output_dir(SWEEP);
+    let options = SweepOptions {
+        output: output.clone(),
+        threads: Some(2),
+        replace: jumping_fmus(),
+        ..SweepOptions::default()
+    };
+    let outcome = sweep::run(&spec, &options, &|_, _| {}).unwrap_or_else(|e| panic!("{e}"));
+    let text = std::fs::read_to_string(&outcome.csv)
+        .unwrap_or_else(|e| panic!("{}: {e}", outcome.csv.display()));
+    let _ = std::fs::remove_dir_all(&output);
+    let mut out = String::new();
+    for line in text.lines() {
+        let mut fields = sweep::table::split(line);
+        assert_eq!(
+            fields
+                .pop()
+                .as_deref()
+                .map(|f| f.is_empty() || f.parse::<f64>().is_ok() || f == "wall_time_s"),
+            Some(true),
+            "{line}"
+        );
+        let fields: Vec<String> = fields.iter().map(|f| sweep::table::field(f)).collect();
+        out.push_str(&fields.join(","));
+        out.push('\n');
+    }
+    out
 }
 
 /// The stored file: `scenario sha256 rows columns` per line, `#` comments.
@@ -177,8 +236,9 @@ fn read_golden(path: &Path) -> BTreeMap<String, Checksum> {
 
 fn write_golden(path: &Path, sums: &BTreeMap<String, Checksum>) {
     let mut text = String::from(
-        "# SHA-256 of each scenario's results.csv without its wall-clock columns\n\
-         # (tests/tests/results_checksums.rs). Columns: scenario, sha256, rows, columns.\n\
+        "# SHA-256 of each scenario's results.csv without its wall-clock columns, and of a\n\
+         # small sweep's sweep.csv without wall_time_s (tests/tests/results_checksums.rs).\n\
+         # Columns: name, sha256, rows, columns.\n\
          # Re-bless after an intentional change of behaviour:\n\
          #   cargo xtask fmus && BLESS=1 cargo test -p tests --test results_checksums\n",
     );
@@ -196,10 +256,15 @@ fn write_golden(path: &Path, sums: &BTreeMap<String, Checksum>) {
 #[test]
 fn jumping_scenarios_match_their_stored_checksums() {
     let golden = workspace_root().join(GOLDEN);
-    let measured: BTreeMap<String, Checksum> = SCENARIOS
+    let mut measured: BTreeMap<String, Checksum> = SCENARIOS
         .iter()
         .map(|s| (s.to_string(), checksum(&results_of(s))))
         .collect();
+    // Already canonical (its reasons hold quoted commas, which canonical() does not split).
+    let sweep = sweep_csv();
+    let columns = sweep::table::split(sweep.lines().next().unwrap_or("")).len();
+    let rows = sweep.lines().count().saturating_sub(1);
+    measured.insert(SWEEP.to_string(), digest(&sweep, rows, columns));
     if std::env::var_os("BLESS").is_some_and(|v| v != "0" && !v.is_empty()) {
         write_golden(&golden, &measured);
         println!("blessed {}", golden.display());
