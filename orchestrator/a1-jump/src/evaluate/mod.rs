@@ -14,6 +14,8 @@
 //!   stone without a flight is a re-touch (contact chatter, a foot repositioned);
 //! - every foot's first touchdown after a flight is recorded with its error to its target
 //!   on the next stone ([`Touchdown`]), also when it missed;
+//! - once every stone is landed there is no next target: a foot coming down after a flight,
+//!   or on another stone, is a hop after the last stone (a failure), with no landing error;
 //! - a collision flag or the fallen flag ends the run as a failure at its first sample;
 //! - success: every stone landed by both feet, no collision, no fall, and at the end both
 //!   feet in contact on the last stone with |v| < [`STILL_SPEED`] and |pitch rate| <
@@ -92,19 +94,22 @@ pub enum FailureKind {
     WrongStone,
     /// The run ended before the last stone.
     Unfinished,
+    /// All stones landed, then a flight: a hop on (or off) the last stone.
+    HopAfterLast,
     /// All stones landed, but not standing still on the last one at the end.
     NotStill,
 }
 
 impl FailureKind {
     /// Every kind, in the order reports list them.
-    pub const ALL: [FailureKind; 7] = [
+    pub const ALL: [FailureKind; 8] = [
         FailureKind::Collision,
         FailureKind::Fell,
         FailureKind::OffTheStones,
         FailureKind::CameBackDown,
         FailureKind::WrongStone,
         FailureKind::Unfinished,
+        FailureKind::HopAfterLast,
         FailureKind::NotStill,
     ];
 
@@ -117,6 +122,7 @@ impl FailureKind {
             FailureKind::CameBackDown => "came_back_down",
             FailureKind::WrongStone => "wrong_stone",
             FailureKind::Unfinished => "unfinished",
+            FailureKind::HopAfterLast => "hop_after_last",
             FailureKind::NotStill => "not_still",
         }
     }
@@ -298,6 +304,26 @@ impl Evaluator {
             let stone = s.stone[foot];
             let name = signals::FEET[foot];
             let next = self.current + 1;
+            if next > last {
+                // Every stone is landed: there is no next target, so no landing error; a
+                // flight now is a hop on (or off) the last stone, not a missed stone.
+                if self.failure.is_none() && (self.flown || stone != self.current as i32) {
+                    let on = match stone {
+                        s if s < 0 => "off the stones".to_string(),
+                        s if s == self.current as i32 => format!("on the last stone {s}"),
+                        s => format!("on stone {s}"),
+                    };
+                    self.fail(
+                        s.time,
+                        FailureKind::HopAfterLast,
+                        format!(
+                            "after landing all {last} stones the robot hopped: the {name} foot \
+                             came back down {on}"
+                        ),
+                    );
+                }
+                continue;
+            }
             let target = self.course.front_target(next).unwrap_or(f64::NAN)
                 - if foot == 0 {
                     0.0
@@ -750,6 +776,39 @@ mod tests {
         let s = run(&c, &samples);
         assert!(s.success, "{s:?}");
         assert_eq!(s.landings[0].stone, 1);
+    }
+
+    /// Issue 11's false report: a run that landed every stone and then hopped on the last one
+    /// was "missed stone 11 ... NaN m from its target". It is a hop, named as one, no NaN.
+    #[test]
+    fn a_hop_after_the_last_stone_is_named_without_nan() {
+        let c = course(2);
+        let mut samples = log(&c, &[0.0, 0.0]);
+        let standing = *samples.last().unwrap();
+        let mut t = standing.time;
+        let mut push = |s: PlantSample, samples: &mut Vec<PlantSample>| {
+            t += 0.001;
+            samples.push(PlantSample { time: t, ..s });
+        };
+        let mut flight = standing;
+        flight.contact = [false, false];
+        flight.stone = [-1, -1];
+        for _ in 0..50 {
+            push(flight, &mut samples);
+        }
+        push(standing, &mut samples);
+        let s = run(&c, &samples);
+        assert_eq!(s.stones_landed, 2);
+        let f = s.failure.clone().unwrap();
+        assert_eq!(f.kind, FailureKind::HopAfterLast, "{}", f.reason);
+        assert!(
+            f.reason.contains("after landing all 2 stones"),
+            "{}",
+            f.reason
+        );
+        let text = s.describe();
+        assert!(!text.contains("NaN"), "{text}");
+        assert!(s.touchdowns.iter().all(|t| t.error_m.is_finite()));
     }
 
     #[test]
