@@ -16,7 +16,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 
 use closed_loop::{library, run, Course, MpcTiming, RunConfig};
-use orchestrator::import::{Fmu, Instance};
+use fmi_master::{Fmu, Instance};
 
 fn fmu_path(name: &str) -> PathBuf {
     let dir = std::env::var_os("A1_FMU_DIR").map_or_else(

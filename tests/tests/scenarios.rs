@@ -9,10 +9,10 @@
 
 use std::path::{Path, PathBuf};
 
-use integration_tests::{jumping_fmus, workspace_root};
-use orchestrator::evaluate::Summary;
-use orchestrator::run::{execute, load, RunOptions};
-use orchestrator::system::{Overrides, VarRef};
+use a1_jump::Summary;
+use fmi_master::{execute, load, RunOptions};
+use fmi_master::{Overrides, VarRef};
+use tests::{jumping_fmus, workspace_root};
 
 /// Distance from a foot target to the nearer edge of a 0.5 m stone (m): beyond the front
 /// target, behind the rear target (both foot pairs stand on one stone, 0.366 m apart).
@@ -44,7 +44,8 @@ fn run(scenario: &str, set: &[(&str, &str, &str)]) -> Summary {
             })
             .collect(),
     };
-    let loaded = load(&path, &overrides).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let loaded = load(&path, &overrides, orchestrator::TASKS)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let out = output_dir(scenario, set.len());
     let options = RunOptions {
         output: out.clone(),
@@ -53,12 +54,14 @@ fn run(scenario: &str, set: &[(&str, &str, &str)]) -> Summary {
     };
     let outcome = execute(&loaded, &options, &mut |_, _| {})
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let (summary, _) = outcome
+    let (report, _) = outcome
         .summary
         .unwrap_or_else(|| panic!("{scenario}: no evaluation: {:?}", outcome.evaluation_note));
-    println!("{scenario} {set:?}:\n{}", summary.describe());
+    println!("{scenario} {set:?}:\n{}", report.text);
     let _ = std::fs::remove_dir_all(&out);
-    summary
+    a1_jump::summary(&report)
+        .unwrap_or_else(|| panic!("{scenario}: not a jump evaluation"))
+        .clone()
 }
 
 fn output_dir(scenario: &str, variant: usize) -> PathBuf {
@@ -142,4 +145,36 @@ fn the_box_experiment_lands_with_the_mpc_and_falls_short_without_it() {
         .expect("the rear feet came down");
     assert_eq!(rear.stone, 0);
     assert!(rear.error_m < -0.08, "rear {:+.3} m", rear.error_m);
+}
+
+/// Issue 11: the cases with what a real robot brings between its state and its motors. With
+/// 1 ms and 2 ms of actuation latency on every motor command, and under a Jacobi-style
+/// exchange (every FMU stepped every 1 ms, every input 1 ms old: FMPy's container FMU,
+/// libcosim), each case lands every stone by the same rules as without. (Before the joint PD
+/// moved into the motor drivers, 1 ms of latency made all three end in a collision after
+/// 2-3 stones.)
+#[test]
+fn the_cases_succeed_with_actuation_latency_and_under_a_jacobi_exchange() {
+    for case in ["case1", "case2", "case3"] {
+        for variant in ["latency1", "latency2", "jacobi"] {
+            check_case(&format!("latency/{case}_{variant}.toml"));
+        }
+    }
+}
+
+/// The box experiment with latency: the MPC still lands both foot pairs on the target stone.
+#[test]
+fn the_box_experiment_lands_with_actuation_latency() {
+    for variant in ["latency1", "latency2"] {
+        let s = run(&format!("latency/experiment_box_{variant}.toml"), &[]);
+        assert!(s.success, "{variant}: {:?}", s.failure);
+        let l = &s.landings[0];
+        assert!(
+            (-FAR_EDGE_M..NEAR_EDGE_M).contains(&l.front_error_m)
+                && (-NEAR_EDGE_M..FAR_EDGE_M).contains(&l.rear_error_m),
+            "{variant}: landed {:+.3} / {:+.3} m from the targets",
+            l.front_error_m,
+            l.rear_error_m
+        );
+    }
 }
