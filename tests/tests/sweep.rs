@@ -99,36 +99,31 @@ fn same_seed_same_sweep_and_shards_merge_into_the_unsharded_sweep() {
     }
 }
 
-/// A noise draw the plant has no parameter for is refused before any course runs, naming
-/// the spec's line.
+/// Sensor-noise draws reach the plant: each course's scenario sets the drawn levels on the
+/// plant's parameters and a noise seed of its own, and the course runs.
 #[test]
-fn a_noise_draw_the_plant_lacks_is_refused_with_its_line() {
+fn noise_draws_set_the_plants_noise_parameters_with_a_seed_per_course() {
     let file = workspace_root().join("scenarios/sweeps/test-noise.toml");
-    let text = "system = \"../a1_jumping\"\nstop_time = 1\ncourses = 1\nseed = 1\njumps = 1\n\
-                [draw]\ngap_m = { value = 0.7 }\njoint_noise_std_rad = { value = 0.001 }\n";
-    let spec = SweepSpec::parse(&file, text.to_string()).unwrap();
-    let plant = tests::model_description(&tests::fmu("A1Plant"));
-    if plant
-        .model_variables
-        .iter()
-        .any(|v| v.name == "joint_noise_std")
-    {
-        return; // the plant has it now: the draw is mapped, nothing to refuse
-    }
-    let output = out("noise");
-    let options = SweepOptions {
-        output: output.clone(),
-        replace: jumping_fmus(),
-        ..SweepOptions::default()
+    let text = "system = \"../a1_jumping\"\nstop_time = 0.5\ncourses = 2\nseed = 1\njumps = 1\n\
+                [draw]\ngap_m = { value = 0.7 }\njoint_noise_std_rad = { value = 0.001 }\n\
+                imu_gyro_noise_std_rad_s = { uniform = [0.0, 0.01] }\n";
+    let spec = SweepSpec::parse(&file, text.to_string()).unwrap_or_else(|e| panic!("{e}"));
+    let output = run(&spec, "noise", None);
+    let scenario = |i: usize| {
+        let path = output.join(format!("courses/{i:05}/scenario.toml"));
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
     };
-    let e = sweep::run(&spec, &options, &|_, _| {}).unwrap_err();
-    let m = e.to_string();
-    assert!(
-        m.starts_with(&format!(
-            "{}:8: field `draw.joint_noise_std_rad`",
-            file.display()
-        )),
-        "{m}"
-    );
+    let seed_of = |text: &str| {
+        text.lines()
+            .find_map(|l| l.strip_prefix("noise_seed = "))
+            .map(str::to_string)
+            .unwrap_or_else(|| panic!("no noise_seed in\n{text}"))
+    };
+    let (a, b) = (scenario(0), scenario(1));
+    for t in [&a, &b] {
+        assert!(t.contains("joint_noise_std = 0.001"), "{t}");
+        assert!(t.contains("imu_gyro_noise_std = "), "{t}");
+    }
+    assert_ne!(seed_of(&a), seed_of(&b), "each course its own noise");
     let _ = std::fs::remove_dir_all(output);
 }
