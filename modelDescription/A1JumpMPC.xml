@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- A1JumpMPC: the 30 Hz MPC of the jumping controller (paper Section IV, (4)-(9)). The source of
-     truth for the FMU's interface: fmu-controller/mpc-fmu/build.rs generates its Rust variable table
+     truth for the FMU's interface: fmu-controller/fmu-mpc/build.rs generates its Rust variable table
      from this file. Change the guid whenever the interface changes. -->
 <fmiModelDescription
   fmiVersion="2.0"

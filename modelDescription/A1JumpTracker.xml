@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- A1JumpTracker: the 1 kHz tracking controller of the jumping controller (paper Section IV and
      Fig. 2): gait scheduler, reference playback, (10)-(12) and the Cartesian swing PD. The source of
-     truth for the FMU's interface: fmu-controller/tracker-fmu/build.rs generates its Rust variable
+     truth for the FMU's interface: fmu-controller/fmu-tracker/build.rs generates its Rust variable
      table from this file. Change the guid whenever the interface changes. -->
 <fmiModelDescription
   fmiVersion="2.0"

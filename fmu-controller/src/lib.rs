@@ -29,12 +29,12 @@
 //!
 //! # The two FMUs and what passes between them
 //!
-//! `A1JumpTracker` (1 kHz, `tracker-fmu/`) owns the jump: the scheduler
+//! `A1JumpTracker` (1 kHz, `fmu-tracker/`) owns the jump: the scheduler
 //! ([`schedule`]) chains the start, periodic and stop gaits over the stone map,
 //! measures `D_step` at every touchdown from where the front foot actually is
 //! to the next stone's target, and re-times the reference to the actual rear
 //! touchdown; the law ([`tracker`]) turns the reference into torques.
-//! `A1JumpMPC` (30 Hz, `mpc-fmu/`) runs [`gait_mpc`]. Both carry the gait
+//! `A1JumpMPC` (30 Hz, `fmu-mpc/`) runs [`gait_mpc`]. Both carry the gait
 //! library (`gaits/library`, the FMUs' `resources/`) and refuse one made for
 //! other robot parameters.
 //!
@@ -51,6 +51,13 @@
 //!
 //! # Design decisions (measured in `examples/course.rs`)
 //!
+//! The counts below were measured with the controller of issue 6 (joint PD closed by the
+//! tracker); the robustness figures of the current one are in the README ("Robust jumping").
+//!
+//! * **Joint PD in the motors** — the tracker sends the PD (12) as per-motor setpoints and
+//!   gains ([`tracker::JointPdCommand`]) and the motors close it at their own rate, as the
+//!   A1's do, so an actuation latency delays only setpoints and feed-forward; closed here,
+//!   across 1 ms of latency, it destabilizes the swing legs and the stance contact.
 //! * **State reference** — the gait's states come from the full 7-DoF model
 //!   (legs are 40 % of the mass), so the SRB model of (5) fed `F_d` drifts off
 //!   `X_d`. Two references are implemented ([`gait_mpc::StateReference`]):

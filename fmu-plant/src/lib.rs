@@ -3,8 +3,10 @@
 //! The plant of the stepping-stone jumping study (Nguyen, Bao, Nguyen):
 //! the sagittal 5-link A1 of [`a1_model`] (paper eq. (1)) on a row of stepping
 //! stones, with motors, joint stops and terrain contact, advanced with a fixed
-//! internal step. This crate holds plain data and functions only; the FMI 2.0
-//! export layer wraps [`Plant`] elsewhere.
+//! internal step, and the `A1Plant` FMU around it ([`fmu`]: the value
+//! references of `modelDescription/A1Plant.xml` mapped onto [`Plant`], its
+//! [`MotorCommand`] inputs and [`PlantOutputs`]; `fmi2::export_fmu!` gives the
+//! C ABI). The physics is plain data and functions that know nothing of FMI.
 //!
 //! ## Modules
 //! * [`terrain`]: validated stepping stones over a floor at z = −1 m;
@@ -12,8 +14,11 @@
 //!   side faces, floor);
 //! * [`contact`]: the contact force law;
 //! * [`joints`]: motor saturation, joint stops, drivetrain losses;
-//! * [`plant`]: configuration, state, integrator ([`Plant::do_step`]);
-//! * [`outputs`]: the signals the FMU publishes ([`PlantOutputs`]).
+//! * [`plant`]: configuration, state, integrator ([`Plant::do_step`]), the
+//!   motor command with its driver-side joint PD ([`MotorCommand`]);
+//! * [`noise`]: seeded sensor noise on the outputs ([`SensorNoise`]);
+//! * [`outputs`]: the signals the FMU publishes ([`PlantOutputs`]);
+//! * [`fmu`]: the FMI 2.0 co-simulation FMU `A1Plant`.
 //!
 //! ## Contact model and why
 //! Compliant **Hunt–Crossley** normal force `f_n = max(0, k δ^1.5 (1 + d δ̇))`
