@@ -115,14 +115,14 @@ fn noise_draws_set_the_plants_noise_parameters_with_a_seed_per_course() {
     };
     let seed_of = |text: &str| {
         text.lines()
-            .find_map(|l| l.strip_prefix("noise_seed = "))
+            .find_map(|l| l.strip_prefix("\"noise_seed\" = "))
             .map(str::to_string)
             .unwrap_or_else(|| panic!("no noise_seed in\n{text}"))
     };
     let (a, b) = (scenario(0), scenario(1));
     for t in [&a, &b] {
-        assert!(t.contains("joint_noise_std = 0.001"), "{t}");
-        assert!(t.contains("imu_gyro_noise_std = "), "{t}");
+        assert!(t.contains("\"joint_noise_std\" = 0.001"), "{t}");
+        assert!(t.contains("\"imu_gyro_noise_std\" = "), "{t}");
     }
     assert_ne!(seed_of(&a), seed_of(&b), "each course its own noise");
     let _ = std::fs::remove_dir_all(output);
