@@ -49,6 +49,21 @@ enum Command {
         /// Pass loggingOn=true to the FMUs (their messages go to stderr).
         #[arg(long)]
         fmu_logging: bool,
+        /// Write OUTPUT/report.html after the run (also after a failed one).
+        #[arg(long)]
+        report: bool,
+        /// With --report: also write each figure as an SVG file in DIR.
+        #[arg(long, value_name = "DIR", requires = "report")]
+        figures: Option<PathBuf>,
+    },
+    /// Write RUN_DIR/report.html: plots, animation (jumping runs) and provenance of a run,
+    /// or the report of a sweep folder.
+    Report {
+        /// A run's output folder (run.json, results.csv) or a sweep's (sweep.csv).
+        run_dir: PathBuf,
+        /// Also write each figure as an SVG file in DIR.
+        #[arg(long, value_name = "DIR")]
+        figures: Option<PathBuf>,
     },
     /// Print an FMU's identity, capabilities, variables and output dependencies.
     Info {
@@ -96,6 +111,9 @@ struct SweepArgs {
     /// As for `run`: swap a component's FMU in every course.
     #[arg(long, value_name = "NAME=FILE.fmu")]
     replace: Vec<String>,
+    /// Write OUTPUT/report.html: success rate, outcomes against gap and payload, errors.
+    #[arg(long)]
+    report: bool,
 }
 
 #[derive(Subcommand)]
@@ -122,6 +140,8 @@ fn main() -> ExitCode {
             real_time,
             set,
             fmu_logging,
+            report,
+            figures,
         } => cli::run(cli::RunArgs {
             target,
             stop_time,
@@ -130,7 +150,16 @@ fn main() -> ExitCode {
             real_time,
             set,
             fmu_logging,
+            report: report.then_some(cli::ReportOptions { figures }),
         }),
+        Command::Report { run_dir, figures } => {
+            if run_dir.join("sweep.csv").is_file() && !run_dir.join("run.json").is_file() {
+                cli::write_sweep_report(&run_dir).map(|_| ExitCode::SUCCESS)
+            } else {
+                cli::write_run_report(&run_dir, &cli::ReportOptions { figures })
+                    .map(|_| ExitCode::SUCCESS)
+            }
+        }
         Command::Sweep(args) => match args.command {
             Some(SweepCommand::Merge { shards, output }) => cli::sweep_merge(&shards, &output),
             None => cli::sweep(cli::SweepArgs {
@@ -139,6 +168,7 @@ fn main() -> ExitCode {
                 shard: args.shard,
                 jobs: args.jobs,
                 replace: args.replace,
+                report: args.report,
             }),
         },
         Command::Info { fmu, check } => cli::info(&fmu, check).map(|()| ExitCode::SUCCESS),

@@ -13,6 +13,7 @@
 pub mod course;
 pub mod evaluate;
 pub mod observer;
+pub mod report;
 pub mod sections;
 pub mod sweep;
 

@@ -2,6 +2,9 @@
 //! failed, or an invalid system; 2 an error (message on stderr).
 
 mod progress;
+mod report;
+
+pub use report::{write_run_report, write_sweep_report, ReportOptions};
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -25,6 +28,8 @@ pub struct RunArgs {
     pub real_time: Option<f64>,
     pub set: Vec<String>,
     pub fmu_logging: bool,
+    /// Write report.html (and figures) after the run, also when it failed.
+    pub report: Option<ReportOptions>,
 }
 
 fn overrides(stop_time: Option<&str>, replace: &[String], set: &[String]) -> Result<Overrides> {
@@ -86,6 +91,19 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
     let mut bar = progress::Progress::new(std::io::stdout().is_terminal());
     let outcome = execute(&loaded, &options, &mut |t, stop| bar.update(t, stop));
     bar.finish();
+    // A failed run still has its run record and results so far: report on them first, so
+    // the failure is there to look at.
+    if let Some(report) = &args.report {
+        if options.output.join("run.json").is_file() {
+            let written = write_run_report(&options.output, report);
+            if let (Err(e), Ok(_)) = (&written, &outcome) {
+                return Err(anyhow!("{e:#}"));
+            }
+            if let Err(e) = written {
+                eprintln!("error: the report: {e:#}");
+            }
+        }
+    }
     let outcome = outcome?;
     for w in &outcome.warnings {
         eprintln!("warning: {w}");
@@ -167,6 +185,7 @@ pub struct SweepArgs {
     pub shard: Option<String>,
     pub jobs: Option<usize>,
     pub replace: Vec<String>,
+    pub report: bool,
 }
 
 pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
@@ -198,6 +217,9 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
     let outcome = sweep::run(&spec, &options, &|done, total| bar.update(done, total));
     bar.finish();
     print!("{}", outcome?.describe());
+    if args.report {
+        write_sweep_report(&options.output)?;
+    }
     Ok(ExitCode::SUCCESS)
 }
 

@@ -1,0 +1,59 @@
+//! `orchestrator report RUN_DIR`, and the `--report` / `--figures` of `run` and `sweep`:
+//! the generic report for any run, with the jumping task's sections when the run has a
+//! jump evaluation (summary.json).
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+
+use a1_jump::report as jump;
+use run_report::Run;
+
+/// What to write besides report.html.
+#[derive(Clone, Debug, Default)]
+pub struct ReportOptions {
+    /// Also write every figure as an SVG file here.
+    pub figures: Option<PathBuf>,
+}
+
+/// Writes `dir/report.html` (and the figures); prints where and how long it took.
+pub fn write_run_report(dir: &Path, options: &ReportOptions) -> Result<PathBuf> {
+    let start = Instant::now();
+    let mut run = Run::open(dir).with_context(|| format!("cannot report on {}", dir.display()))?;
+    let page = if jump::is_jumping_run(dir) {
+        jump::page(&mut run)?
+    } else {
+        run_report::generic_page(&run)
+    };
+    let out = dir.join("report.html");
+    page.write(&out)?;
+    let bytes = std::fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
+    println!(
+        "report: {} ({:.1} MB, {} figures, {} rows, written in {:.3} s)",
+        out.display(),
+        bytes as f64 / 1e6,
+        page.figures.len(),
+        run.table.rows(),
+        start.elapsed().as_secs_f64()
+    );
+    if let Some(fig) = &options.figures {
+        let files = page.write_figures(fig)?;
+        println!("figures: {} SVG files in {}", files.len(), fig.display());
+    }
+    Ok(out)
+}
+
+/// Writes `dir/report.html` for a sweep folder (sweep.csv, sweep.json, courses/).
+pub fn write_sweep_report(dir: &Path) -> Result<PathBuf> {
+    let start = Instant::now();
+    let page = jump::sweep::page(dir)?;
+    let out = dir.join("report.html");
+    page.write(&out)?;
+    println!(
+        "report: {} (written in {:.3} s)",
+        out.display(),
+        start.elapsed().as_secs_f64()
+    );
+    Ok(out)
+}

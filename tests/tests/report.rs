@@ -1,0 +1,550 @@
+//! The run report of the jumping system (`orchestrator report`, `run --report`), on Case I
+//! logged at 1 kHz with every signal it draws (`scenarios/report/case1_full_log.toml`):
+//!
+//! - the drawn data are the CSV's data, value for value (read back with the master's own
+//!   CSV reader), and the decimation keeps each column's extremes;
+//! - every plot has both axes labelled with a unit;
+//! - the paper's figures, the landing errors and the provenance are there and agree with
+//!   summary.json and the FMUs;
+//! - a failed run (the box experiment without the MPC) has its failure time marked in every
+//!   time plot;
+//! - the page rendered by headless Chromium: no script error, every plot element present,
+//!   the animation advances when played (the robot's drawn x read from the DOM at two
+//!   instants), and a screenshot that is not blank. Chromium comes from `cargo xtask test`
+//!   (Debian's `chromium`, installed like the Python venv); where it cannot be found the test
+//!   says it skipped, except in CI, where it fails.
+
+use std::io::Read as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+use fmi_master::{execute, load, Overrides, RunOptions, VarRef};
+use tests::{jumping_fmus, workspace_root};
+
+/// Runs `scenario` (relative to the workspace) with the packaged FMUs into a fresh folder
+/// under the system's temporary folder and writes its report; returns the folder.
+fn run_with_report(scenario: &str, set: &[(&str, &str, &str)], tag: &str) -> PathBuf {
+    let path = workspace_root().join(scenario);
+    let overrides = Overrides {
+        stop_time: None,
+        replace: jumping_fmus(),
+        set: set
+            .iter()
+            .map(|(c, v, x)| {
+                (
+                    VarRef {
+                        component: c.to_string(),
+                        variable: v.to_string(),
+                    },
+                    x.to_string(),
+                )
+            })
+            .collect(),
+    };
+    let loaded = load(&path, &overrides, orchestrator::TASKS)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let out = std::env::temp_dir().join(format!("a1-report-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let options = RunOptions {
+        output: out.clone(),
+        real_time: None,
+        fmu_logging: false,
+    };
+    execute(&loaded, &options, &mut |_, _| {}).unwrap_or_else(|e| panic!("{scenario}: {e}"));
+    let mut run = run_report::Run::open(&out).unwrap();
+    let page = a1_jump::report::page(&mut run).unwrap();
+    page.write(&out.join("report.html")).unwrap();
+    out
+}
+
+/// Case I at 1 kHz, run once for all the tests of this file.
+fn case1() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| run_with_report("scenarios/report/case1_full_log.toml", &[], "case1"))
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// Every `<svg …>…</svg>` element of the page (none nest).
+fn svgs(html: &str) -> Vec<&str> {
+    let mut out = Vec::new();
+    let mut rest = html;
+    while let Some(a) = rest.find("<svg ") {
+        let b = rest[a..].find("</svg>").expect("an unclosed <svg>") + a + 6;
+        out.push(&rest[a..b]);
+        rest = &rest[b..];
+    }
+    out
+}
+
+/// The value of attribute `name` in the first tag of `s`.
+fn attr<'a>(s: &'a str, name: &str) -> Option<&'a str> {
+    let tag = &s[..s.find('>')?];
+    let key = format!(" {name}=\"");
+    let a = tag.find(&key)? + key.len();
+    Some(&tag[a..a + tag[a..].find('"')?])
+}
+
+fn plots(html: &str) -> Vec<&str> {
+    svgs(html)
+        .into_iter()
+        .filter(|s| attr(s, "class").is_some_and(|c| c.split(' ').any(|w| w == "plot")))
+        .collect()
+}
+
+fn plot<'a>(html: &'a str, id: &str) -> &'a str {
+    svgs(html)
+        .into_iter()
+        .find(|s| attr(s, "id") == Some(id))
+        .unwrap_or_else(|| panic!("no plot {id}"))
+}
+
+/// The drawn samples `(t, v)` of the series `name` in `svg`.
+fn series(svg: &str, name: &str) -> Vec<(f64, f64)> {
+    let key = format!("data-name=\"{name}\"");
+    let at = svg.find(&key).unwrap_or_else(|| panic!("no series {name}"));
+    let start = svg[..at].rfind("<path").unwrap();
+    let tag = &svg[start..];
+    let nums = |a: &str| -> Vec<f64> {
+        attr(tag, a)
+            .unwrap()
+            .split(' ')
+            .filter(|s| !s.is_empty())
+            .map(|s| s.parse().unwrap())
+            .collect()
+    };
+    let (t, v) = (nums("data-t"), nums("data-v"));
+    assert_eq!(t.len(), v.len(), "{name}");
+    t.into_iter().zip(v).collect()
+}
+
+/// The text of every element with class `class` in `svg`.
+fn texts<'a>(svg: &'a str, class: &str) -> Vec<&'a str> {
+    let key = format!("class=\"{class}\"");
+    svg.match_indices(&key)
+        .map(|(i, _)| {
+            let a = svg[i..].find('>').unwrap() + i + 1;
+            &svg[a..a + svg[a..].find('<').unwrap()]
+        })
+        .collect()
+}
+
+#[test]
+fn drawn_data_are_the_csv_data() {
+    let dir = case1();
+    let html = read(&dir.join("report.html"));
+    let (header, rows) = fmi_master::read_csv(&dir.join("results.csv")).unwrap();
+    let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let times: Vec<f64> = rows.iter().map(|r| r[0].parse().unwrap()).collect();
+    assert_eq!(rows.len(), 15_001, "Case I at 1 kHz");
+    let checks = [
+        ("com-x", "Plant.com_x"),
+        ("com-z", "Plant.com_z"),
+        ("pitch", "Plant.base_pitch"),
+        ("grf-front-z", "Plant.force_front_z"),
+        ("grf-front-z", "MPC.f_front_z"),
+        ("grf-rear-x", "MPC.f_ref_rear_x"),
+        ("torque-rear", "Tracker.tau_rear_knee"),
+        ("solve-time", "MPC.solve_time_ms"),
+        ("var-Plant-foot_front_x", "Plant.foot_front_x"),
+    ];
+    for (id, name) in checks {
+        let drawn = series(plot(&html, id), name);
+        let c = column(name);
+        assert!(drawn.len() > 200, "{id} {name}: {} samples", drawn.len());
+        assert!(drawn.len() < rows.len(), "{id} {name}: not decimated");
+        for (t, v) in &drawn {
+            let i = times.partition_point(|x| x < t);
+            assert_eq!(times[i], *t, "{id} {name}: no row at t = {t}");
+            let csv: f64 = rows[i][c].parse().unwrap();
+            assert_eq!(csv.to_bits(), v.to_bits(), "{id} {name} at t = {t}");
+        }
+        // The envelope survives the decimation: the column's extremes are drawn.
+        let col: Vec<f64> = rows.iter().map(|r| r[c].parse::<f64>().unwrap()).collect();
+        let max = col.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let min = col.iter().copied().fold(f64::INFINITY, f64::min);
+        assert!(
+            drawn.iter().any(|d| d.1 == max),
+            "{id} {name}: max {max} not drawn"
+        );
+        assert!(
+            drawn.iter().any(|d| d.1 == min),
+            "{id} {name}: min {min} not drawn"
+        );
+    }
+}
+
+#[test]
+fn every_plot_has_labelled_axes_with_units() {
+    let html = read(&case1().join("report.html"));
+    let all = plots(&html);
+    assert!(all.len() > 20, "{} plots", all.len());
+    for svg in &all {
+        let id = attr(svg, "id").unwrap();
+        let x = texts(svg, "axis-label x-label");
+        let y = texts(svg, "axis-label y-label");
+        assert_eq!((x.len(), y.len()), (1, 1), "{id}");
+        for label in [x[0], y[0]] {
+            let unit = label
+                .rsplit_once(" (")
+                .and_then(|(_, u)| u.strip_suffix(')'))
+                .unwrap_or_else(|| panic!("{id}: {label:?} has no unit"));
+            assert!(!unit.is_empty(), "{id}: {label:?}");
+        }
+        if attr(svg, "class").unwrap().contains("time-plot") {
+            assert_eq!(x[0], "time (s)", "{id}");
+        }
+    }
+    // Units from the FMUs' modelDescriptions and the figures' physics.
+    for (id, label) in [
+        ("com-x", "x (m)"),
+        ("grf-front-z", "Fz (N)"),
+        ("torque-front", "torque (N m)"),
+        ("pitch", "pitch (rad)"),
+        ("var-Plant-base_x", "Plant.base_x (m)"),
+        ("var-Plant-base_vx", "Plant.base_vx (m/s)"),
+        ("landing-errors", "landing error (m)"),
+    ] {
+        assert_eq!(
+            texts(plot(&html, id), "axis-label y-label"),
+            [label],
+            "{id}"
+        );
+    }
+}
+
+#[test]
+fn the_figures_evaluation_and_provenance_match_the_run() {
+    let dir = case1();
+    let html = read(&dir.join("report.html"));
+    let (header, _) = fmi_master::read_csv(&dir.join("results.csv")).unwrap();
+    let figures = [
+        "com-x",
+        "com-z",
+        "pitch",
+        "grf-front-x",
+        "grf-front-z",
+        "grf-rear-x",
+        "grf-rear-z",
+        "torque-front",
+        "torque-rear",
+        "friction",
+        "solve-time",
+        "landing-errors",
+    ];
+    for id in figures {
+        plot(&html, id);
+    }
+    // One generic plot per logged column besides those.
+    assert_eq!(plots(&html).len(), figures.len() + header.len() - 1);
+    // Torque limits at the motor's ±33.5 N m; the friction cone at the MPC's μ.
+    let torque = plot(&html, "torque-rear");
+    assert!(texts(torque, "limit-label").contains(&"+33.5 N m"));
+    assert!(texts(plot(&html, "friction"), "limit-label").contains(&"cone μ = 0.6"));
+    // The landing-error bars are summary.json's values.
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&dir.join("summary.json"))).unwrap();
+    let bars = plot(&html, "landing-errors");
+    let drawn: Vec<f64> = bars
+        .match_indices("data-v=\"")
+        .map(|(i, k)| {
+            let a = i + k.len();
+            bars[a..a + bars[a..].find('"').unwrap()].parse().unwrap()
+        })
+        .collect();
+    let landings = summary["landings"].as_array().unwrap();
+    assert_eq!(landings.len(), 10);
+    // Bars are drawn stone by stone, front then rear.
+    let expected: Vec<f64> = landings
+        .iter()
+        .flat_map(|l| {
+            [
+                l["front_error_m"].as_f64().unwrap(),
+                l["rear_error_m"].as_f64().unwrap(),
+            ]
+        })
+        .collect();
+    assert_eq!(drawn, expected);
+    // Provenance: each FMU's hash as run.json has it, and as the file has it.
+    for (_, fmu) in jumping_fmus() {
+        let hash = fmi_master::sha256_file(&fmu).unwrap();
+        assert!(
+            html.contains(&hash),
+            "{} hash {hash} not in the report",
+            fmu.display()
+        );
+    }
+    assert!(
+        html.contains("distances = [0.67, 0.78"),
+        "the scenario's text"
+    );
+    // The animation has a frame per 20 ms and the stones of the course.
+    let scene = plot(&html, "anim-scene");
+    assert_eq!(attr(scene, "data-frames"), Some("751"));
+    assert_eq!(scene.matches("class=\"stone\"").count(), 11);
+    // Case I's stones are level: the controller's map agrees and is not drawn apart.
+    assert_eq!(scene.matches("class=\"known-stone\"").count(), 0);
+    assert!(
+        !html.contains("class=\"failure-marker\""),
+        "a successful run"
+    );
+}
+
+#[test]
+fn a_failed_run_has_its_failure_time_marked_in_every_plot() {
+    let dir = run_with_report(
+        "scenarios/experiment_box.toml",
+        &[("Tracker", "mpc_enabled", "false")],
+        "box-pd",
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&dir.join("summary.json"))).unwrap();
+    assert_eq!(summary["success"], false);
+    let t = summary["failure"]["time_s"].as_f64().unwrap();
+    let html = read(&dir.join("report.html"));
+    let time_plots: Vec<&str> = plots(&html)
+        .into_iter()
+        .filter(|s| attr(s, "class").unwrap().contains("time-plot"))
+        .collect();
+    assert!(time_plots.len() > 20);
+    let marker = format!("class=\"failure-marker\" data-t=\"{t:?}\"");
+    for svg in &time_plots {
+        assert_eq!(
+            svg.matches(&marker).count(),
+            1,
+            "{}",
+            attr(svg, "id").unwrap()
+        );
+    }
+    assert!(
+        html.contains("missed stone 1"),
+        "the failure reason on the page"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_report_of_a_15_s_run_at_1_khz_is_under_5_mb() {
+    let bytes = std::fs::metadata(case1().join("report.html"))
+        .unwrap()
+        .len();
+    assert!(bytes < 5_000_000, "{bytes} bytes");
+}
+
+/// Chromium: `$A1_CHROMIUM`, else `chromium` on the PATH.
+fn chromium() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("A1_CHROMIUM") {
+        return Some(PathBuf::from(p));
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join("chromium"))
+        .find(|p| p.is_file())
+}
+
+/// Headless Chromium on `url` with `args`; returns (stdout, stderr).
+fn headless(chrome: &Path, url: &str, args: &[&str]) -> (String, String) {
+    let profile = tempfile::tempdir().unwrap();
+    let o = Command::new(chrome)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+            "--no-first-run",
+            "--enable-logging=stderr",
+            "--v=0",
+        ])
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .args(args)
+        .arg(url)
+        .output()
+        .unwrap_or_else(|e| panic!("{}: {e}", chrome.display()));
+    let (out, err) = (
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    );
+    assert!(o.status.success(), "chromium failed: {err}");
+    (out, err)
+}
+
+/// Script errors seen by the page's own trap (in the DOM) or by Chromium (console log).
+fn script_errors(dom: &str, stderr: &str) -> Vec<String> {
+    let mut e: Vec<String> = stderr
+        .lines()
+        .filter(|l| l.contains("CONSOLE") || l.contains("Uncaught"))
+        .map(str::to_string)
+        .collect();
+    if let Some(i) = dom.find("data-js-errors=") {
+        e.push(dom[i..dom.len().min(i + 200)].to_string());
+    }
+    e
+}
+
+fn robot(dom: &str) -> (f64, usize) {
+    let at = dom.find("<g id=\"robot\"").expect("the robot in the DOM");
+    let tag = &dom[at..];
+    (
+        attr(tag, "data-x").unwrap().parse().unwrap(),
+        attr(tag, "data-frame").unwrap().parse().unwrap(),
+    )
+}
+
+#[test]
+fn the_report_renders_and_plays_in_headless_chromium() {
+    let Some(chrome) = chromium() else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "chromium is missing, and CI must run the browser test: `cargo xtask test` installs it (apt-get install chromium)"
+        );
+        eprintln!("SKIPPED the browser test: no chromium (Debian: apt-get install chromium; `cargo xtask test` installs it where it can)");
+        return;
+    };
+    // The check can fail: a page with a script error is caught.
+    let bad_dir = tempfile::tempdir().unwrap();
+    let bad = bad_dir.path().join("bad.html");
+    let mut page = run_report::Page::new("broken");
+    page.scripts.push("no_such_function();".into());
+    page.write(&bad).unwrap();
+    let (dom, err) = headless(
+        &chrome,
+        &format!("file://{}", bad.display()),
+        &["--dump-dom"],
+    );
+    assert!(
+        !script_errors(&dom, &err).is_empty(),
+        "a script error went unseen:\n{dom}\n{err}"
+    );
+
+    let dir = case1();
+    let html = read(&dir.join("report.html"));
+    let url = format!("file://{}", dir.join("report.html").display());
+    // Played from load (`#play`) at 1×: the DOM after 0.5 s and 2.5 s of (virtual) time.
+    let mut seen = Vec::new();
+    for budget in ["500", "2500"] {
+        let (dom, err) = headless(
+            &chrome,
+            &format!("{url}#play"),
+            &[&format!("--virtual-time-budget={budget}"), "--dump-dom"],
+        );
+        let errors = script_errors(&dom, &err);
+        assert!(errors.is_empty(), "script errors: {errors:?}");
+        assert_eq!(
+            plots(&dom).len(),
+            plots(&html).len(),
+            "plot elements in the DOM"
+        );
+        assert!(plots(&dom).len() > 20);
+        seen.push(robot(&dom));
+    }
+    let (early, late) = (seen[0], seen[1]);
+    assert!(
+        late.1 > early.1 + 50,
+        "the animation did not advance: {seen:?}"
+    );
+    // About 1.2 m/s over the jumps.
+    assert!(late.0 > early.0 + 1.0, "the robot did not move: {seen:?}");
+
+    let shot = bad_dir.path().join("report.png");
+    headless(
+        &chrome,
+        &url,
+        &[
+            &format!("--screenshot={}", shot.display()),
+            "--window-size=1400,1800",
+        ],
+    );
+    let (w, h, luma) = png_luma(&std::fs::read(&shot).unwrap());
+    assert_eq!((w, h), (1400, 1800));
+    let n = luma.len() as f64;
+    let mean = luma.iter().map(|&v| f64::from(v)).sum::<f64>() / n;
+    let var = luma
+        .iter()
+        .map(|&v| (f64::from(v) - mean).powi(2))
+        .sum::<f64>()
+        / n;
+    let dark = luma.iter().filter(|&&v| v < 128).count() as f64 / n;
+    // A white page has variance 0; text, plots and the robot give far more.
+    assert!(
+        var > 100.0 && dark > 0.01,
+        "blank screenshot? variance {var}, dark {dark}"
+    );
+}
+
+/// Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium writes) to luminance.
+fn png_luma(png: &[u8]) -> (usize, usize, Vec<u8>) {
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "not a PNG");
+    let (mut w, mut h, mut channels) = (0usize, 0usize, 0usize);
+    let mut idat = Vec::new();
+    let mut at = 8;
+    while at + 8 <= png.len() {
+        let len = u32::from_be_bytes(png[at..at + 4].try_into().unwrap()) as usize;
+        let kind = &png[at + 4..at + 8];
+        let data = &png[at + 8..at + 8 + len];
+        match kind {
+            b"IHDR" => {
+                w = u32::from_be_bytes(data[0..4].try_into().unwrap()) as usize;
+                h = u32::from_be_bytes(data[4..8].try_into().unwrap()) as usize;
+                assert_eq!((data[8], data[12]), (8, 0), "8-bit, not interlaced");
+                channels = match data[9] {
+                    2 => 3,
+                    6 => 4,
+                    c => panic!("PNG colour type {c}"),
+                };
+            }
+            b"IDAT" => idat.extend_from_slice(data),
+            b"IEND" => break,
+            _ => {}
+        }
+        at += 12 + len;
+    }
+    let mut raw = Vec::new();
+    flate2::read::ZlibDecoder::new(&idat[..])
+        .read_to_end(&mut raw)
+        .unwrap();
+    let stride = w * channels;
+    assert_eq!(raw.len(), h * (stride + 1));
+    let mut prev = vec![0u8; stride];
+    let mut luma = Vec::with_capacity(w * h);
+    for y in 0..h {
+        let filter = raw[y * (stride + 1)];
+        let mut line = raw[y * (stride + 1) + 1..(y + 1) * (stride + 1)].to_vec();
+        for i in 0..stride {
+            let a = if i >= channels { line[i - channels] } else { 0 };
+            let b = prev[i];
+            let c = if i >= channels { prev[i - channels] } else { 0 };
+            let p = match filter {
+                0 => 0,
+                1 => a,
+                2 => b,
+                3 => ((u16::from(a) + u16::from(b)) / 2) as u8,
+                4 => {
+                    let (pa, pb, pc) = (
+                        (i16::from(b) - i16::from(c)).abs(),
+                        (i16::from(a) - i16::from(c)).abs(),
+                        (i16::from(a) + i16::from(b) - 2 * i16::from(c)).abs(),
+                    );
+                    if pa <= pb && pa <= pc {
+                        a
+                    } else if pb <= pc {
+                        b
+                    } else {
+                        c
+                    }
+                }
+                f => panic!("PNG filter {f}"),
+            };
+            line[i] = line[i].wrapping_add(p);
+        }
+        for px in line.chunks(channels) {
+            let l =
+                (299 * u32::from(px[0]) + 587 * u32::from(px[1]) + 114 * u32::from(px[2])) / 1000;
+            luma.push(l as u8);
+        }
+        prev = line;
+    }
+    (w, h, luma)
+}
