@@ -55,6 +55,9 @@ enum Command {
         /// With --report: also write each figure as an SVG file in DIR.
         #[arg(long, value_name = "DIR", requires = "report")]
         figures: Option<PathBuf>,
+        /// With --report: also write the robot's motion as an animated SVG (SMIL) FILE.
+        #[arg(long, value_name = "FILE", requires = "report")]
+        animated_svg: Option<PathBuf>,
     },
     /// Write RUN_DIR/report.html: plots, animation (jumping runs) and provenance of a run,
     /// or the report of a sweep folder.
@@ -64,6 +67,9 @@ enum Command {
         /// Also write each figure as an SVG file in DIR.
         #[arg(long, value_name = "DIR")]
         figures: Option<PathBuf>,
+        /// Also write the robot's motion as an animated SVG (SMIL) FILE, for a README.
+        #[arg(long, value_name = "FILE")]
+        animated_svg: Option<PathBuf>,
     },
     /// Print an FMU's identity, capabilities, variables and output dependencies.
     Info {
@@ -142,6 +148,7 @@ fn main() -> ExitCode {
             fmu_logging,
             report,
             figures,
+            animated_svg,
         } => cli::run(cli::RunArgs {
             target,
             stop_time,
@@ -150,14 +157,27 @@ fn main() -> ExitCode {
             real_time,
             set,
             fmu_logging,
-            report: report.then_some(cli::ReportOptions { figures }),
+            report: report.then_some(cli::ReportOptions {
+                figures,
+                animated_svg,
+            }),
         }),
-        Command::Report { run_dir, figures } => {
+        Command::Report {
+            run_dir,
+            figures,
+            animated_svg,
+        } => {
             if run_dir.join("sweep.csv").is_file() && !run_dir.join("run.json").is_file() {
                 cli::write_sweep_report(&run_dir).map(|_| ExitCode::SUCCESS)
             } else {
-                cli::write_run_report(&run_dir, &cli::ReportOptions { figures })
-                    .map(|_| ExitCode::SUCCESS)
+                cli::write_run_report(
+                    &run_dir,
+                    &cli::ReportOptions {
+                        figures,
+                        animated_svg,
+                    },
+                )
+                .map(|_| ExitCode::SUCCESS)
             }
         }
         Command::Sweep(args) => match args.command {

@@ -3,11 +3,12 @@
 //! - `cargo xtask fmus`  builds every FMU in release mode and packages `target/fmu/<Model>.fmu`;
 //! - `cargo xtask venv`  creates `target/venv`, the Python environment with FMPy and Pinocchio
 //!   that the tests use as external oracles;
-//! - `cargo xtask test`  the whole test suite (venv, FMUs, `cargo test --workspace`, the
-//!   rust-fmi cross-check);
+//! - `cargo xtask test`  the whole test suite (venv, headless Chromium for the report's
+//!   browser test, FMUs, `cargo test --workspace`, the rust-fmi cross-check);
 //! - `cargo xtask run`   builds everything and runs the main job.
 #![forbid(unsafe_code)]
 
+mod browser;
 mod fmus;
 mod run;
 mod venv;

@@ -5,7 +5,7 @@ use std::path::Path;
 use anyhow::{bail, Result};
 
 use crate::fmus::{package_all, target_dir};
-use crate::{cargo, run_cmd, venv};
+use crate::{browser, cargo, run_cmd, venv};
 
 /// `cargo xtask test`: everything CI checks, in one command.
 pub fn test(root: &Path) -> Result<()> {
@@ -20,17 +20,20 @@ pub fn test(root: &Path) -> Result<()> {
         "warnings",
     ]))?;
     let python = venv::ensure(root)?;
+    let chromium = browser::ensure()?;
     package_all(root)?;
     let fmu_dir = target_dir(root).join("fmu");
 
     println!("xtask: cargo test --workspace");
-    run_cmd(
-        cargo()
-            .current_dir(root)
-            .args(["test", "--workspace", "--all-targets"])
-            .env("A1_PYTHON", &python)
-            .env("A1_FMU_DIR", &fmu_dir),
-    )?;
+    let mut test = cargo();
+    test.current_dir(root)
+        .args(["test", "--workspace", "--all-targets"])
+        .env("A1_PYTHON", &python)
+        .env("A1_FMU_DIR", &fmu_dir);
+    if let Some(c) = &chromium {
+        test.env("A1_CHROMIUM", c);
+    }
+    run_cmd(&mut test)?;
     // Doc tests are not part of --all-targets.
     run_cmd(
         cargo()

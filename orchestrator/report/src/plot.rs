@@ -13,10 +13,10 @@ use crate::record::Marker;
 /// Drawing area of every plot (px); the report lays them out in a grid.
 pub const WIDTH: f64 = 720.0;
 /// Height of a time plot (px).
-pub const HEIGHT: f64 = 250.0;
+pub const HEIGHT: f64 = 260.0;
 const LEFT: f64 = 70.0;
 const RIGHT: f64 = 16.0;
-const TOP: f64 = 30.0;
+const TOP: f64 = 40.0;
 const BOTTOM: f64 = 46.0;
 /// Samples kept per pixel column at most (first, min, max, last).
 const PER_COLUMN: usize = 4;
@@ -398,7 +398,7 @@ impl Frame {
     fn open(&self, s: &mut String, class: &str, id: &str, title: &str) {
         let _ = write!(
             s,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" class="{class}" id="{}" viewBox="0 0 {WIDTH} {h}" width="{WIDTH}" height="{h}" data-x0="{:?}" data-x1="{:?}" data-left="{LEFT}" data-right="{:.1}"><style>{}</style><rect class="bg" width="{WIDTH}" height="{h}"/><text class="title" x="{LEFT}" y="18">{}</text>"#,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" class="{class}" id="{}" viewBox="0 0 {WIDTH} {h}" width="{WIDTH}" height="{h}" data-x0="{:?}" data-x1="{:?}" data-left="{LEFT}" data-right="{:.1}"><style>{}</style><rect class="bg" width="{WIDTH}" height="{h}"/><text class="title" x="{LEFT}" y="15">{}</text>"#,
             esc(id),
             self.x[0],
             self.x[1],
@@ -470,15 +470,15 @@ impl Frame {
     }
 
     fn legend(&self, s: &mut String, entries: &[(String, String)]) {
-        // Right-aligned in the title row; each entry's width from its text length, which is
-        // close enough for the page's sans-serif at 11 px.
+        // Right-aligned in the row under the title; each entry's width from its text length,
+        // which is close enough for the page's sans-serif at 11 px.
         let mut x = WIDTH - RIGHT;
         let mut parts = Vec::new();
         for (class, text) in entries.iter().rev() {
             let w = 22.0 + 6.2 * text.chars().count() as f64;
             x -= w;
             parts.push(format!(
-                r#"<g class="legend-entry"><line class="{class}" x1="{:.1}" x2="{:.1}" y1="14" y2="14"/><text class="legend" x="{:.1}" y="18">{}</text></g>"#,
+                r#"<g class="legend-entry"><line class="{class}" x1="{:.1}" x2="{:.1}" y1="28" y2="28"/><text class="legend" x="{:.1}" y="32">{}</text></g>"#,
                 x,
                 x + 16.0,
                 x + 19.0,

@@ -15,6 +15,8 @@ use run_report::Run;
 pub struct ReportOptions {
     /// Also write every figure as an SVG file here.
     pub figures: Option<PathBuf>,
+    /// Also write the robot's motion as an animated (SMIL) SVG file here.
+    pub animated_svg: Option<PathBuf>,
 }
 
 /// Writes `dir/report.html` (and the figures); prints where and how long it took.
@@ -40,6 +42,23 @@ pub fn write_run_report(dir: &Path, options: &ReportOptions) -> Result<PathBuf> 
     if let Some(fig) = &options.figures {
         let files = page.write_figures(fig)?;
         println!("figures: {} SVG files in {}", files.len(), fig.display());
+    }
+    if let Some(file) = &options.animated_svg {
+        let last_landing = jump::JumpSummary::read(&dir.join("summary.json"))
+            .ok()
+            .and_then(|s| s.landings.last().map(|l| l.1));
+        let svg = jump::animated_svg(&run, last_landing).ok_or_else(|| {
+            anyhow::anyhow!(
+                "{}: no animation: the trunk pose and feet (Plant.base_*, Plant.foot_*) are not logged",
+                dir.display()
+            )
+        })?;
+        run_report::page::write_atomic(file, svg.as_bytes())?;
+        println!(
+            "animation: {} ({:.0} kB)",
+            file.display(),
+            svg.len() as f64 / 1e3
+        );
     }
     Ok(out)
 }

@@ -247,7 +247,7 @@ pub fn add(run: &Run, page: &mut Page) {
 <input id="anim-slider" type="range" min="0" max="{}" value="0" step="1" style="width:50%">
 <label>speed <select id="anim-speed"><option value="1">1×</option><option value="0.5">0.5×</option><option value="0.25" selected>0.25×</option><option value="0.1">0.1×</option></select></label>
 <span id="anim-time">t = 0.000 s</span> of {end:.3} s</div>
-<svg xmlns="http://www.w3.org/2000/svg" id="anim-scene" class="scene" viewBox="-1.3 -0.85 2.6 1.25" width="1040" height="500" data-frames="{}"><style>.stone{{fill:#bbb;stroke:#666;stroke-width:.004}}.known-stone{{fill:none;stroke:#c0f;stroke-width:.006;stroke-dasharray:.02 .012}}.trunk{{fill:#345;fill-opacity:.85;stroke:#123;stroke-width:.006}}.leg{{fill:none;stroke:#222;stroke-width:.014;stroke-linejoin:round}}.foot{{fill:#777}}.foot.on{{fill:#2a2}}.force{{stroke:#d60;stroke-width:.008}}.floor{{stroke:#999;stroke-width:.004}}</style><defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="4" markerHeight="4" orient="auto-start-reverse"><path d="M0 0L10 5L0 10z" fill="#d60"/></marker></defs>
+<svg xmlns="http://www.w3.org/2000/svg" id="anim-scene" class="scene" viewBox="-1.3 -0.7 2.6 1.1" width="1040" height="440" data-frames="{}"><style>.stone{{fill:#bbb;stroke:#666;stroke-width:.004}}.known-stone{{fill:none;stroke:#c0f;stroke-width:.006;stroke-dasharray:.02 .012}}.trunk{{fill:#345;fill-opacity:.85;stroke:#123;stroke-width:.006}}.leg{{fill:none;stroke:#222;stroke-width:.014;stroke-linejoin:round}}.foot{{fill:#777}}.foot.on{{fill:#2a2}}.force{{stroke:#d60;stroke-width:.008}}.floor{{stroke:#999;stroke-width:.004}}</style><defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="4" markerHeight="4" orient="auto-start-reverse"><path d="M0 0L10 5L0 10z" fill="#d60"/></marker></defs>
 <line class="floor" x1="-100" x2="100" y1="{:.3}" y2="{:.3}"/>{scene}
 <g id="robot" data-x="{:.4}" data-frame="0"><polygon id="robot-trunk" class="trunk" points=""/><polyline id="leg-front" class="leg" points=""/><polyline id="leg-rear" class="leg" points=""/><circle id="foot-front" class="foot" r="0.02"/><circle id="foot-rear" class="foot" r="0.02"/><line id="force-front" class="force" marker-end="url(#arrow)"/><line id="force-rear" class="force" marker-end="url(#arrow)"/></g></svg>
 <script id="anim-data" type="application/json">{data}</script>"##,
@@ -287,7 +287,7 @@ function show(i){cur=Math.max(0,Math.min(n-1,i));var p=D.p[cur];
     var fx=p[2*(b+2)],fy=p[2*(b+2)+1]+0.02,tx=p[2*(10+l)],ty=p[2*(10+l)+1];
     arrows[l].setAttribute('x1',fx);arrows[l].setAttribute('y1',fy);arrows[l].setAttribute('x2',tx);arrows[l].setAttribute('y2',ty);
     arrows[l].style.display=(Math.abs(tx-fx)+Math.abs(ty-fy)>0.005)?'':'none';}
-  svg.setAttribute('viewBox',(D.x[cur]-1.3)+' -0.85 2.6 1.25');
+  svg.setAttribute('viewBox',(D.x[cur]-1.3)+' -0.7 2.6 1.1');
   robot.setAttribute('data-x',D.x[cur]);robot.setAttribute('data-frame',cur);
   slider.value=cur;label.textContent='t = '+D.t[cur].toFixed(3)+' s';}
 function find(t){var lo=0,hi=n-1;while(hi-lo>1){var m=(lo+hi)>>1;if(D.t[m]<=t)lo=m;else hi=m;}return D.t[hi]<=t?hi:lo;}
@@ -300,3 +300,93 @@ speed.addEventListener('change',function(){if(timer){stop();play();}});
 show(0);
 if(location.hash.indexOf('play')>=0){speed.value='1';play();}
 })();"#;
+
+/// Frames per second of the animated SVG (README): a quarter of the page's, to keep the
+/// file small; the motion is still readable at real speed.
+const SMIL_FPS: f64 = 25.0;
+/// Seconds shown after the last landing (the robot settling), so the loop is mostly jumps.
+const SMIL_TAIL_S: f64 = 1.0;
+
+/// A standalone animated SVG (SMIL, no script, so it plays in a README on GitHub) of the
+/// robot over the stones at real speed, looping; `None` without the trunk pose and feet.
+pub fn animated_svg(run: &Run, last_landing_s: Option<f64>) -> Option<String> {
+    let (frames, _) = robot_frames(run)?;
+    let end = last_landing_s.map_or(f64::INFINITY, |t| t + SMIL_TAIL_S);
+    let mut picked: Vec<&Frame> = Vec::new();
+    let mut next = f64::NEG_INFINITY;
+    for f in frames.iter().filter(|f| f.t <= end) {
+        if f.t + 1e-9 >= next {
+            picked.push(f);
+            next = f.t + 1.0 / SMIL_FPS;
+        }
+    }
+    let first = picked.first()?;
+    let dur = picked.last().map_or(1.0, |l| l.t - first.t).max(0.1) + 1.0 / SMIL_FPS;
+    let stones = plant_stones(run);
+    let floor = run.parameter("Plant", "floor_z").unwrap_or(-1.0);
+    let pts = |ps: &[Vector2<f64>]| {
+        ps.iter()
+            .map(|p| format!("{:.3},{:.3}", p.x, -p.y))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let values =
+        |f: &dyn Fn(&Frame) -> String| picked.iter().map(|p| f(p)).collect::<Vec<_>>().join(";");
+    let anim = |attr: &str, v: String| {
+        format!(
+            r#"<animate attributeName="{attr}" dur="{dur:.3}s" repeatCount="indefinite" calcMode="discrete" values="{v}"/>"#
+        )
+    };
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="-1.3 -0.7 2.6 1.1" width="780" height="330"><title>A1 jumping, Case I (real speed)</title><rect x="-1.3" y="-0.7" width="2.6" height="1.1" fill="#fff"/><g>"##
+    );
+    // The camera follows the trunk: the whole world moves by −x.
+    let _ = write!(
+        s,
+        r#"<animateTransform attributeName="transform" type="translate" dur="{dur:.3}s" repeatCount="indefinite" calcMode="discrete" values="{}"/>"#,
+        values(&|f| format!("{:.3} 0", -f.base_x))
+    );
+    let _ = write!(
+        s,
+        r##"<line x1="-100" x2="100" y1="{:.3}" y2="{:.3}" stroke="#999" stroke-width="0.004"/>"##,
+        -floor, -floor
+    );
+    for (x, len, top) in &stones {
+        let _ = write!(
+            s,
+            r##"<rect x="{x:.4}" y="{:.4}" width="{len:.4}" height="{:.4}" fill="#bbb" stroke="#666" stroke-width="0.004"/>"##,
+            -top,
+            top - floor
+        );
+    }
+    let _ = write!(
+        s,
+        r##"<polygon fill="#345" stroke="#123" stroke-width="0.006">{}</polygon>"##,
+        anim("points", values(&|f| pts(&f.trunk)))
+    );
+    for l in 0..2 {
+        let _ = write!(
+            s,
+            r##"<polyline fill="none" stroke="#222" stroke-width="0.014" stroke-linejoin="round">{}</polyline>"##,
+            anim("points", values(&|f| pts(&f.legs[l])))
+        );
+        let _ = write!(
+            s,
+            r##"<circle r="0.02" fill="#2a2">{}{}{}</circle>"##,
+            anim("cx", values(&|f| format!("{:.3}", f.legs[l][2].x))),
+            anim("cy", values(&|f| format!("{:.3}", -f.legs[l][2].y))),
+            anim(
+                "fill",
+                values(&|f| if f.contact[l] {
+                    "#2a2".into()
+                } else {
+                    "#777".into()
+                })
+            )
+        );
+    }
+    s.push_str("</g></svg>\n");
+    Some(s)
+}

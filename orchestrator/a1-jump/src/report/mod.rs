@@ -16,7 +16,7 @@ use fmi_master::Spread;
 use run_report::{Marker, Page, ReportError, Run};
 use serde_json::Value;
 
-pub use animation::{robot_frames, Frame};
+pub use animation::{animated_svg, robot_frames, Frame};
 
 /// summary.json as the report reads it.
 #[derive(Clone, Debug, Default, PartialEq)]
