@@ -548,3 +548,75 @@ fn png_luma(png: &[u8]) -> (usize, usize, Vec<u8>) {
     }
     (w, h, luma)
 }
+
+#[test]
+fn the_sweep_report_links_each_failed_course_to_its_run_report() {
+    use a1_jump::sweep::{self, SweepOptions, SweepSpec};
+    // Stones up to 25 cm above or below the plan: some courses fail, whatever the controller.
+    let text = r#"
+system = "../a1_jumping"
+stop_time = 5
+courses = 6
+seed = 5
+jumps = 2
+[draw]
+gap_m = { uniform = [0.60, 0.90] }
+height_m = { uniform = [-0.25, 0.25] }
+payload_mass_kg = { uniform = [0.0, 2.0] }
+[parameters.Plant]
+init_on_first_stone = false
+init_x = 0.0
+"#;
+    let file = workspace_root().join("scenarios/sweeps/test-report.toml");
+    let spec = SweepSpec::parse(&file, text.to_string()).unwrap_or_else(|e| panic!("{e}"));
+    let out = std::env::temp_dir().join(format!("a1-report-sweep-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let options = SweepOptions {
+        output: out.clone(),
+        shard: None,
+        threads: Some(2),
+        replace: jumping_fmus(),
+    };
+    sweep::run(&spec, &options, &|_, _| {}).unwrap_or_else(|e| panic!("{e}"));
+    let page = a1_jump::report::sweep::page(&out).unwrap();
+    page.write(&out.join("report.html")).unwrap();
+    let html = read(&out.join("report.html"));
+    // Outcomes from sweep.csv itself, read independently of the report.
+    let csv = read(&out.join("sweep.csv"));
+    let rows: Vec<Vec<String>> = csv.lines().skip(1).map(sweep::table::split).collect();
+    let failed: Vec<&Vec<String>> = rows.iter().filter(|r| r[9] == "false").collect();
+    assert!(!failed.is_empty(), "the spec is meant to make courses fail");
+    let ok = rows.len() - failed.len();
+    assert!(
+        html.contains(&format!("{ok} of 6 courses succeeded")),
+        "the lead"
+    );
+    let map = plot(&html, "gap-payload-map");
+    assert_eq!(map.matches("<circle class=\"dot").count(), 6);
+    for id in [
+        "success-vs-gap",
+        "success-vs-payload",
+        "landing-error-histogram",
+    ] {
+        plot(&html, id);
+    }
+    for r in &failed {
+        let course = format!("courses/{:05}", r[0].parse::<usize>().unwrap());
+        let link = format!("href=\"{course}/report.html\"");
+        // From the map and from the failure table.
+        assert_eq!(html.matches(&link).count(), 2, "{link}");
+        let dir = format!("{}/{course}", out.display());
+        assert!(html.contains(&format!("orchestrator report {dir}")));
+        assert!(html.contains(&format!(
+            "orchestrator run {dir}/scenario.toml --output {dir} --report"
+        )));
+        // The linked report is the course's own run report, failure marked.
+        let mut run = run_report::Run::open(Path::new(&dir)).unwrap();
+        let course_page = a1_jump::report::page(&mut run).unwrap();
+        assert!(
+            course_page.html().contains("class=\"failure-marker\""),
+            "{dir}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}

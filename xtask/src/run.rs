@@ -95,7 +95,8 @@ fn libclang_available() -> bool {
 
 /// `cargo xtask run`: build the FMUs and run the main job, the paper's Case I: ten jumps over
 /// stepping stones at random distances, through our multi-rate master, with its evaluation
-/// (results in `target/case1/`). Extra arguments go to `orchestrator run`.
+/// (results and the run report, `report.html`, in `target/case1/`). Extra arguments go to
+/// `orchestrator run`.
 pub fn main_job(root: &Path, args: &[String]) -> Result<()> {
     package_all(root)?;
     let out = target_dir(root).join("case1");
@@ -114,6 +115,7 @@ pub fn main_job(root: &Path, args: &[String]) -> Result<()> {
             .arg(root.join("scenarios/case1.toml"))
             .arg("--output")
             .arg(&out)
+            .arg("--report")
             .args(args),
     )
 }

@@ -247,7 +247,7 @@ pub fn add(run: &Run, page: &mut Page) {
 <input id="anim-slider" type="range" min="0" max="{}" value="0" step="1" style="width:50%">
 <label>speed <select id="anim-speed"><option value="1">1×</option><option value="0.5">0.5×</option><option value="0.25" selected>0.25×</option><option value="0.1">0.1×</option></select></label>
 <span id="anim-time">t = 0.000 s</span> of {end:.3} s</div>
-<svg xmlns="http://www.w3.org/2000/svg" id="anim-scene" class="scene" viewBox="-1.3 -0.7 2.6 1.1" width="1040" height="440" data-frames="{}"><style>.stone{{fill:#bbb;stroke:#666;stroke-width:.004}}.known-stone{{fill:none;stroke:#c0f;stroke-width:.006;stroke-dasharray:.02 .012}}.trunk{{fill:#345;fill-opacity:.85;stroke:#123;stroke-width:.006}}.leg{{fill:none;stroke:#222;stroke-width:.014;stroke-linejoin:round}}.foot{{fill:#777}}.foot.on{{fill:#2a2}}.force{{stroke:#d60;stroke-width:.008}}.floor{{stroke:#999;stroke-width:.004}}</style><defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="4" markerHeight="4" orient="auto-start-reverse"><path d="M0 0L10 5L0 10z" fill="#d60"/></marker></defs>
+<svg xmlns="http://www.w3.org/2000/svg" id="anim-scene" class="scene" viewBox="-1.3 -0.55 2.6 0.95" width="1040" height="380" data-frames="{}"><style>.stone{{fill:#bbb;stroke:#666;stroke-width:.004}}.known-stone{{fill:none;stroke:#c0f;stroke-width:.006;stroke-dasharray:.02 .012}}.trunk{{fill:#345;fill-opacity:.85;stroke:#123;stroke-width:.006}}.leg{{fill:none;stroke:#222;stroke-width:.014;stroke-linejoin:round}}.foot{{fill:#777}}.foot.on{{fill:#2a2}}.force{{stroke:#d60;stroke-width:.008}}.floor{{stroke:#999;stroke-width:.004}}</style><defs><marker id="arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="4" markerHeight="4" orient="auto-start-reverse"><path d="M0 0L10 5L0 10z" fill="#d60"/></marker></defs>
 <line class="floor" x1="-100" x2="100" y1="{:.3}" y2="{:.3}"/>{scene}
 <g id="robot" data-x="{:.4}" data-frame="0"><polygon id="robot-trunk" class="trunk" points=""/><polyline id="leg-front" class="leg" points=""/><polyline id="leg-rear" class="leg" points=""/><circle id="foot-front" class="foot" r="0.02"/><circle id="foot-rear" class="foot" r="0.02"/><line id="force-front" class="force" marker-end="url(#arrow)"/><line id="force-rear" class="force" marker-end="url(#arrow)"/></g></svg>
 <script id="anim-data" type="application/json">{data}</script>"##,
@@ -287,7 +287,7 @@ function show(i){cur=Math.max(0,Math.min(n-1,i));var p=D.p[cur];
     var fx=p[2*(b+2)],fy=p[2*(b+2)+1]+0.02,tx=p[2*(10+l)],ty=p[2*(10+l)+1];
     arrows[l].setAttribute('x1',fx);arrows[l].setAttribute('y1',fy);arrows[l].setAttribute('x2',tx);arrows[l].setAttribute('y2',ty);
     arrows[l].style.display=(Math.abs(tx-fx)+Math.abs(ty-fy)>0.005)?'':'none';}
-  svg.setAttribute('viewBox',(D.x[cur]-1.3)+' -0.7 2.6 1.1');
+  svg.setAttribute('viewBox',(D.x[cur]-1.3)+' -0.55 2.6 0.95');
   robot.setAttribute('data-x',D.x[cur]);robot.setAttribute('data-frame',cur);
   slider.value=cur;label.textContent='t = '+D.t[cur].toFixed(3)+' s';}
 function find(t){var lo=0,hi=n-1;while(hi-lo>1){var m=(lo+hi)>>1;if(D.t[m]<=t)lo=m;else hi=m;}return D.t[hi]<=t?hi:lo;}
@@ -340,7 +340,7 @@ pub fn animated_svg(run: &Run, last_landing_s: Option<f64>) -> Option<String> {
     let mut s = String::new();
     let _ = write!(
         s,
-        r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="-1.3 -0.7 2.6 1.1" width="780" height="330"><title>A1 jumping, Case I (real speed)</title><rect x="-1.3" y="-0.7" width="2.6" height="1.1" fill="#fff"/><g>"##
+        r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="-1.3 -0.55 2.6 0.95" width="780" height="285"><title>A1 jumping, Case I (real speed)</title><rect x="-1.3" y="-0.55" width="2.6" height="0.95" fill="#fff"/><g>"##
     );
     // The camera follows the trunk: the whole world moves by −x.
     let _ = write!(
