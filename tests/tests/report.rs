@@ -162,8 +162,17 @@ fn drawn_data_are_the_csv_data() {
             let csv: f64 = rows[i][c].parse().unwrap();
             assert_eq!(csv.to_bits(), v.to_bits(), "{id} {name} at t = {t}");
         }
-        // The envelope survives the decimation: the column's extremes are drawn.
-        let col: Vec<f64> = rows.iter().map(|r| r[c].parse::<f64>().unwrap()).collect();
+        // The envelope survives the decimation: the column's extremes over the plotted time
+        // range are drawn.
+        let svg = plot(&html, id);
+        let x0: f64 = attr(svg, "data-x0").unwrap().parse().unwrap();
+        let x1: f64 = attr(svg, "data-x1").unwrap().parse().unwrap();
+        let col: Vec<f64> = rows
+            .iter()
+            .zip(&times)
+            .filter(|(_, t)| (x0..=x1).contains(*t))
+            .map(|(r, _)| r[c].parse::<f64>().unwrap())
+            .collect();
         let max = col.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let min = col.iter().copied().fold(f64::INFINITY, f64::min);
         assert!(
@@ -240,6 +249,36 @@ fn the_figures_evaluation_and_provenance_match_the_run() {
     }
     // One generic plot per logged column besides those.
     assert_eq!(plots(&html).len(), figures.len() + header.len() - 1);
+    // The paper's figures show the jumps: up to a second after the last landing.
+    let last_landing = summary_landing_end(dir);
+    let com_x = plot(&html, "com-x");
+    assert_eq!(
+        attr(com_x, "data-x1").unwrap().parse::<f64>().unwrap(),
+        last_landing + 1.0
+    );
+    // The gait reference, recomputed from the tracker's schedule and its FMU's gait library,
+    // follows the plant over the jumps: centimetres in the CoM, hundredths of a radian in
+    // pitch. A wrong origin, distance or gait kind would be off by decimetres.
+    for (id, actual, bound) in [
+        ("com-x", "Plant.com_x", 0.05),
+        ("com-z", "Plant.com_z", 0.03),
+        ("pitch", "Plant.base_pitch", 0.06),
+    ] {
+        let svg = plot(&html, id);
+        let a: std::collections::HashMap<u64, f64> = series(svg, actual)
+            .into_iter()
+            .map(|(t, v)| (t.to_bits(), v))
+            .collect();
+        let r = series(svg, "gait reference");
+        let d: Vec<f64> = r
+            .iter()
+            .filter(|(t, v)| *t > 0.5 && *t < last_landing && v.is_finite())
+            .filter_map(|(t, v)| a.get(&t.to_bits()).map(|x| x - v))
+            .collect();
+        assert!(d.len() > 100, "{id}: {} common samples", d.len());
+        let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len() as f64).sqrt();
+        assert!(rms < bound, "{id}: RMS {rms} from the reference");
+    }
     // Torque limits at the motor's ±33.5 N m; the friction cone at the MPC's μ.
     let torque = plot(&html, "torque-rear");
     assert!(texts(torque, "limit-label").contains(&"+33.5 N m"));
@@ -291,6 +330,18 @@ fn the_figures_evaluation_and_provenance_match_the_run() {
         !html.contains("class=\"failure-marker\""),
         "a successful run"
     );
+}
+
+/// The last landing's front touchdown time in summary.json.
+fn summary_landing_end(dir: &Path) -> f64 {
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&dir.join("summary.json"))).unwrap();
+    summary["touchdowns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["time_s"].as_f64().unwrap())
+        .fold(f64::NEG_INFINITY, f64::max)
 }
 
 #[test]

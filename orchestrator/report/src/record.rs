@@ -49,7 +49,7 @@ pub struct Marker {
 }
 
 /// One run folder, read.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Run {
     /// The folder.
     pub dir: PathBuf,
@@ -66,6 +66,8 @@ pub struct Run {
     pub units: BTreeMap<String, String>,
     /// Notes for the reader (an FMU that could not be opened for its units, ...).
     pub notes: Vec<String>,
+    /// Each component's FMU, unpacked (a task may read its resources), by instance name.
+    pub fmus: BTreeMap<String, fmi_master::UnpackedFmu>,
     /// When and why the run failed, if it did: every plot marks it.
     pub failure: Option<Marker>,
 }
@@ -118,6 +120,7 @@ impl Run {
             parameters_set,
             units: BTreeMap::new(),
             notes: Vec::new(),
+            fmus: BTreeMap::new(),
             failure,
         };
         run.read_units();
@@ -146,8 +149,9 @@ impl Run {
         self.units.get(name).map_or("", String::as_str)
     }
 
-    /// Units from each component's modelDescription. The FMU paths in run.json are as given
-    /// to the run (often relative to where it ran); an FMU that moved only costs its units.
+    /// Units from each component's modelDescription, and the unpacked FMUs kept. The FMU
+    /// paths in run.json are as given to the run (often relative to where it ran); an FMU
+    /// that moved only costs its units.
     fn read_units(&mut self) {
         let options = fmi_master::OpenOptions::default();
         for c in &self.components {
@@ -160,6 +164,7 @@ impl Run {
                                 .insert(format!("{}.{}", c.name, v.name), u.clone());
                         }
                     }
+                    self.fmus.insert(c.name.clone(), fmu);
                 }
                 Err(e) => self.notes.push(format!(
                     "units of {} unknown: its FMU {} cannot be opened ({e})",

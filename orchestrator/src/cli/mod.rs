@@ -91,20 +91,19 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
     let mut bar = progress::Progress::new(std::io::stdout().is_terminal());
     let outcome = execute(&loaded, &options, &mut |t, stop| bar.update(t, stop));
     bar.finish();
-    // A failed run still has its run record and results so far: report on them first, so
-    // the failure is there to look at.
-    if let Some(report) = &args.report {
-        if options.output.join("run.json").is_file() {
-            let written = write_run_report(&options.output, report);
-            if let (Err(e), Ok(_)) = (&written, &outcome) {
-                return Err(anyhow!("{e:#}"));
+    let outcome = match (outcome, &args.report) {
+        // A failed run still has its run record and the results up to the failure: its
+        // report is where to look at the failure. The run's error is the one returned.
+        (Err(e), Some(report)) => {
+            if options.output.join("run.json").is_file() {
+                if let Err(r) = write_run_report(&options.output, report) {
+                    eprintln!("error: the report of the failed run: {r:#}");
+                }
             }
-            if let Err(e) = written {
-                eprintln!("error: the report: {e:#}");
-            }
+            return Err(e.into());
         }
-    }
-    let outcome = outcome?;
+        (outcome, _) => outcome?,
+    };
     for w in &outcome.warnings {
         eprintln!("warning: {w}");
     }
@@ -128,14 +127,18 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
     if let Some(note) = &outcome.evaluation_note {
         println!("{note}");
     }
+    let mut code = ExitCode::SUCCESS;
     if let Some((report, path)) = &outcome.summary {
         print!("{}", report.text);
         println!("(summary: {})", path.display());
         if !report.success {
-            return Ok(ExitCode::from(1));
+            code = ExitCode::from(1);
         }
     }
-    Ok(ExitCode::SUCCESS)
+    if let Some(report) = &args.report {
+        write_run_report(&options.output, report)?;
+    }
+    Ok(code)
 }
 
 pub fn info(path: &Path, check: bool) -> Result<()> {

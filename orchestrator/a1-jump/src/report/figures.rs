@@ -121,7 +121,7 @@ pub fn add_summary(run: &Run, s: &JumpSummary, page: &mut Page) {
 }
 
 /// The time plots in the form of the paper's figures.
-pub fn add_paper_figures(run: &Run, page: &mut Page) {
+pub fn add_paper_figures(run: &Run, summary: &JumpSummary, page: &mut Page) {
     let mut sec = Section::new("figures", "Figures");
     let tab = &run.table;
     let t = tab.time();
@@ -138,26 +138,61 @@ pub fn add_paper_figures(run: &Run, page: &mut Page) {
         }
         c
     };
+    // The jumps, as the paper shows them: up to a second after the last landing or the
+    // failure, not the standing still that follows.
+    let end = t.last().copied().unwrap_or(0.0);
+    let last_event = summary
+        .landings
+        .iter()
+        .map(|l| l.1)
+        .chain(summary.failure.iter().map(|f| f.2))
+        .chain(summary.touchdowns.iter().map(|d| d.2))
+        .filter(|v| v.is_finite())
+        .fold(f64::NEG_INFINITY, f64::max);
+    let x_range = (last_event.is_finite() && last_event + 1.0 < end)
+        .then(|| [t.first().copied().unwrap_or(0.0), last_event + 1.0]);
     let with_bands = |mut p: TimePlot| {
         p.bands = bands.clone();
         p.band_legend = legend.clone();
+        p.x_range = x_range;
         p
     };
     let mut plots: Vec<TimePlot> = Vec::new();
-    // CoM (Figs. 5, 6, 9): the plant's CoM where logged, else its trunk origin.
-    for (axis, unit, com, base) in [
-        ("x", "m", "Plant.com_x", "Plant.base_x"),
-        ("z", "m", "Plant.com_z", "Plant.base_z"),
+    // CoM and pitch (Figs. 5, 6, 9) against the gait reference: the plant's CoM where
+    // logged, else its trunk origin, each against the same point of the reference.
+    let reference = super::reference::gait_reference(run);
+    let reference_note = match &reference {
+        Ok(_) => "The gait reference of the CoM and pitch plots is recomputed from the tracker's logged schedule (gait kind, distance, time, origin) with the gait library inside its FMU, through the controller's own playback.".to_string(),
+        Err(why) => format!("No gait reference in the CoM and pitch plots: {why}."),
+    };
+    let reference = reference.ok();
+    for (axis, com, base) in [
+        ("x", "Plant.com_x", "Plant.base_x"),
+        ("z", "Plant.com_z", "Plant.base_z"),
     ] {
         let mut p = with_bands(TimePlot::new(
             &format!("com-{axis}"),
             &format!("CoM {axis} (Figs. 5, 6, 9)"),
-            &format!("{axis} ({unit})"),
+            &format!("{axis} (m)"),
         ));
-        if let Some(v) = tab.column(com) {
-            p = p.line(com, t, v, Style::Actual, 0);
-        } else if let Some(v) = want(base) {
-            p = p.line(&format!("{base} (trunk origin)"), t, v, Style::Actual, 0);
+        let (name, of_com) = if tab.column(com).is_some() {
+            (com.to_string(), true)
+        } else {
+            (format!("{base} (trunk origin)"), false)
+        };
+        let Some(v) = tab.column(com).or_else(|| want(base)) else {
+            plots.push(p);
+            continue;
+        };
+        p = p.line(&name, t, v, Style::Actual, 0);
+        if let Some(r) = &reference {
+            let rv = match (axis, of_com) {
+                ("x", true) => &r.com_x,
+                ("x", false) => &r.base_x,
+                (_, true) => &r.com_z,
+                (_, false) => &r.base_z,
+            };
+            p = p.line("gait reference", t, rv, Style::Reference, 2);
         }
         plots.push(p);
     }
@@ -168,6 +203,9 @@ pub fn add_paper_figures(run: &Run, page: &mut Page) {
     ));
     if let Some(v) = want("Plant.base_pitch") {
         p = p.line("Plant.base_pitch", t, v, Style::Actual, 0);
+        if let Some(r) = &reference {
+            p = p.line("gait reference", t, &r.pitch, Style::Reference, 2);
+        }
     }
     plots.push(p);
     // Ground-reaction forces (Figs. 7, 8): MPC output, gait reference, plant's measurement.
@@ -245,6 +283,7 @@ pub fn add_paper_figures(run: &Run, page: &mut Page) {
     }
     plots.push(p);
     let mut p = TimePlot::new("solve-time", "MPC solve time per tick", "solve time (ms)");
+    p.x_range = x_range;
     if let Some(v) = want("MPC.solve_time_ms") {
         p = p.line("MPC.solve_time_ms", t, v, Style::Actual, 0);
     }
@@ -256,10 +295,10 @@ pub fn add_paper_figures(run: &Run, page: &mut Page) {
             esc(&missing.join(", "))
         );
     }
-    sec.html.push_str(
-        "<p class=\"note\">The gait's CoM and pitch reference is not an output of the tracker FMU, \
-so the CoM plots show the plant only; the force plots show the gait's force reference \
-(<code>MPC.f_ref_*</code>).</p>",
+    let _ = write!(
+        sec.html,
+        r#"<p class="note">{} The force plots' gait reference is the MPC's <code>MPC.f_ref_*</code>.</p>"#,
+        esc(&reference_note)
     );
     for p in plots {
         page.figure(&mut sec, p.svg(run.failure.as_ref()));

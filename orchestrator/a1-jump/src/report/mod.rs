@@ -8,6 +8,7 @@
 
 mod animation;
 mod figures;
+pub mod reference;
 pub mod sweep;
 
 use std::path::Path;
@@ -142,7 +143,7 @@ pub fn page(run: &mut Run) -> Result<Page, ReportError> {
     let mut page = run_report::generic::base_page(run);
     figures::add_summary(run, &summary, &mut page);
     animation::add(run, &mut page);
-    figures::add_paper_figures(run, &mut page);
+    figures::add_paper_figures(run, &summary, &mut page);
     run_report::generic::add_time_plots(run, &mut page, true);
     run_report::generic::add_provenance(run, &mut page);
     Ok(page)
