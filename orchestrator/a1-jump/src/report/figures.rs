@@ -85,7 +85,7 @@ pub fn add_summary(run: &Run, s: &JumpSummary, page: &mut Page) {
         sec.html,
         "<p>Max |torque| (N m): {}. Max |Fx/Fz| of the MPC forces: {}.",
         maxima.join(", "),
-        s.max_abs_fx_over_fz.map_or("–".into(), |v| short(v))
+        s.max_abs_fx_over_fz.map_or("–".into(), short)
     );
     if let Some(sp) = &s.mpc_solve_time_ms {
         let _ = write!(

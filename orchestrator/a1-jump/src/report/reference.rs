@@ -66,14 +66,14 @@ pub fn gait_reference(run: &Run) -> Result<GaitReference, String> {
         base_z: Vec::with_capacity(rows),
         pitch: Vec::with_capacity(rows),
     };
-    for i in 0..rows {
-        let (code, d, t, ox, oz) = (
-            cols[0][i] as i32,
-            cols[1][i],
-            cols[2][i],
-            cols[3][i],
-            cols[4][i],
-        );
+    let schedule = cols[0]
+        .iter()
+        .zip(cols[1])
+        .zip(cols[2])
+        .zip(cols[3])
+        .zip(cols[4]);
+    for ((((&code, &d), &t), &ox), &oz) in schedule {
+        let code = code as i32;
         let playback = cache.entry((code, d.to_bits())).or_insert_with(|| {
             let kind = kind_from_code(code)?;
             let reference = library.interpolate(kind, d).ok()?;
