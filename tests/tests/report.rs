@@ -631,6 +631,8 @@ init_x = 0.0
     sweep::run(&spec, &options, &|_, _| {}).unwrap_or_else(|e| panic!("{e}"));
     let page = a1_jump::report::sweep::page(&out).unwrap();
     page.write(&out.join("report.html")).unwrap();
+    let (written, errors) = a1_jump::report::sweep::write_failed_course_reports(&out).unwrap();
+    assert!(errors.is_empty(), "{errors:?}");
     let html = read(&out.join("report.html"));
     // Outcomes from sweep.csv itself, read independently of the report.
     let csv = read(&out.join("sweep.csv"));
@@ -661,13 +663,15 @@ init_x = 0.0
         assert!(html.contains(&format!(
             "orchestrator run {dir}/scenario.toml --output {dir} --report"
         )));
-        // The linked report is the course's own run report, failure marked.
-        let mut run = run_report::Run::open(Path::new(&dir)).unwrap();
-        let course_page = a1_jump::report::page(&mut run).unwrap();
+        // The linked report exists: the course's own run report, its failure marked.
+        let linked = read(&Path::new(&dir).join("report.html"));
+        assert!(linked.contains("class=\"failure-marker\""), "{dir}");
+        let n: usize = r[0].parse().unwrap();
         assert!(
-            course_page.html().contains("class=\"failure-marker\""),
+            linked.contains(&format!("<h1>Run report: {n:05}</h1>")),
             "{dir}"
         );
     }
+    assert_eq!(written, failed.len());
     let _ = std::fs::remove_dir_all(&out);
 }

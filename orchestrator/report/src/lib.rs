@@ -19,7 +19,7 @@ pub mod table;
 
 pub use error::ReportError;
 pub use page::{Figure, Page, Section};
-pub use record::{read_json, Marker, Run};
+pub use record::{read_json, FmuCache, Marker, Run};
 pub use table::Table;
 
 /// The report of a run with no task sections: outcome, every logged variable, provenance.

@@ -1,8 +1,9 @@
 //! The run folder: `run.json` (what ran: FMUs, hashes, parameters, scenario, outcome) read
 //! as JSON, without requiring every field, since older or failed runs may lack some.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
 
 use serde_json::Value;
 
@@ -67,14 +68,46 @@ pub struct Run {
     /// Notes for the reader (an FMU that could not be opened for its units, ...).
     pub notes: Vec<String>,
     /// Each component's FMU, unpacked (a task may read its resources), by instance name.
-    pub fmus: BTreeMap<String, fmi_master::UnpackedFmu>,
+    pub fmus: BTreeMap<String, Arc<fmi_master::UnpackedFmu>>,
     /// When and why the run failed, if it did: every plot marks it.
     pub failure: Option<Marker>,
+}
+
+/// FMUs unpacked once for many reports (a sweep's courses share their FMUs), keyed by the
+/// file and its SHA-256 as run.json records them.
+#[derive(Debug, Default)]
+pub struct FmuCache(Mutex<HashMap<(String, String), Arc<fmi_master::UnpackedFmu>>>);
+
+impl FmuCache {
+    fn get(
+        &self,
+        c: &ComponentRecord,
+    ) -> Result<Arc<fmi_master::UnpackedFmu>, fmi_master::ImportError> {
+        let key = (c.fmu.clone(), c.sha256.clone());
+        // A poisoned lock only means another report panicked; the map is still valid.
+        if let Some(f) = self.0.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
+            return Ok(f.clone());
+        }
+        let fmu = Arc::new(fmi_master::UnpackedFmu::open(
+            Path::new(&c.fmu),
+            &fmi_master::OpenOptions::default(),
+        )?);
+        self.0
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .insert(key, fmu.clone());
+        Ok(fmu)
+    }
 }
 
 impl Run {
     /// Reads `dir/run.json` and the results file it names.
     pub fn open(dir: &Path) -> Result<Run, ReportError> {
+        Run::open_cached(dir, &FmuCache::default())
+    }
+
+    /// As [`Run::open`], unpacking each FMU only once over the runs that share `cache`.
+    pub fn open_cached(dir: &Path, cache: &FmuCache) -> Result<Run, ReportError> {
         let record_path = dir.join("run.json");
         let record = read_json(&record_path)?;
         let results = record
@@ -123,7 +156,7 @@ impl Run {
             fmus: BTreeMap::new(),
             failure,
         };
-        run.read_units();
+        run.read_units(cache);
         Ok(run)
     }
 
@@ -152,11 +185,9 @@ impl Run {
     /// Units from each component's modelDescription, and the unpacked FMUs kept. The FMU
     /// paths in run.json are as given to the run (often relative to where it ran); an FMU
     /// that moved only costs its units.
-    fn read_units(&mut self) {
-        let options = fmi_master::OpenOptions::default();
+    fn read_units(&mut self, cache: &FmuCache) {
         for c in &self.components {
-            let path = Path::new(&c.fmu);
-            match fmi_master::UnpackedFmu::open(path, &options) {
+            match cache.get(c) {
                 Ok(fmu) => {
                     for v in &fmu.model_description().model_variables {
                         if let Some(u) = &v.unit {

@@ -63,14 +63,19 @@ pub fn write_run_report(dir: &Path, options: &ReportOptions) -> Result<PathBuf> 
     Ok(out)
 }
 
-/// Writes `dir/report.html` for a sweep folder (sweep.csv, sweep.json, courses/).
+/// Writes `dir/report.html` for a sweep folder (sweep.csv, sweep.json, courses/), and the
+/// run report of each failed course it links to.
 pub fn write_sweep_report(dir: &Path) -> Result<PathBuf> {
     let start = Instant::now();
     let page = jump::sweep::page(dir)?;
     let out = dir.join("report.html");
     page.write(&out)?;
+    let (courses, errors) = jump::sweep::write_failed_course_reports(dir)?;
+    for (course, e) in &errors {
+        eprintln!("warning: no report of course {course}: {e}");
+    }
     println!(
-        "report: {} (written in {:.3} s)",
+        "report: {} and {courses} failed courses' reports (written in {:.3} s)",
         out.display(),
         start.elapsed().as_secs_f64()
     );

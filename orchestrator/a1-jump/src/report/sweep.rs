@@ -6,9 +6,10 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
+use rayon::prelude::*;
 use run_report::page::table;
 use run_report::plot::{esc, short, BarChart, Point, Scatter};
-use run_report::{Page, ReportError, Section};
+use run_report::{FmuCache, Page, ReportError, Run, Section};
 use serde_json::Value;
 
 use crate::sweep::table::{split, HEADER};
@@ -316,7 +317,7 @@ pub fn page(dir: &Path) -> Result<Page, ReportError> {
         .collect();
     let _ = write!(
         sec.html,
-        "<p>Each failed course links to its run report; the first command writes it from the course's results, the second reruns the course alone and writes it.</p>{}",
+        "<p>Each failed course links to its run report (<code>sweep --report</code> and <code>report</code> on a sweep folder write them); the first command writes it again from the course's results, the second reruns the course alone and writes it.</p>{}",
         table(&["course", "failure", "reason", "commands"], &failed)
     );
     page.sections.push(sec);
@@ -326,6 +327,32 @@ pub fn page(dir: &Path) -> Result<Page, ReportError> {
     }
     page.sections.push(sec);
     Ok(page)
+}
+
+/// Writes the run report of every failed course (`courses/NNNNN/report.html`, what the
+/// sweep report links to), in parallel, each FMU unpacked once for all. Returns the courses
+/// written and, per course that could not be, why (a course folder may have been removed).
+pub fn write_failed_course_reports(
+    dir: &Path,
+) -> Result<(usize, Vec<(usize, ReportError)>), ReportError> {
+    let rows = read_rows(&dir.join("sweep.csv"))?;
+    let cache = FmuCache::default();
+    let results: Vec<(usize, Result<(), ReportError>)> = rows
+        .par_iter()
+        .filter(|r| !r.success)
+        .map(|r| {
+            let course = dir.join(format!("courses/{:05}", r.course));
+            let written = Run::open_cached(&course, &cache)
+                .and_then(|mut run| super::page(&mut run)?.write(&course.join("report.html")));
+            (r.course, written)
+        })
+        .collect();
+    let written = results.iter().filter(|r| r.1.is_ok()).count();
+    let errors = results
+        .into_iter()
+        .filter_map(|(c, r)| r.err().map(|e| (c, e)))
+        .collect();
+    Ok((written, errors))
 }
 
 /// A course's run report, relative to the sweep's report.
