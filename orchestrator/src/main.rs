@@ -58,6 +58,9 @@ enum Command {
         /// With --report: also write the robot's motion as an animated SVG (SMIL) FILE.
         #[arg(long, value_name = "FILE", requires = "report")]
         animated_svg: Option<PathBuf>,
+        /// With --report: also write results.csv as an MCAP FILE (opens in Foxglove).
+        #[arg(long, value_name = "FILE", requires = "report")]
+        mcap: Option<PathBuf>,
     },
     /// Write RUN_DIR/report.html: plots, animation (jumping runs) and provenance of a run,
     /// or the report of a sweep folder.
@@ -70,6 +73,9 @@ enum Command {
         /// Also write the robot's motion as an animated SVG (SMIL) FILE, for a README.
         #[arg(long, value_name = "FILE")]
         animated_svg: Option<PathBuf>,
+        /// Also write results.csv as an MCAP FILE (opens in Foxglove).
+        #[arg(long, value_name = "FILE")]
+        mcap: Option<PathBuf>,
     },
     /// Print an FMU's identity, capabilities, variables and output dependencies.
     Info {
@@ -149,6 +155,7 @@ fn main() -> ExitCode {
             report,
             figures,
             animated_svg,
+            mcap,
         } => cli::run(cli::RunArgs {
             target,
             stop_time,
@@ -160,12 +167,14 @@ fn main() -> ExitCode {
             report: report.then_some(cli::ReportOptions {
                 figures,
                 animated_svg,
+                mcap,
             }),
         }),
         Command::Report {
             run_dir,
             figures,
             animated_svg,
+            mcap,
         } => {
             if run_dir.join("sweep.csv").is_file() && !run_dir.join("run.json").is_file() {
                 cli::write_sweep_report(&run_dir).map(|_| ExitCode::SUCCESS)
@@ -175,6 +184,7 @@ fn main() -> ExitCode {
                     &cli::ReportOptions {
                         figures,
                         animated_svg,
+                        mcap,
                     },
                 )
                 .map(|_| ExitCode::SUCCESS)

@@ -205,3 +205,57 @@ fn a_malformed_results_file_is_named_with_its_line_and_column() {
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("run.json"), "{}", text(&o.stderr));
 }
+
+#[test]
+fn the_mcap_export_holds_every_row_of_every_component() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = lags(dir.path());
+    let out = dir.path().join("out");
+    let file = dir.path().join("run.mcap");
+    let o = orchestrator(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--output",
+        out.to_str().unwrap(),
+        "--report",
+        "--mcap",
+        file.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let (header, rows) = fmi_master::read_csv(&out.join("results.csv")).unwrap();
+    let bytes = fs::read(&file).unwrap();
+    let mut per_topic: std::collections::BTreeMap<String, Vec<serde_json::Value>> =
+        Default::default();
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        assert_eq!(m.channel.message_encoding, "json");
+        let schema = m.channel.schema.as_ref().unwrap();
+        assert_eq!(schema.encoding, "jsonschema");
+        let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
+        // Log time is the simulated time, in nanoseconds.
+        let t = v["time"].as_f64().unwrap();
+        assert_eq!(m.log_time, (t * 1e9).round() as u64);
+        per_topic
+            .entry(m.channel.topic.clone())
+            .or_default()
+            .push(v);
+    }
+    assert_eq!(per_topic.keys().collect::<Vec<_>>(), ["/A", "/B"]);
+    for (topic, msgs) in &per_topic {
+        assert_eq!(msgs.len(), rows.len(), "{topic}");
+        let component = &topic[1..];
+        for (c, name) in header.iter().enumerate().skip(1) {
+            let Some(var) = name.strip_prefix(&format!("{component}.")) else {
+                continue;
+            };
+            for (row, msg) in rows.iter().zip(msgs).step_by(97) {
+                let csv: f64 = row[c].parse().unwrap();
+                assert_eq!(
+                    msg[var].as_f64().unwrap().to_bits(),
+                    csv.to_bits(),
+                    "{name}"
+                );
+            }
+        }
+    }
+}

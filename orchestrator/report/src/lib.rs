@@ -12,12 +12,14 @@
 
 mod error;
 pub mod generic;
+mod mcap_export;
 pub mod page;
 pub mod plot;
 pub mod record;
 pub mod table;
 
 pub use error::ReportError;
+pub use mcap_export::{write_mcap, McapSummary};
 pub use page::{Figure, Page, Section};
 pub use record::{read_json, FmuCache, Marker, Run};
 pub use table::Table;

@@ -17,6 +17,8 @@ pub struct ReportOptions {
     pub figures: Option<PathBuf>,
     /// Also write the robot's motion as an animated (SMIL) SVG file here.
     pub animated_svg: Option<PathBuf>,
+    /// Also write results.csv as an MCAP file (Foxglove) here.
+    pub mcap: Option<PathBuf>,
 }
 
 /// Writes `dir/report.html` (and the figures); prints where and how long it took.
@@ -42,6 +44,15 @@ pub fn write_run_report(dir: &Path, options: &ReportOptions) -> Result<PathBuf> 
     if let Some(fig) = &options.figures {
         let files = page.write_figures(fig)?;
         println!("figures: {} SVG files in {}", files.len(), fig.display());
+    }
+    if let Some(file) = &options.mcap {
+        let m = run_report::write_mcap(&run, file)?;
+        println!(
+            "mcap: {} ({} messages on {})",
+            file.display(),
+            m.messages,
+            m.topics.join(", ")
+        );
     }
     if let Some(file) = &options.animated_svg {
         let last_landing = jump::JumpSummary::read(&dir.join("summary.json"))

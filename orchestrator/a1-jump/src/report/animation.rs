@@ -111,6 +111,11 @@ pub fn robot_frames(run: &Run) -> Option<(Vec<Frame>, String)> {
             tips[l] = sole + f * ARROW_M_PER_N;
             touching[l] = contact[l].is_some_and(|c| c[i] > 0.5);
         }
+        // A diverged run's NaN would not survive the page's JSON: such instants are skipped.
+        let drawn = trunk.iter().chain(legs.iter().flatten()).chain(tips.iter());
+        if !drawn.flat_map(|p| p.iter()).all(|v| v.is_finite()) {
+            continue;
+        }
         frames.push(Frame {
             t: t[i],
             base_x: x[i],
