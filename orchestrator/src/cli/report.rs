@@ -82,8 +82,12 @@ pub fn write_sweep_report(dir: &Path) -> Result<PathBuf> {
     let out = dir.join("report.html");
     page.write(&out)?;
     let (courses, errors) = jump::sweep::write_failed_course_reports(dir)?;
-    for (course, e) in &errors {
-        eprintln!("warning: no report of course {course}: {e}");
+    // A merged sweep has no course folders: one line, not one per course.
+    if let Some((course, e)) = errors.first() {
+        eprintln!(
+            "warning: no run report for {} failed courses (course {course}: {e})",
+            errors.len()
+        );
     }
     println!(
         "report: {} and {courses} failed courses' reports (written in {:.3} s)",
