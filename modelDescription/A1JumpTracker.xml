@@ -783,8 +783,18 @@
     </ScalarVariable>
     <!-- 147 -->
     <ScalarVariable name="failure_code" valueReference="146" causality="output" variability="discrete" initial="calculated"
-                    description="Why the jumps were abandoned: 0 none, 1 the front feet touched down off the planned stone, 2 the rear feet of a landing touched down off the stone the front feet landed on">
+                    description="Why the jumps were abandoned: 0 none, 1 the front feet touched down off the planned stone, 2 the rear feet of a landing touched down off the stone the front feet landed on, 3 with a foot on the ground the trunk sank more than fall_drop below its reference">
       <Integer/>
+    </ScalarVariable>
+    <!-- 148 -->
+    <ScalarVariable name="fall_drop" valueReference="147" causality="parameter" variability="fixed"
+                    description="How far the trunk may sink below its reference with a foot on the ground before the jumps are abandoned (failure_code 3) and the robot stands up where it is">
+      <Real unit="m" start="0.08" min="0.0"/>
+    </ScalarVariable>
+    <!-- 149 -->
+    <ScalarVariable name="recentre_stop" valueReference="148" causality="parameter" variability="fixed"
+                    description="At the stop gait's rear touchdown, centre its standing reference on the measured feet rather than on the front foot alone (after a short landing the front-anchored reference puts the rear foot off the stone's rear edge)">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
 

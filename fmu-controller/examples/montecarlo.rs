@@ -159,8 +159,11 @@ fn main() {
             *reasons.entry(key).or_default() += 1;
             if verbose {
                 let c = &configs[*i];
+                let tf = r.tracker_failure.map_or(String::new(), |(t, f)| {
+                    format!(" [tracker: {f:?} at {t:.3}]")
+                });
                 println!(
-                    "  #{i}: stones {} t={t:.2} {why} | payload {:.2} mu {:.2} lat {} | D {:?} H {:?}",
+                    "  #{i}: stones {} t={t:.2} {why}{tf} | payload {:.2} mu {:.2} lat {} | D {:?} H {:?}",
                     r.stones_landed,
                     c.payload_kg,
                     c.ground_mu,

@@ -76,6 +76,9 @@ use crate::stones::StoneMap;
 /// Bound on the placement fixed point of [`Scheduler`] (it converges in 3–5 passes).
 const MAX_PLACEMENT_PASSES: usize = 12;
 
+/// Default [`SchedulerConfig::fall_drop_m`] (m): see [`SchedulerConfig::default`].
+pub const FALL_DROP_M: f64 = 0.08;
+
 /// Stable integer codes of the gait kinds on the FMU interface.
 pub mod kind_code {
     /// Start gait (standing → first jump).
@@ -114,6 +117,10 @@ pub enum Failure {
     /// The rear feet of a landing touched down off the stone the front feet landed on
     /// (typically back on the stone they left, after a short jump).
     RearMissedStone,
+    /// With a foot on the ground the trunk sank more than [`SchedulerConfig::fall_drop_m`]
+    /// below its reference: the legs are folding under the robot (a payload, a stone much
+    /// lower than planned) and a knee or the trunk is about to meet the stone.
+    TrunkTooLow,
 }
 
 impl Failure {
@@ -122,6 +129,7 @@ impl Failure {
         match self {
             Failure::MissedStone => 1,
             Failure::RearMissedStone => 2,
+            Failure::TrunkTooLow => 3,
         }
     }
 
@@ -130,6 +138,7 @@ impl Failure {
         match code {
             1 => Some(Failure::MissedStone),
             2 => Some(Failure::RearMissedStone),
+            3 => Some(Failure::TrunkTooLow),
             _ => None,
         }
     }
@@ -168,6 +177,12 @@ pub struct SchedulerConfig {
     /// A front touchdown is accepted from this long before the pre-landing
     /// configuration on (s).
     pub touchdown_window_s: f64,
+    /// How far the trunk may sink below its reference while a foot is on the ground before
+    /// the run is abandoned as [`Failure::TrunkTooLow`] (m).
+    pub fall_drop_m: f64,
+    /// Centre the stop gait on the measured feet at its rear touchdown (see
+    /// [`Scheduler::advance`]).
+    pub recentre_stop: bool,
 }
 
 impl Default for SchedulerConfig {
@@ -182,6 +197,8 @@ impl Default for SchedulerConfig {
             retime: true,
             max_rear_wait_s: 0.03,
             touchdown_window_s: 0.05,
+            fall_drop_m: FALL_DROP_M,
+            recentre_stop: true,
         }
     }
 }
@@ -295,6 +312,8 @@ impl ScheduleState {
 pub struct ScheduleInput {
     /// Foot-sphere centres `[front, rear]` (m).
     pub foot_m: [Vector2<f64>; 2],
+    /// Trunk (base) position `[x, z]` (m).
+    pub trunk_m: Vector2<f64>,
     /// Contact flags `[front, rear]`.
     pub contact: [bool; 2],
 }
@@ -378,6 +397,17 @@ impl Scheduler {
 
     fn ticks(&self, t_s: f64) -> i64 {
         (t_s / self.config.period_s).round() as i64
+    }
+
+    /// With a foot on the ground, the trunk more than `fall_drop_m` below the reference's.
+    fn trunk_too_low(&self, s: &ScheduleState, input: &ScheduleInput) -> bool {
+        if !(input.contact[0] || input.contact[1]) {
+            return false;
+        }
+        let seg = &s.segment;
+        let t = seg.ticks as f64 * self.config.period_s;
+        let reference_z = seg.origin_m.y + seg.playback.knot_at(t).q[a1_model::idx::Z];
+        input.trunk_m.y < reference_z - self.config.fall_drop_m
     }
 
     /// Places a segment of `kind` with its first-knot front foot centre at the
@@ -468,6 +498,10 @@ impl Scheduler {
         if s.done {
             seg.ticks += samples;
             s.hold = true;
+            if s.failure.is_none() && self.trunk_too_low(&s, input) {
+                // Fell while standing: nothing left to abandon but the claim of success.
+                s.failure = Some(Failure::TrunkTooLow);
+            }
             return Ok(s);
         }
 
@@ -528,6 +562,17 @@ impl Scheduler {
                 // came early or the reference was held waiting for it.
                 if self.config.retime && (seg.ticks < rl_ticks || seg.wait_ticks > 0) {
                     seg.ticks = rl_ticks;
+                }
+                // Coming to rest, the robot stands over the feet it has: the stop gait was
+                // anchored at the front foot, and after a short or long landing its standing
+                // reference puts the rear foot up to a landing error away from where it is
+                // (off the stone's rear edge after a short one). Centre the reference on the
+                // measured feet instead; each leg then takes half the error.
+                if self.config.recentre_stop && p.kind() == GaitKind::Stop {
+                    let k = p.knot_at(seg.ticks as f64 * period);
+                    let planned = 0.5 * (k.foot_m[0].x + k.foot_m[1].x) + seg.origin_m.x;
+                    let measured = 0.5 * (input.foot_m[0].x + input.foot_m[1].x);
+                    seg.origin_m.x += measured - planned;
                 }
             } else if self.config.retime && seg.ticks >= rl_ticks {
                 seg.wait_ticks += seg.ticks - rl_ticks;
@@ -595,8 +640,34 @@ impl Scheduler {
             }
         }
 
+        // The legs folding under the robot: stand up where it is (the stop gait's final,
+        // standing knot at the measured foothold) instead of playing on into a knee or trunk
+        // collision.
+        if s.failure.is_none() && self.trunk_too_low(&s, input) {
+            let (playback, origin_m, clamped) =
+                self.place(GaitKind::Stop, input.foot_m[0], None, p.distance_m())?;
+            let end = self.ticks(playback.duration_s());
+            s.segment = Segment {
+                playback: Arc::new(playback),
+                origin_m,
+                stone: self
+                    .stones
+                    .stone_at(input.foot_m[0].x)
+                    .unwrap_or(s.segment.stone),
+                ticks: end,
+                rear_down: true,
+                wait_ticks: 0,
+                clamped,
+            };
+            s.failure = Some(Failure::TrunkTooLow);
+            s.seq = s.seq.wrapping_add(1);
+            s.done = true;
+            s.hold = true;
+            return Ok(s);
+        }
+
         // The stop gait's end: stand.
-        if !p.ends_in_flight() && t >= p.duration_s() && seg.rear_down {
+        if !p.ends_in_flight() && t >= p.duration_s() && s.segment.rear_down {
             s.done = true;
             s.hold = true;
         }

@@ -257,6 +257,7 @@ impl Tracker {
     fn schedule_input(&self, q: &QVec, contact: [bool; 2]) -> ScheduleInput {
         ScheduleInput {
             foot_m: foot_centres(&self.model, q),
+            trunk_m: Vector2::new(q[idx::X], q[idx::Z]),
             contact,
         }
     }

@@ -101,9 +101,13 @@ fn a_missed_stone_is_detected_and_the_robot_stops() {
         .tracker_failure
         .expect("the tracker flags the missed stone");
     // The clamped 1.0 m jump brings the front feet onto the near edge of the third stone and
-    // the rear feet down short of it.
+    // the rear feet down short of it: the rear touchdown off the stone is flagged, or, first,
+    // the trunk sinking as the rear of the robot drops into the gap.
     assert!(
-        matches!(why, Failure::MissedStone | Failure::RearMissedStone),
+        matches!(
+            why,
+            Failure::MissedStone | Failure::RearMissedStone | Failure::TrunkTooLow
+        ),
         "{why:?}"
     );
     assert_eq!(r.stones_landed, 2, "{shown}");

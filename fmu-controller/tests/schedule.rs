@@ -10,7 +10,7 @@ use std::sync::Arc;
 use a1_model::PlanarModel;
 use closed_loop::{library, Course, KnownCourse};
 use fmu_controller::schedule::{
-    kind_code, kind_to_code, ScheduleInput, ScheduleState, Scheduler, SchedulerConfig,
+    kind_code, kind_to_code, Failure, ScheduleInput, ScheduleState, Scheduler, SchedulerConfig,
 };
 use fmu_controller::stones::{KnownStone, StoneMap};
 use gaits::gait::GaitKind;
@@ -35,8 +35,11 @@ fn planned_front_landing(s: &ScheduleState) -> f64 {
 /// Feet standing at the front/rear x given, on a stone top at `z` (foot centres one radius up).
 fn feet(front_x: f64, rear_x: f64, z: f64, contact: [bool; 2]) -> ScheduleInput {
     let r = PlanarModel::nominal().geometry.foot_radius_m;
+    // The trunk a leg length (0.4 m) above the stone, higher than any reference puts it: these
+    // tests are about the schedule, never about a trunk that sinks ("too low").
     ScheduleInput {
         foot_m: [Vector2::new(front_x, z + r), Vector2::new(rear_x, z + r)],
+        trunk_m: Vector2::new(0.5 * (front_x + rear_x), z + 0.4),
         contact,
     }
 }
@@ -270,4 +273,103 @@ fn a_late_rear_touchdown_holds_the_reference_for_at_most_the_wait() {
     assert!(!s.hold && s.segment.rear_down);
     s = sch.advance(&s, &both, 1).expect("double");
     assert_eq!(s.segment.ticks, 81);
+}
+
+/// The world z of the trunk in the reference at the state's gait time.
+fn reference_trunk_z(s: &ScheduleState) -> f64 {
+    let t = s.gait_time_s(MS);
+    s.segment.origin_m.y + s.segment.playback.knot_at(t).q[a1_model::idx::Z]
+}
+
+#[test]
+fn a_trunk_sinking_below_its_reference_abandons_the_jumps_and_stands() {
+    let (sch, mut s, front_only) = landed(true);
+    let drop = sch.config().fall_drop_m;
+    for _ in 0..20 {
+        s = sch.advance(&s, &front_only, 1).expect("front stance");
+    }
+    // Just within the allowed drop: the landing goes on.
+    let mut low = front_only;
+    low.trunk_m.y = reference_trunk_z(&s) - 0.9 * drop;
+    s = sch.advance(&s, &low, 1).expect("sinking");
+    assert_eq!(s.failure, None);
+    assert!(!s.done);
+    // Beyond it: abandoned, standing (done, held) where the front foot is, the MPC told.
+    let seq = s.seq;
+    low.trunk_m.y = reference_trunk_z(&s) - 1.1 * drop;
+    s = sch.advance(&s, &low, 1).expect("too low");
+    assert_eq!(s.failure, Some(Failure::TrunkTooLow));
+    assert_eq!(Failure::from_code(3), Some(Failure::TrunkTooLow));
+    assert!(s.done && s.hold && !s.finished());
+    assert_eq!(s.seq, seq + 1);
+    assert_eq!(s.segment.playback.kind(), GaitKind::Stop);
+    let front_at = s.segment.origin_m.x + s.segment.playback.first_knot().foot_m[0].x;
+    assert!((front_at - front_only.foot_m[0].x).abs() < 1e-12);
+    // In flight (no foot on the ground) a low trunk is no evidence of a fall.
+    let (sch, s, front_only) = landed(true);
+    let mut air = front_only;
+    air.contact = [false; 2];
+    air.trunk_m.y = -1.0;
+    let s = sch.advance(&s, &air, 1).expect("in the air");
+    assert_eq!(s.failure, None);
+}
+
+#[test]
+fn the_stop_gait_stands_centred_on_the_measured_feet() {
+    // One jump onto the last stone, the front feet landing 5 cm short and the rear feet
+    // 6 cm closer behind them than the gait's spacing (a short, pitched landing).
+    let lib = library();
+    let course = Course {
+        distances_m: vec![0.72],
+        ..Course::paper(false)
+    };
+    for recentre in [true, false] {
+        let config = SchedulerConfig {
+            recentre_stop: recentre,
+            ..SchedulerConfig::default()
+        };
+        let sch = Scheduler::new(
+            Arc::clone(&lib),
+            PlanarModel::nominal(),
+            course.known(),
+            config,
+        )
+        .expect("valid");
+        let stand = feet(
+            course.front_target(0),
+            course.rear_target(0),
+            0.0,
+            [true; 2],
+        );
+        let mut s = sch.initial(&stand).expect("initial");
+        s = run_until(&sch, s, &stand, 1000, |s| s.segment.ticks >= 0);
+        let t_pre = s.segment.playback.prelanding_s().expect("flight");
+        let air = feet(0.0, 0.0, 0.5, [false; 2]);
+        s = run_until(&sch, s, &air, 2000, |s| s.gait_time_s(MS) >= t_pre);
+        let x = course.front_target(1) - 0.05;
+        let rear_x = x - 0.366;
+        s = sch
+            .advance(&s, &feet(x, rear_x, 0.0, [true, false]), 1)
+            .expect("front touchdown");
+        assert_eq!(s.segment.playback.kind(), GaitKind::Stop);
+        // The rear foot lands 6 cm closer to the front than the gait's spacing.
+        let p = &s.segment.playback;
+        let at_rear_landing = p.knot_at(p.rear_landing_s().expect("a landing"));
+        let rear_x = x - at_rear_landing.foot_m[0].x + at_rear_landing.foot_m[1].x + 0.06;
+        let both = feet(x, rear_x, 0.0, [true, true]);
+        let before = s.segment.origin_m.x;
+        s = run_until(&sch, s, &both, 200, |s| s.segment.rear_down);
+        let k = s.segment.playback.knot_at(s.gait_time_s(MS));
+        let planned_mid = s.segment.origin_m.x + 0.5 * (k.foot_m[0].x + k.foot_m[1].x);
+        let measured_mid = 0.5 * (x + rear_x);
+        assert_eq!(s.failure, None, "rear foot on the stone");
+        if recentre {
+            assert!(
+                (planned_mid - measured_mid).abs() < 1e-9,
+                "{planned_mid} {measured_mid}"
+            );
+        } else {
+            assert_eq!(s.segment.origin_m.x, before);
+        }
+    }
 }

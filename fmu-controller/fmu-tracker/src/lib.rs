@@ -89,6 +89,7 @@ macro_rules! real_slot {
                 vr::SETTLE_TIME => Some(&$($m)? $p.settle_time),
                 vr::MAX_REAR_WAIT => Some(&$($m)? $p.max_rear_wait),
                 vr::TOUCHDOWN_WINDOW => Some(&$($m)? $p.touchdown_window),
+                vr::FALL_DROP => Some(&$($m)? $p.fall_drop),
                 _ => None,
             }
         }
@@ -116,6 +117,8 @@ struct Params {
     settle_time: f64,
     max_rear_wait: f64,
     touchdown_window: f64,
+    fall_drop: f64,
+    recentre_stop: bool,
 }
 
 impl Params {
@@ -136,6 +139,8 @@ impl Params {
             settle_time: 0.0,
             max_rear_wait: 0.0,
             touchdown_window: 0.0,
+            fall_drop: 0.0,
+            recentre_stop: false,
         }
     }
 
@@ -177,6 +182,8 @@ impl Params {
             retime: self.retime,
             max_rear_wait_s: self.max_rear_wait,
             touchdown_window_s: self.touchdown_window,
+            fall_drop_m: self.fall_drop,
+            recentre_stop: self.recentre_stop,
         };
         let scheduler = Scheduler::new(Arc::clone(library), PlanarModel::nominal(), stones, config)
             .map_err(|e| e.to_string())?;
@@ -638,6 +645,7 @@ impl Model for A1JumpTrackerFmu {
             vr::MPC_ENABLED => Ok(self.params.mpc_enabled),
             vr::MOTOR_PD => Ok(self.params.motor_pd),
             vr::RETIME => Ok(self.params.retime),
+            vr::RECENTRE_STOP => Ok(self.params.recentre_stop),
             vr::CONTACT_FRONT => Ok(self.inputs.contact[0]),
             vr::CONTACT_REAR => Ok(self.inputs.contact[1]),
             vr::TAU_SATURATED => Ok(self.outputs()?.saturated),
@@ -654,6 +662,7 @@ impl Model for A1JumpTrackerFmu {
             vr::MPC_ENABLED => self.params.mpc_enabled = v,
             vr::MOTOR_PD => self.params.motor_pd = v,
             vr::RETIME => self.params.retime = v,
+            vr::RECENTRE_STOP => self.params.recentre_stop = v,
             vr::CONTACT_FRONT => self.inputs.contact[0] = v,
             vr::CONTACT_REAR => self.inputs.contact[1] = v,
             _ => return Err(format!("Boolean variable {r} cannot be set")),
@@ -677,7 +686,7 @@ impl Model for A1JumpTrackerFmu {
             p.max_rear_wait,
         ]
         .iter()
-        .chain(&[p.touchdown_window])
+        .chain(&[p.touchdown_window, p.fall_drop])
         .chain(&p.stance)
         .chain(&p.swing)
         .chain(&p.cartesian)
@@ -687,6 +696,7 @@ impl Model for A1JumpTrackerFmu {
         out.bool(p.mpc_enabled);
         out.bool(p.motor_pd);
         out.bool(p.retime);
+        out.bool(p.recentre_stop);
         let i = &self.inputs;
         for v in i.q.iter().chain(&i.qd).chain(&i.force).chain(&i.force_ref) {
             out.f64(*v);
@@ -760,6 +770,7 @@ impl Model for A1JumpTrackerFmu {
         p.settle_time = d.f64()?;
         p.max_rear_wait = d.f64()?;
         p.touchdown_window = d.f64()?;
+        p.fall_drop = d.f64()?;
         for v in p
             .stance
             .iter_mut()
@@ -771,6 +782,7 @@ impl Model for A1JumpTrackerFmu {
         p.mpc_enabled = d.bool()?;
         p.motor_pd = d.bool()?;
         p.retime = d.bool()?;
+        p.recentre_stop = d.bool()?;
         let mut i = self.inputs;
         for v in
             i.q.iter_mut()

@@ -621,6 +621,15 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     if std::env::var("TRACKER_PD").is_ok() {
         cfg.motor_pd = false;
     }
+    if let Some(v) = std::env::var("FALL_DROP")
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+    {
+        cfg.scheduler.fall_drop_m = v;
+    }
+    if std::env::var("NO_RECENTRE").is_ok() {
+        cfg.scheduler.recentre_stop = false;
+    }
     if std::env::var("MPC_OFF").is_ok() {
         cfg.tracker.mpc_enabled = false;
     }
