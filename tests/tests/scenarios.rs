@@ -178,3 +178,42 @@ fn the_box_experiment_lands_with_actuation_latency() {
         );
     }
 }
+
+/// How many stones a course may have is the bound FMUs' to say (their `stone[*]` arrays),
+/// not a constant of the master or the task: a course of 40 jumps, beyond the 32 stones the
+/// packaged A1Plant holds, is refused where its parameters are applied, naming the scenario
+/// line, the course section and the first missing variable.
+#[test]
+fn a_course_beyond_the_plants_stone_arrays_is_refused_naming_the_variable() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let scenario = dir.path().join("long.toml");
+    let system = workspace_root().join("scenarios/a1_jumping");
+    let distances = vec!["0.7"; 40].join(", ");
+    std::fs::write(
+        &scenario,
+        format!(
+            "system = {:?}\nstop_time = 0.01\n\n[course]\ndistances = [{distances}]\n",
+            system.display().to_string()
+        ),
+    )
+    .expect("write the scenario");
+    let overrides = Overrides {
+        stop_time: None,
+        replace: jumping_fmus(),
+        set: vec![],
+    };
+    let loaded = load(&scenario, &overrides, orchestrator::TASKS);
+    let options = RunOptions {
+        output: dir.path().join("out"),
+        real_time: None,
+        fmu_logging: false,
+    };
+    let e = match loaded.map(|l| execute(&l, &options, &mut |_, _| {}).map(|_| ())) {
+        Ok(Ok(())) => panic!("a 41-stone course was run"),
+        Ok(Err(e)) => e.to_string(),
+        Err(e) => e.to_string(),
+    };
+    assert!(e.contains("long.toml:4 (course)"), "{e}");
+    assert!(e.contains("Plant.stone[32].x"), "{e}");
+    assert!(!e.contains("stone[31].x"), "stones 0..=31 fit: {e}");
+}

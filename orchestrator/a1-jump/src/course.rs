@@ -17,16 +17,9 @@
 //! with the course stone each piece belongs to, which maps the plant's stone index (its
 //! `stone_*` outputs) back to the course's.
 
-/// One stone: where it starts, how long it is, and the height of its top (m).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Stone {
-    /// Back edge, world x (m).
-    pub x: f64,
-    /// Length along x (m).
-    pub length: f64,
-    /// Top, relative to the first stone's top (m).
-    pub height: f64,
-}
+/// One stone, the type the plant's terrain and the controller's map share: its back edge
+/// `x_start_m`, `length_m`, and `top_z_m`, here relative to the first stone's top.
+pub use a1_model::terrain::Stone;
 
 /// A box on a stone, the plant's only (m): it starts at `x`, and its top is `height` above
 /// the top of the stone it stands on.
@@ -60,16 +53,14 @@ pub struct Course {
 }
 
 /// Default stone length (m), from the issue's course description.
-pub const STONE_LENGTH: f64 = 0.5;
+pub const STONE_LENGTH: f64 = a1_model::terrain::STONE_LENGTH_M;
 /// Default length of the first and last stones (m).
-pub const END_STONE_LENGTH: f64 = 1.0;
+pub const END_STONE_LENGTH: f64 = a1_model::terrain::END_STONE_LENGTH_M;
 /// Front-to-rear foot distance in the standing pose: the A1's hip spacing (2 × 0.183 m),
 /// the feet standing under the hips.
-pub const FOOT_SPACING: f64 = 0.366;
+pub const FOOT_SPACING: f64 = a1_model::terrain::FOOT_SPACING_M;
 /// Shortest plant stone a block leaves beside it (m); shorter slivers are dropped.
 const MIN_PIECE: f64 = 1e-6;
-/// How many stones the plant's parameter arrays hold (issue 3: "capacity at least 32").
-pub const STONE_CAPACITY: usize = 32;
 
 impl Course {
     /// The number of jumps (= landing stones).
@@ -81,13 +72,6 @@ impl Course {
     pub fn check(&self) -> Result<(), String> {
         if self.distances.is_empty() {
             return Err("distances: a course needs at least one jump".into());
-        }
-        if self.distances.len() + 1 > STONE_CAPACITY {
-            return Err(format!(
-                "distances: {} jumps need {} stones, more than the plant's {STONE_CAPACITY}",
-                self.distances.len(),
-                self.distances.len() + 1
-            ));
         }
         if !self.heights.is_empty() && self.heights.len() != self.distances.len() {
             return Err(format!(
@@ -157,7 +141,7 @@ impl Course {
             previous_end = b.x + b.length;
             if !stones
                 .iter()
-                .any(|s| b.x >= s.x && b.x + b.length <= s.x + s.length)
+                .any(|s| b.x >= s.x_start_m && b.x + b.length <= s.x_end_m())
             {
                 return Err(format!(
                     "blocks[{i}]: [{}, {}] m does not lie on a single stone",
@@ -166,13 +150,8 @@ impl Course {
                 ));
             }
         }
-        let pieces = self.plant_stones().0.len();
-        if pieces > STONE_CAPACITY {
-            return Err(format!(
-                "blocks: the course's stones split into {pieces} plant stones, more than the \
-                 plant's {STONE_CAPACITY}"
-            ));
-        }
+        // How many stones the FMUs hold is theirs to say: a course beyond the bound FMU's
+        // `stone[*]` arrays fails where its parameters are applied, naming the variable.
         Ok(())
     }
 
@@ -182,8 +161,8 @@ impl Course {
         let mut pieces = Vec::new();
         let mut owner = Vec::new();
         for (i, s) in self.stones().into_iter().enumerate() {
-            let end = s.x + s.length;
-            let mut x = s.x;
+            let end = s.x_end_m();
+            let mut x = s.x_start_m;
             let mut push = |x0: f64, x1: f64, height: f64| {
                 // A sliver left by rounding (a block flush with a stone's edge) is no
                 // terrain.
@@ -194,24 +173,20 @@ impl Course {
                     while x0 + length > x1 {
                         length = f64::from_bits(length.to_bits() - 1);
                     }
-                    pieces.push(Stone {
-                        x: x0,
-                        length,
-                        height,
-                    });
+                    pieces.push(Stone::new(x0, length, height));
                     owner.push(i);
                 }
             };
             for b in self
                 .blocks
                 .iter()
-                .filter(|b| b.x >= s.x && b.x + b.length <= end)
+                .filter(|b| b.x >= s.x_start_m && b.x + b.length <= end)
             {
-                push(x, b.x, s.height);
-                push(b.x, b.x + b.length, s.height + b.height);
+                push(x, b.x, s.top_z_m);
+                push(b.x, b.x + b.length, s.top_z_m + b.height);
                 x = b.x + b.length;
             }
-            push(x, end, s.height);
+            push(x, end, s.top_z_m);
         }
         (pieces, owner)
     }
@@ -256,7 +231,7 @@ impl Course {
                 } else {
                     (c - half, self.stone_length)
                 };
-                Stone { x, length, height }
+                Stone::new(x, length, height)
             })
             .collect()
     }
@@ -269,9 +244,9 @@ pub fn plant_stone_parameters(stones: &[Stone]) -> Vec<(String, fmi_master::Lite
     use fmi_master::Literal;
     let mut p = vec![("stone_count".to_string(), Literal::Int(stones.len() as i64))];
     for (i, s) in stones.iter().enumerate() {
-        p.push((format!("stone[{i}].x"), Literal::Float(s.x)));
-        p.push((format!("stone[{i}].length"), Literal::Float(s.length)));
-        p.push((format!("stone[{i}].height"), Literal::Float(s.height)));
+        p.push((format!("stone[{i}].x"), Literal::Float(s.x_start_m)));
+        p.push((format!("stone[{i}].length"), Literal::Float(s.length_m)));
+        p.push((format!("stone[{i}].height"), Literal::Float(s.top_z_m)));
     }
     p
 }
@@ -291,8 +266,8 @@ pub fn known_stone_parameters(
         ("landing_zone".to_string(), Literal::Float(stone_length)),
     ];
     for (i, s) in stones.iter().enumerate() {
-        p.push((format!("stone[{i}].x"), Literal::Float(s.x)));
-        p.push((format!("stone[{i}].length"), Literal::Float(s.length)));
+        p.push((format!("stone[{i}].x"), Literal::Float(s.x_start_m)));
+        p.push((format!("stone[{i}].length"), Literal::Float(s.length_m)));
     }
     p
 }
@@ -342,10 +317,10 @@ mod tests {
         assert_eq!(pieces.len(), 12);
         assert_eq!(&owner[..3], &[0, 0, 1]);
         assert_eq!(owner[11], 10);
-        assert!((pieces[0].x - -0.75).abs() < 1e-15);
-        assert!(pieces[0].x + pieces[0].length <= 0.1);
-        assert_eq!((pieces[1].x, pieces[1].height), (0.1, 0.05));
-        assert!(pieces[1].x + pieces[1].length <= 0.25);
+        assert!((pieces[0].x_start_m - -0.75).abs() < 1e-15);
+        assert!(pieces[0].x_end_m() <= 0.1);
+        assert_eq!((pieces[1].x_start_m, pieces[1].top_z_m), (0.1, 0.05));
+        assert!(pieces[1].x_end_m() <= 0.25);
         assert_eq!(pieces[2], c.stones()[1]);
         // The controller's map is unchanged.
         assert_eq!(c.stones(), paper().stones());
@@ -353,7 +328,7 @@ mod tests {
         c.blocks[0].x = 0.0;
         c.blocks[0].length = 0.1;
         assert_eq!(c.plant_stones().0.len(), 13);
-        assert_eq!(c.plant_stones().0[2].height, 0.0);
+        assert_eq!(c.plant_stones().0[2].top_z_m, 0.0);
     }
 
     #[test]
@@ -368,10 +343,6 @@ mod tests {
         assert!(c.check().unwrap_err().starts_with("blocks[1].x"));
         c.blocks = vec![block(f64::NAN, 0.1, 0.05)];
         assert!(c.check().unwrap_err().starts_with("blocks[0].x"));
-        c.blocks = (0..12)
-            .map(|i| block(-0.7 + 0.08 * f64::from(i), 0.02, 0.05))
-            .collect();
-        assert!(c.check().unwrap_err().contains("32"));
     }
 
     #[test]
@@ -385,17 +356,17 @@ mod tests {
         // Middle stones are centred on their targets.
         for i in 1..10 {
             let s = stones[i];
-            assert!((s.x + s.length / 2.0 - centres[i]).abs() < 1e-12);
-            assert_eq!(s.length, 0.5);
+            assert!((s.x_start_m + s.length_m / 2.0 - centres[i]).abs() < 1e-12);
+            assert_eq!(s.length_m, 0.5);
         }
         // The end stones are longer, outwards.
-        assert!((stones[0].x - (0.25 - 1.0)).abs() < 1e-12);
-        assert_eq!(stones[0].length, 1.0);
-        assert!((stones[10].x - (7.38 - 0.25)).abs() < 1e-12);
-        assert_eq!(stones[10].length, 1.0);
+        assert!((stones[0].x_start_m - (0.25 - 1.0)).abs() < 1e-12);
+        assert_eq!(stones[0].length_m, 1.0);
+        assert!((stones[10].x_start_m - (7.38 - 0.25)).abs() < 1e-12);
+        assert_eq!(stones[10].length_m, 1.0);
         // Gaps are distance - stone length, never overlaps.
         for i in 0..10 {
-            let gap = stones[i + 1].x - (stones[i].x + stones[i].length);
+            let gap = stones[i + 1].x_start_m - stones[i].x_end_m();
             assert!((gap - (c.distances[i] - 0.5)).abs() < 1e-12);
         }
     }
@@ -409,9 +380,9 @@ mod tests {
             .collect();
         c.check().unwrap();
         let s = c.stones();
-        assert_eq!(s[0].height, 0.0);
-        assert_eq!(s[1].height, -0.04);
-        assert_eq!(s[3].height, 0.05);
+        assert_eq!(s[0].top_z_m, 0.0);
+        assert_eq!(s[1].top_z_m, -0.04);
+        assert_eq!(s[3].top_z_m, 0.05);
     }
 
     #[test]
@@ -435,8 +406,5 @@ mod tests {
         let mut c = paper();
         c.distances[2] = 0.4;
         assert!(c.check().unwrap_err().starts_with("distances[2]"));
-        let mut c = paper();
-        c.distances = vec![0.7; 40];
-        assert!(c.check().unwrap_err().contains("32"));
     }
 }
