@@ -194,22 +194,28 @@ fn a_jump_beyond_the_library_is_clamped_and_flagged() {
     assert_eq!(s.segment.playback.distance_m(), max);
 }
 
-/// A scheduler at the front touchdown of a periodic gait (gait time 0).
-fn landed(retime: bool) -> (Scheduler, ScheduleState, ScheduleInput) {
-    let lib = library();
-    let course = Course::paper(false);
-    let sch = scheduler(&lib, course.known(), retime);
+/// Standing on stone 0 with the feet on their targets, through the start gait's settling and
+/// its flight, to the start of its pre-landing configuration.
+fn to_first_prelanding(sch: &Scheduler, course: &Course) -> ScheduleState {
     let stand = feet(
         course.front_target(0),
         course.rear_target(0),
         0.0,
         [true; 2],
     );
-    let mut s = sch.initial(&stand).expect("initial");
-    s = run_until(&sch, s, &stand, 1000, |s| s.segment.ticks >= 0);
+    let s = sch.initial(&stand).expect("initial");
+    let s = run_until(sch, s, &stand, 1000, |s| s.segment.ticks >= 0);
     let t_pre = s.segment.playback.prelanding_s().expect("flight");
     let air = feet(0.0, 0.0, 0.5, [false; 2]);
-    s = run_until(&sch, s, &air, 2000, |s| s.gait_time_s(MS) >= t_pre);
+    run_until(sch, s, &air, 2000, |s| s.gait_time_s(MS) >= t_pre)
+}
+
+/// A scheduler at the front touchdown of a periodic gait (gait time 0).
+fn landed(retime: bool) -> (Scheduler, ScheduleState, ScheduleInput) {
+    let lib = library();
+    let course = Course::paper(false);
+    let sch = scheduler(&lib, course.known(), retime);
+    let mut s = to_first_prelanding(&sch, &course);
     let x = course.front_target(1);
     let front_only = feet(x, x - 0.366, 0.0, [true, false]);
     s = sch.advance(&s, &front_only, 1).expect("touchdown");
@@ -335,17 +341,7 @@ fn the_stop_gait_stands_centred_on_the_measured_feet() {
             config,
         )
         .expect("valid");
-        let stand = feet(
-            course.front_target(0),
-            course.rear_target(0),
-            0.0,
-            [true; 2],
-        );
-        let mut s = sch.initial(&stand).expect("initial");
-        s = run_until(&sch, s, &stand, 1000, |s| s.segment.ticks >= 0);
-        let t_pre = s.segment.playback.prelanding_s().expect("flight");
-        let air = feet(0.0, 0.0, 0.5, [false; 2]);
-        s = run_until(&sch, s, &air, 2000, |s| s.gait_time_s(MS) >= t_pre);
+        let mut s = to_first_prelanding(&sch, &course);
         let x = course.front_target(1) - 0.05;
         let rear_x = x - 0.366;
         s = sch
