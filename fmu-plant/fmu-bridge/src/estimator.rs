@@ -1,0 +1,373 @@
+//! State estimation from what a real A1 reports: joint encoders, an IMU and foot force sensors.
+//!
+//! **Choice.** The linear Kalman filter of the MIT Cheetah 3 state estimator (G. Bledt, M. J.
+//! Powell, B. Katz, J. Di Carlo, P. M. Wensing, S. Kim, "MIT Cheetah 3: Design and Control of a
+//! Robust, Dynamic Quadruped Robot", IROS 2018, Sec. VI), reduced to the sagittal plane. The
+//! orientation comes from the IMU and is taken as known; with it the problem is linear, so
+//! the filter is exact-Gaussian, has no linearization point to diverge from, and costs one
+//! 10×10 solve per millisecond. A contact-aided invariant EKF (Hartley et al. 2018) would also
+//! estimate the orientation, which the A1's IMU already delivers, and needs the bias states to
+//! pay off; for a 15 s run on a level course the linear filter is the simpler, testable choice.
+//!
+//! State `x = [p_x, p_z, v_x, v_z, f1_x, f1_z, f2_x, f2_z]` in the world frame: the trunk
+//! origin, its velocity and the two sagittal feet (sphere centres).
+//!
+//! - **Predict** with the accelerometer: `a = R(θ) a_imu + g`, `p += v dt + a dt²/2`,
+//!   `v += a dt`; feet constant. Process noise `Q = diag(σ_p², σ_p², σ_a², σ_a², σ_f², …) dt`,
+//!   the feet's inflated by `(1 + (1 − w) k_swing)` where `w ∈ [0, 1]` is the foot's contact
+//!   confidence, so a swinging foot's state follows its measurement freely.
+//! - **Update**, per foot: the foot relative to the trunk from leg kinematics,
+//!   `f_i − p = R(θ) r_i(q)` (noise `σ_r`); the trunk velocity from the foot not slipping,
+//!   `v = −d/dt (R r_i)` (noise `σ_v`); and, where the bridge knows the stone under the foot,
+//!   its height, `f_i,z = top + r_foot` (noise `σ_h`, off when `σ_h = 0`). All noises are
+//!   inflated by `(1 + (1 − w) k_swing)` as above, which is how the Cheetah 3 filter blends
+//!   feet in and out of contact without switching its structure.
+//!
+//! Contact is a Schmitt trigger on the foot force sensors: on above `force_on`, off below
+//! `force_off`; the confidence `w` ramps linearly from 0 at `force_off` to 1 at `force_on`
+//! (and is 0 while the trigger is off).
+
+use a1_model::{FootState, Leg, PlanarModel, Poses, QVec, Twists};
+use nalgebra::{SMatrix, SVector};
+
+/// Stones the estimator knows (`[x_start, length, top_z]`, m).
+pub type StoneMap = Vec<[f64; 3]>;
+
+/// Noise and contact settings (SI units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EstimatorParams {
+    /// Position process noise σ_p (m/√s).
+    pub position_process_noise: f64,
+    /// Accelerometer (velocity process) noise σ_a (m/s²·√s).
+    pub accel_noise: f64,
+    /// Foot process noise in stance σ_f (m/√s).
+    pub foot_process_noise: f64,
+    /// Leg-kinematics foot position noise σ_r (m).
+    pub kinematics_position_noise: f64,
+    /// Leg-kinematics velocity noise σ_v (m/s).
+    pub kinematics_velocity_noise: f64,
+    /// Stance-foot height noise σ_h (m); 0 turns the height measurement off.
+    pub foot_height_noise: f64,
+    /// Inflation of a swinging foot's noises `k_swing` (1).
+    pub swing_inflation: f64,
+    /// Contact on above this normal force per sagittal foot pair (N).
+    pub force_on_n: f64,
+    /// Contact off below this (N).
+    pub force_off_n: f64,
+}
+
+impl Default for EstimatorParams {
+    /// The values the XML gives (tuned on a recorded Case I trajectory; see the test
+    /// `filter_tracks_a_recorded_case_i_start_within_its_bounds`).
+    fn default() -> Self {
+        Self {
+            position_process_noise: 0.002,
+            accel_noise: 0.5,
+            foot_process_noise: 0.002,
+            kinematics_position_noise: 0.003,
+            kinematics_velocity_noise: 0.05,
+            foot_height_noise: 0.005,
+            swing_inflation: 1e4,
+            force_on_n: 40.0,
+            force_off_n: 15.0,
+        }
+    }
+}
+
+/// Contact from foot force: thresholds with hysteresis, and a confidence.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ContactDetector {
+    /// Current state `[front, rear]`.
+    pub contact: [bool; 2],
+    /// Confidence `[front, rear]` in [0, 1].
+    pub confidence: [f64; 2],
+}
+
+impl ContactDetector {
+    /// Updates from the normal force of each sagittal foot pair (N).
+    pub fn update(&mut self, force_n: [f64; 2], on_n: f64, off_n: f64) {
+        for l in 0..2 {
+            let f = force_n[l];
+            if self.contact[l] {
+                if f < off_n {
+                    self.contact[l] = false;
+                }
+            } else if f > on_n {
+                self.contact[l] = true;
+            }
+            self.confidence[l] = if self.contact[l] {
+                ((f - off_n) / (on_n - off_n)).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+        }
+    }
+}
+
+/// What one state packet gives the estimator, already planar.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Measurement {
+    /// Time since the previous measurement (s), from the robot's clock.
+    pub dt_s: f64,
+    /// Trunk pitch (rad, positive nose down).
+    pub pitch_rad: f64,
+    /// Pitch rate (rad/s).
+    pub pitch_rate_rad_s: f64,
+    /// Specific force in the trunk frame `(x, z)` (m/s²).
+    pub accel_body_m_s2: [f64; 2],
+    /// `[front hip, front knee, rear hip, rear knee]` (rad).
+    pub joint_angles_rad: [f64; 4],
+    /// Joint rates (rad/s).
+    pub joint_rates_rad_s: [f64; 4],
+    /// Normal force per sagittal foot pair `[front, rear]` (N).
+    pub foot_force_n: [f64; 2],
+}
+
+const N: usize = 8;
+const M: usize = 10;
+
+/// The filter.
+#[derive(Clone, Debug)]
+pub struct Estimator {
+    params: EstimatorParams,
+    model: PlanarModel,
+    stones: StoneMap,
+    x: SVector<f64, N>,
+    p: SMatrix<f64, N, N>,
+    /// Contact detection.
+    pub contact: ContactDetector,
+    initialized: bool,
+    /// Foot positions relative to the trunk, world frame, of the last measurement.
+    rel_feet: [[f64; 2]; 2],
+    rel_feet_vel: [[f64; 2]; 2],
+}
+
+/// The estimate.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Estimate {
+    /// Trunk origin (m).
+    pub base_position_m: [f64; 2],
+    /// Its velocity (m/s).
+    pub base_velocity_m_s: [f64; 2],
+    /// Feet `[front, rear]` (m): the trunk estimate plus the leg kinematics.
+    pub foot_positions_m: [[f64; 2]; 2],
+    /// Their velocities (m/s).
+    pub foot_velocities_m_s: [[f64; 2]; 2],
+    /// Standard deviations of `[p_x, p_z, v_x, v_z]` (m, m/s).
+    pub std: [f64; 4],
+}
+
+fn rotate(theta: f64, v: [f64; 2]) -> [f64; 2] {
+    let (s, c) = theta.sin_cos();
+    let r = a1_model::planar::rotate(c, s, nalgebra::Vector2::new(v[0], v[1]));
+    [r.x, r.y]
+}
+
+impl Estimator {
+    /// A filter for `model` with the stones it knows; it starts at the first measurement, with
+    /// the feet on `start_stone` and the trunk at `start_x` (None: feet centred on the stone).
+    pub fn new(params: EstimatorParams, model: PlanarModel, stones: StoneMap) -> Self {
+        Self {
+            params,
+            model,
+            stones,
+            x: SVector::zeros(),
+            p: SMatrix::identity(),
+            contact: ContactDetector::default(),
+            initialized: false,
+            rel_feet: [[0.0; 2]; 2],
+            rel_feet_vel: [[0.0; 2]; 2],
+        }
+    }
+
+    /// Whether a measurement has initialized the filter.
+    pub fn is_initialized(&self) -> bool {
+        self.initialized
+    }
+
+    /// The top of the stone under `x` (m), if the map has one there.
+    fn stone_top(&self, x: f64) -> Option<f64> {
+        self.stones
+            .iter()
+            .find(|s| x >= s[0] && x <= s[0] + s[1])
+            .map(|s| s[2])
+    }
+
+    fn kinematics(&mut self, m: &Measurement) {
+        let j = m.joint_angles_rad;
+        let dj = m.joint_rates_rad_s;
+        let q = QVec::from([0.0, 0.0, m.pitch_rad, j[0], j[1], j[2], j[3]]);
+        let qd = QVec::from([0.0, 0.0, m.pitch_rate_rad_s, dj[0], dj[1], dj[2], dj[3]]);
+        let poses = Poses::new(&self.model, &q);
+        let twists = Twists::new(&self.model, &poses, &qd);
+        for leg in Leg::ALL {
+            let f = FootState::new(&self.model, &poses, &twists, leg);
+            self.rel_feet[leg.index()] = [f.position.x, f.position.y];
+            self.rel_feet_vel[leg.index()] = [f.velocity.x, f.velocity.y];
+        }
+    }
+
+    /// Starts the filter: trunk at `x0` (m), the lower foot on the stone under it.
+    fn initialize(&mut self, x0: Option<f64>) {
+        let r = self.model.geometry.foot_radius_m;
+        let first = self.stones.first().copied().unwrap_or([-1.0, 2.0, 0.0]);
+        let px = x0.unwrap_or_else(|| {
+            first[0] + 0.5 * first[1] - 0.5 * (self.rel_feet[0][0] + self.rel_feet[1][0])
+        });
+        let lowest = self.rel_feet[0][1].min(self.rel_feet[1][1]);
+        let pz = first[2] + r - lowest;
+        self.x = SVector::from([
+            px,
+            pz,
+            0.0,
+            0.0,
+            px + self.rel_feet[0][0],
+            pz + self.rel_feet[0][1],
+            px + self.rel_feet[1][0],
+            pz + self.rel_feet[1][1],
+        ]);
+        // 5 mm on the start pose, 5 cm/s on the velocity.
+        self.p = SMatrix::from_diagonal(&SVector::from([
+            2.5e-5, 2.5e-5, 2.5e-3, 2.5e-3, 2.5e-5, 2.5e-5, 2.5e-5, 2.5e-5,
+        ]));
+        self.initialized = true;
+    }
+
+    /// One measurement: predict over `dt_s`, then update. `start_x` is used by the first one.
+    pub fn update(&mut self, m: &Measurement, start_x: Option<f64>) {
+        let pr = self.params;
+        self.contact
+            .update(m.foot_force_n, pr.force_on_n, pr.force_off_n);
+        self.kinematics(m);
+        if !self.initialized {
+            self.initialize(start_x);
+            return;
+        }
+        let dt = m.dt_s.clamp(0.0, 0.05);
+        // Predict.
+        let g = self.model.gravity_m_s2;
+        let a_w = rotate(m.pitch_rad, m.accel_body_m_s2);
+        let a = [a_w[0], a_w[1] - g];
+        let mut f = SMatrix::<f64, N, N>::identity();
+        f[(0, 2)] = dt;
+        f[(1, 3)] = dt;
+        for k in 0..2 {
+            self.x[k] += self.x[k + 2] * dt + 0.5 * a[k] * dt * dt;
+            self.x[k + 2] += a[k] * dt;
+        }
+        let w = self.contact.confidence;
+        let infl = |l: usize| 1.0 + (1.0 - w[l]) * pr.swing_inflation;
+        let mut q = SVector::<f64, N>::zeros();
+        q[0] = pr.position_process_noise.powi(2);
+        q[1] = q[0];
+        q[2] = pr.accel_noise.powi(2);
+        q[3] = q[2];
+        for l in 0..2 {
+            let v = pr.foot_process_noise.powi(2) * infl(l);
+            q[4 + 2 * l] = v;
+            q[5 + 2 * l] = v;
+        }
+        self.p = f * self.p * f.transpose() + SMatrix::from_diagonal(&(q * dt.max(1e-4)));
+
+        // Update.
+        let mut h = SMatrix::<f64, M, N>::zeros();
+        let mut y = SVector::<f64, M>::zeros();
+        let mut r = SVector::<f64, M>::zeros();
+        let big = 1e6; // an unused row: no information
+        for l in 0..2 {
+            let rel = self.rel_feet[l];
+            let rel_v = self.rel_feet_vel[l];
+            for k in 0..2 {
+                // f_l - p = rel
+                let row = 2 * l + k;
+                h[(row, k)] = -1.0;
+                h[(row, 4 + 2 * l + k)] = 1.0;
+                y[row] = rel[k];
+                r[row] = pr.kinematics_position_noise.powi(2) * infl(l);
+                // v = -rel_v
+                let row = 4 + 2 * l + k;
+                h[(row, 2 + k)] = 1.0;
+                y[row] = -rel_v[k];
+                r[row] = pr.kinematics_velocity_noise.powi(2) * infl(l);
+            }
+            let row = 8 + l;
+            h[(row, 5 + 2 * l)] = 1.0;
+            let top = self.stone_top(self.x[4 + 2 * l]);
+            match top {
+                Some(top) if pr.foot_height_noise > 0.0 => {
+                    y[row] = top + self.model.geometry.foot_radius_m;
+                    r[row] = pr.foot_height_noise.powi(2) * infl(l);
+                }
+                _ => {
+                    y[row] = self.x[5 + 2 * l];
+                    r[row] = big;
+                }
+            }
+        }
+        let s = h * self.p * h.transpose() + SMatrix::from_diagonal(&r);
+        let Some(chol) = s.cholesky() else {
+            return; // not positive definite: skip the update, keep the prediction
+        };
+        let pht = self.p * h.transpose();
+        let k = chol.solve(&pht.transpose()).transpose();
+        let innovation = y - h * self.x;
+        self.x += k * innovation;
+        let i_kh = SMatrix::<f64, N, N>::identity() - k * h;
+        // Joseph form: stays symmetric positive semi-definite.
+        self.p = i_kh * self.p * i_kh.transpose()
+            + k * SMatrix::<f64, M, M>::from_diagonal(&r) * k.transpose();
+    }
+
+    /// The current estimate.
+    pub fn estimate(&self) -> Estimate {
+        let p = [self.x[0], self.x[1]];
+        let v = [self.x[2], self.x[3]];
+        let mut e = Estimate {
+            base_position_m: p,
+            base_velocity_m_s: v,
+            std: [0, 1, 2, 3].map(|k| self.p[(k, k)].max(0.0).sqrt()),
+            ..Estimate::default()
+        };
+        for l in 0..2 {
+            for k in 0..2 {
+                e.foot_positions_m[l][k] = p[k] + self.rel_feet[l][k];
+                e.foot_velocities_m_s[l][k] = v[k] + self.rel_feet_vel[l][k];
+            }
+        }
+        e
+    }
+}
+
+impl Estimator {
+    /// The filter's state as numbers (mean, covariance, contact, initialized), for FMU states.
+    pub fn snapshot(&self) -> Vec<f64> {
+        let mut v: Vec<f64> = self.x.iter().copied().collect();
+        v.extend(self.p.iter().copied());
+        for l in 0..2 {
+            v.push(f64::from(u8::from(self.contact.contact[l])));
+            v.push(self.contact.confidence[l]);
+        }
+        v.push(f64::from(u8::from(self.initialized)));
+        v
+    }
+
+    /// Length of [`Estimator::snapshot`].
+    pub const SNAPSHOT_LEN: usize = N + N * N + 4 + 1;
+
+    /// Restores [`Estimator::snapshot`]; `false` (and nothing changed) if `v` has the wrong
+    /// length.
+    pub fn restore(&mut self, v: &[f64]) -> bool {
+        if v.len() != Self::SNAPSHOT_LEN {
+            return false;
+        }
+        self.x = SVector::from_iterator(v[..N].iter().copied());
+        self.p = SMatrix::from_iterator(v[N..N + N * N].iter().copied());
+        let c = &v[N + N * N..];
+        for l in 0..2 {
+            self.contact.contact[l] = c[2 * l] != 0.0;
+            self.contact.confidence[l] = c[2 * l + 1];
+        }
+        self.initialized = c[4] != 0.0;
+        true
+    }
+}
