@@ -21,7 +21,15 @@
 //!   `v = −d/dt (R r_i)` (noise `σ_v`); and, where the bridge knows the stone under the foot,
 //!   its height, `f_i,z = top + r_foot` (noise `σ_h`, off when `σ_h = 0`). All noises are
 //!   inflated by `(1 + (1 − w) k_swing)` as above, which is how the Cheetah 3 filter blends
-//!   feet in and out of contact without switching its structure.
+//!   feet in and out of contact without switching its structure; a foot out of contact
+//!   (`w = 0`) contributes no measurement at all (measured: even inflated by 10⁴, 300 flight
+//!   measurements of a swinging foot's velocity bias the trunk velocity by ~1 m/s).
+//!
+//! - **Slip gate** (an addition to the Cheetah 3 filter): a stance foot's velocity
+//!   measurement whose normalized innovation exceeds `velocity_gate` standard deviations is
+//!   dropped for that step. Measured on the recorded hop of `tests/on_plant.rs`: a foot slipping
+//!   at lift-off (1–2.7 m/s while its sensor still reads 60 N) otherwise drags the take-off
+//!   velocity 0.4 m/s off, which the flight then integrates.
 //!
 //! Contact is a Schmitt trigger on the foot force sensors: on above `force_on`, off below
 //! `force_off`; the confidence `w` ramps linearly from 0 at `force_off` to 1 at `force_on`
@@ -50,6 +58,10 @@ pub struct EstimatorParams {
     pub foot_height_noise: f64,
     /// Inflation of a swinging foot's noises `k_swing` (1).
     pub swing_inflation: f64,
+    /// Gate of a stance foot's velocity measurement (in standard deviations of its
+    /// innovation): a foot whose kinematic velocity disagrees more is slipping and is not
+    /// used this step; 0 turns the gate off.
+    pub velocity_gate: f64,
     /// Contact on above this normal force per sagittal foot pair (N).
     pub force_on_n: f64,
     /// Contact off below this (N).
@@ -68,6 +80,7 @@ impl Default for EstimatorParams {
             kinematics_velocity_noise: 0.05,
             foot_height_noise: 0.005,
             swing_inflation: 1e4,
+            velocity_gate: 3.0,
             force_on_n: 40.0,
             force_off_n: 15.0,
         }
@@ -137,6 +150,8 @@ pub struct Estimator {
     /// Contact detection.
     pub contact: ContactDetector,
     initialized: bool,
+    /// Velocity measurements refused by the slip gate.
+    pub gated: u64,
     /// Foot positions relative to the trunk, world frame, of the last measurement.
     rel_feet: [[f64; 2]; 2],
     rel_feet_vel: [[f64; 2]; 2],
@@ -175,6 +190,7 @@ impl Estimator {
             p: SMatrix::identity(),
             contact: ContactDetector::default(),
             initialized: false,
+            gated: 0,
             rel_feet: [[0.0; 2]; 2],
             rel_feet_vel: [[0.0; 2]; 2],
         }
@@ -273,13 +289,20 @@ impl Estimator {
         let mut h = SMatrix::<f64, M, N>::zeros();
         let mut y = SVector::<f64, M>::zeros();
         let mut r = SVector::<f64, M>::zeros();
-        let big = 1e6; // an unused row: no information
+        let big = 1e12; // an empty row (H = 0): its variance only keeps S invertible
         for l in 0..2 {
             let rel = self.rel_feet[l];
             let rel_v = self.rel_feet_vel[l];
+            // A foot out of contact says nothing about the trunk: its rows stay empty.
+            let used = w[l] > 0.0;
             for k in 0..2 {
                 // f_l - p = rel
                 let row = 2 * l + k;
+                if !used {
+                    r[row] = big;
+                    r[row + 4] = big;
+                    continue;
+                }
                 h[(row, k)] = -1.0;
                 h[(row, 4 + 2 * l + k)] = 1.0;
                 y[row] = rel[k];
@@ -291,16 +314,35 @@ impl Estimator {
                 r[row] = pr.kinematics_velocity_noise.powi(2) * infl(l);
             }
             let row = 8 + l;
-            h[(row, 5 + 2 * l)] = 1.0;
             let top = self.stone_top(self.x[4 + 2 * l]);
             match top {
-                Some(top) if pr.foot_height_noise > 0.0 => {
+                Some(top) if used && pr.foot_height_noise > 0.0 => {
+                    h[(row, 5 + 2 * l)] = 1.0;
                     y[row] = top + self.model.geometry.foot_radius_m;
                     r[row] = pr.foot_height_noise.powi(2) * infl(l);
                 }
-                _ => {
-                    y[row] = self.x[5 + 2 * l];
-                    r[row] = big;
+                _ => r[row] = big,
+            }
+        }
+        // Slip gate: a stance foot whose velocity innovation is beyond the gate is not used.
+        if pr.velocity_gate > 0.0 {
+            for l in 0..2 {
+                if r[4 + 2 * l] >= big {
+                    continue;
+                }
+                let mut d2 = 0.0;
+                for k in 0..2 {
+                    let row = 4 + 2 * l + k;
+                    let innov = y[row] - self.x[2 + k];
+                    d2 += innov * innov / (self.p[(2 + k, 2 + k)] + r[row]);
+                }
+                if d2 > pr.velocity_gate * pr.velocity_gate {
+                    self.gated += 1;
+                    for k in 0..2 {
+                        let row = 4 + 2 * l + k;
+                        h[(row, 2 + k)] = 0.0;
+                        r[row] = big;
+                    }
                 }
             }
         }

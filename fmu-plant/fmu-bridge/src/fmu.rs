@@ -158,6 +158,7 @@ impl A1BridgeFmu {
                 kinematics_velocity_noise: self.p(vr::KF_VELOCITY_NOISE),
                 foot_height_noise: self.p(vr::KF_FOOT_HEIGHT_NOISE),
                 swing_inflation: self.p(vr::KF_SWING_INFLATION),
+                velocity_gate: self.p(vr::KF_VELOCITY_GATE),
                 force_on_n: on,
                 force_off_n: off,
             },

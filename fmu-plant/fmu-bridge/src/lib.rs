@@ -10,6 +10,7 @@
 //! - [`mapping`]: four planar joint pairs ↔ twelve motors, abduction held at 0;
 //! - [`estimator`]: the Cheetah 3 linear Kalman filter (IMU + stance-leg kinematics) and
 //!   contact from foot force with hysteresis;
+//! - [`robot`]: the robot side, what an A1 reports from a planar simulation (emulator, tests);
 //! - [`bridge`]: one step of the link with the watchdog, the limits and the packet checks;
 //! - [`fmu`]: the FMI 2.0 export (`modelDescription/A1Bridge.xml`).
 //!
@@ -23,5 +24,6 @@ pub mod bridge;
 pub mod estimator;
 pub mod fmu;
 pub mod mapping;
+pub mod robot;
 pub mod transport;
 pub mod wire;

@@ -151,11 +151,13 @@ pub fn foot_forces(s: &LowState, scale: f64, offset: f64) -> [f64; 2] {
     [f(0) + f(1), f(2) + f(3)]
 }
 
-/// Pitch (rad, positive nose down, about +y) of a `(w, x, y, z)` quaternion: the Z-Y-X Euler
-/// pitch `asin(2 (w y − z x))`.
+/// Pitch (rad, positive nose down, about +y) of a `(w, x, y, z)` quaternion:
+/// `atan2(2 (w y − z x), 1 − 2 (x² + y²))`, exact over the whole circle for a rotation in the
+/// sagittal plane (the Z-Y-X Euler `asin` form would fold pitches beyond ±90°); with roll and
+/// yaw present it is the pitch of the body x axis in the x–z plane, approximately.
 pub fn quaternion_pitch(q: [f32; 4]) -> f64 {
     let [w, x, y, z] = q.map(f64::from);
-    (2.0 * (w * y - z * x)).clamp(-1.0, 1.0).asin()
+    (2.0 * (w * y - z * x)).atan2(1.0 - 2.0 * (x * x + y * y))
 }
 
 /// The quaternion of a pure pitch `θ` about +y.
@@ -262,11 +264,46 @@ mod tests {
 
     #[test]
     fn pitch_survives_the_quaternion() {
-        for th in [-1.2, -0.3, 0.0, 0.136, 1.0] {
+        for th in [-3.0, -1.2, -0.3, 0.0, 0.136, 1.0, 1.8, 3.1] {
             assert!(
                 (quaternion_pitch(pitch_quaternion(th)) - th).abs() < 1e-6,
                 "{th}"
             );
         }
+    }
+}
+
+/// The robot side of [`motor_commands`]: the planar command of twelve motor commands, each pair
+/// the mean of its right and left motor (identical when a bridge sent them). An emulator with a
+/// planar physics applies this.
+pub fn planar_command(m: &[MotorCmd; MOTOR_SLOTS]) -> PlanarCommand {
+    let mut c = PlanarCommand::default();
+    for k in 0..4 {
+        let (r, l) = pair_slots(k);
+        let mean = |f: fn(&MotorCmd) -> f32| 0.5 * (f64::from(f(&m[r])) + f64::from(f(&m[l])));
+        c.tau_n_m[k] = mean(|x| x.tau_n_m);
+        c.q_des_rad[k] = mean(|x| x.q_rad);
+        c.dq_des_rad_s[k] = mean(|x| x.dq_rad_s);
+        c.kp_n_m_per_rad[k] = mean(|x| x.kp_n_m_per_rad);
+        c.kd_n_m_s_per_rad[k] = mean(|x| x.kd_n_m_s_per_rad);
+    }
+    c
+}
+
+#[cfg(test)]
+mod round_trip {
+    use super::*;
+
+    #[test]
+    fn planar_command_round_trips_through_twelve_motors() {
+        let cmd = PlanarCommand {
+            tau_n_m: [1.5, -2.25, 3.0, -4.5],
+            q_des_rad: [0.875, -1.75, 0.75, -1.625],
+            dq_des_rad_s: [0.125, 0.25, 0.375, 0.5],
+            kp_n_m_per_rad: [50.0, 51.0, 52.0, 53.0],
+            kd_n_m_s_per_rad: [6.0, 7.0, 8.0, 9.5],
+        };
+        // Values exact in f32 come back exactly.
+        assert_eq!(planar_command(&motor_commands(&cmd, 40.0, 1.0)), cmd);
     }
 }
