@@ -77,10 +77,34 @@ fn run_fmpy(fmu: &std::path::Path, stop: f64, interval: f64) -> FmpyRun {
     }
 }
 
+fn fmpy_validate_only(fmu: &std::path::Path) {
+    let out = Command::new(python())
+        .args([
+            "-c",
+            "import sys; from fmpy.validation import validate_fmu; p = validate_fmu(sys.argv[1]); print(p); sys.exit(1 if p else 0)",
+        ])
+        .arg(fmu)
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run python: {e}"));
+    assert!(
+        out.status.success(),
+        "{}: fmpy validate: {}{}",
+        fmu.display(),
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 #[test]
 fn fmpy_validates_and_simulates_every_fmu_and_our_importer_agrees() {
     for path in packaged_fmus() {
         let md = model_description(&path);
+        if md.model_name == "A1Bridge" {
+            // It needs a robot on the other end of its link: validated only (its run over
+            // loopback is tests/tests/bridge.rs).
+            fmpy_validate_only(&path);
+            continue;
+        }
         let de = md.default_experiment.clone().unwrap_or_default();
         let stop = de.stop_time.unwrap_or(1.0);
         let interval = de.step_size.unwrap_or(1e-3);

@@ -34,6 +34,11 @@ pub const FMUS: &[FmuSpec] = &[
         resources: None,
     },
     FmuSpec {
+        package: "fmu-bridge",
+        xml: "modelDescription/A1Bridge.xml",
+        resources: None,
+    },
+    FmuSpec {
         package: "fmu-tracker",
         xml: "modelDescription/A1JumpTracker.xml",
         resources: Some("gaits/library"),

@@ -5,9 +5,12 @@
 //!   that the tests use as external oracles;
 //! - `cargo xtask test`  the whole test suite (venv, FMUs, `cargo test --workspace`, the
 //!   rust-fmi cross-check);
-//! - `cargo xtask run`   builds everything and runs the main job.
+//! - `cargo xtask run`   builds everything and runs the main job;
+//! - `cargo xtask bridge` Case I through the A1Bridge FMU and the `a1-emulator` robot over
+//!   loopback, in real time, evaluated on the emulator's ground truth.
 #![forbid(unsafe_code)]
 
+mod bridge;
 mod fmus;
 mod run;
 mod venv;
@@ -17,12 +20,14 @@ use std::process::{Command, ExitCode};
 
 use anyhow::{bail, Context, Result};
 
-const USAGE: &str = "usage: cargo xtask <fmus|venv|test|run|help>
+const USAGE: &str = "usage: cargo xtask <fmus|venv|test|run|bridge|help>
 
   fmus   build every FMU (release) and package target/fmu/<Model>.fmu
   venv   create target/venv with the Python packages in tests/python/requirements.txt
   test   run the whole test suite (what CI runs)
-  run    build everything and run the main job";
+  run    build everything and run the main job
+  bridge Case I through A1Bridge.fmu and a1-emulator over loopback in real time
+         [--loss P] [--latency S] [--jitter S] [--cut-at S] [--seed N] [--stop-time T]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -31,6 +36,7 @@ fn main() -> ExitCode {
         Some("venv") => venv::ensure(&workspace_root()).map(|_| ()),
         Some("test") => run::test(&workspace_root()),
         Some("run") => run::main_job(&workspace_root(), &args[1..]),
+        Some("bridge") => bridge::bridge(&workspace_root(), &args[1..]),
         Some("help") | Some("-h") | Some("--help") | None => {
             println!("{USAGE}");
             Ok(())

@@ -134,6 +134,8 @@ pub struct BridgeOutputs {
     pub state_age_s: f64,
     /// Round trip of the newest echoed command (s), 0 if none.
     pub rtt_s: f64,
+    /// Robot clock of the newest accepted state (s).
+    pub tick_s: f64,
 }
 
 /// Why the bridge stopped.
@@ -174,6 +176,11 @@ impl std::fmt::Debug for Bridge {
 }
 
 const RTT_WINDOW: usize = 256;
+
+/// The joint angles the outputs assume before the first state arrives: A1Plant's default
+/// start pose (the `init_q_*` start values of `modelDescription/A1Plant.xml`; a test holds
+/// them equal).
+pub const ASSUMED_STANDING_Q: [f64; 4] = [0.9, -1.8, 0.9, -1.8];
 
 impl Bridge {
     /// A bridge on `link`.
@@ -338,6 +345,7 @@ impl Bridge {
         };
         self.estimator.update(&m, self.cfg.start_x);
         self.refresh(&m, joints);
+        self.out.tick_s = f64::from(s.tick) * 1e-6;
     }
 
     fn refresh(&mut self, m: &Measurement, joints: PlanarJoints) {
@@ -408,7 +416,31 @@ impl Bridge {
             fallen,
             state_age_s: self.out.state_age_s,
             rtt_s: self.out.rtt_s,
+            tick_s: self.out.tick_s,
         };
+    }
+
+    /// The outputs before any state arrived (FMI initialization mode): the robot assumed
+    /// standing level on its start stone in [`ASSUMED_STANDING_Q`], both feet loaded, at rest.
+    pub fn assumed_start(cfg: &BridgeConfig, model: &PlanarModel) -> BridgeOutputs {
+        let (link, _) = crate::transport::MemoryTransport::pair();
+        let mut b = Bridge::new(cfg.clone(), model.clone(), Box::new(link));
+        let m = Measurement {
+            dt_s: 0.0,
+            pitch_rad: 0.0,
+            pitch_rate_rad_s: 0.0,
+            accel_body_m_s2: [0.0, model.gravity_m_s2],
+            joint_angles_rad: ASSUMED_STANDING_Q,
+            joint_rates_rad_s: [0.0; 4],
+            foot_force_n: [cfg.estimator.force_on_n + 1.0; 2],
+        };
+        b.estimator.update(&m, cfg.start_x);
+        let joints = PlanarJoints {
+            q_rad: ASSUMED_STANDING_Q,
+            ..PlanarJoints::default()
+        };
+        b.refresh(&m, joints);
+        b.out
     }
 
     /// Waits for the first state (sending damping commands every millisecond meanwhile, so the

@@ -25,6 +25,13 @@
 //!   (`w = 0`) contributes no measurement at all (measured: even inflated by 10⁴, 300 flight
 //!   measurements of a swinging foot's velocity bias the trunk velocity by ~1 m/s).
 //!
+//! - **Rolling feet and touchdown** (additions to the Cheetah 3 filter, which has point feet):
+//!   the A1's feet are spheres (radius ρ) that roll on their contact point, so a stance
+//!   foot's centre moves at `ω_calf ρ` along x: the prediction moves it so and the velocity
+//!   measurement is `v = ω_calf ρ x̂ − d/dt (R r_i)` (measured in a Case I run through the
+//!   bridge: without it the take-off velocity came out 0.3 m/s low). A foot's velocity is not
+//!   used in its first `settle` seconds of contact (default 10 ms): at touchdown the foot
+//!   still slides and bounces.
 //! - **Slip gate** (an addition to the Cheetah 3 filter): a stance foot's velocity
 //!   measurement whose normalized innovation exceeds `velocity_gate` standard deviations is
 //!   dropped for that step. Measured on the recorded hop of `tests/on_plant.rs`: a foot slipping
@@ -62,6 +69,9 @@ pub struct EstimatorParams {
     /// innovation): a foot whose kinematic velocity disagrees more is slipping and is not
     /// used this step; 0 turns the gate off.
     pub velocity_gate: f64,
+    /// A foot's velocity measurement is used only once it has been in contact this long (s):
+    /// at touchdown the foot is still sliding and bouncing.
+    pub settle_s: f64,
     /// Contact on above this normal force per sagittal foot pair (N).
     pub force_on_n: f64,
     /// Contact off below this (N).
@@ -81,6 +91,7 @@ impl Default for EstimatorParams {
             foot_height_noise: 0.005,
             swing_inflation: 1e4,
             velocity_gate: 3.0,
+            settle_s: 0.01,
             force_on_n: 40.0,
             force_off_n: 15.0,
         }
@@ -155,6 +166,10 @@ pub struct Estimator {
     /// Foot positions relative to the trunk, world frame, of the last measurement.
     rel_feet: [[f64; 2]; 2],
     rel_feet_vel: [[f64; 2]; 2],
+    /// Rolling speed of each foot sphere's centre over a stationary contact point (m/s).
+    rolling: [f64; 2],
+    /// Time each foot has been in contact (s).
+    in_contact_s: [f64; 2],
 }
 
 /// The estimate.
@@ -193,6 +208,8 @@ impl Estimator {
             gated: 0,
             rel_feet: [[0.0; 2]; 2],
             rel_feet_vel: [[0.0; 2]; 2],
+            rolling: [0.0; 2],
+            in_contact_s: [0.0; 2],
         }
     }
 
@@ -216,10 +233,17 @@ impl Estimator {
         let qd = QVec::from([0.0, 0.0, m.pitch_rate_rad_s, dj[0], dj[1], dj[2], dj[3]]);
         let poses = Poses::new(&self.model, &q);
         let twists = Twists::new(&self.model, &poses, &qd);
+        let rho = self.model.geometry.foot_radius_m;
         for leg in Leg::ALL {
+            let l = leg.index();
             let f = FootState::new(&self.model, &poses, &twists, leg);
-            self.rel_feet[leg.index()] = [f.position.x, f.position.y];
-            self.rel_feet_vel[leg.index()] = [f.velocity.x, f.velocity.y];
+            self.rel_feet[l] = [f.position.x, f.position.y];
+            self.rel_feet_vel[l] = [f.velocity.x, f.velocity.y];
+            // The calf's absolute rate: trunk pitch rate + hip + knee (all about +y). A sphere
+            // of radius ρ rolling on a stationary contact point below it moves its centre at
+            // ω ρ along +x (planar::y_cross of (0, −ρ)).
+            let omega = m.pitch_rate_rad_s + dj[2 * l] + dj[2 * l + 1];
+            self.rolling[l] = omega * rho;
         }
     }
 
@@ -272,6 +296,17 @@ impl Estimator {
             self.x[k + 2] += a[k] * dt;
         }
         let w = self.contact.confidence;
+        for l in 0..2 {
+            self.in_contact_s[l] = if self.contact.contact[l] {
+                self.in_contact_s[l] + dt
+            } else {
+                0.0
+            };
+            // A stance foot's centre rolls with the calf.
+            if w[l] > 0.0 {
+                self.x[4 + 2 * l] += self.rolling[l] * dt;
+            }
+        }
         let infl = |l: usize| 1.0 + (1.0 - w[l]) * pr.swing_inflation;
         let mut q = SVector::<f64, N>::zeros();
         q[0] = pr.position_process_noise.powi(2);
@@ -307,10 +342,15 @@ impl Estimator {
                 h[(row, 4 + 2 * l + k)] = 1.0;
                 y[row] = rel[k];
                 r[row] = pr.kinematics_position_noise.powi(2) * infl(l);
-                // v = -rel_v
+                // v = rolling - rel_v, once the contact has settled
                 let row = 4 + 2 * l + k;
+                if self.in_contact_s[l] < pr.settle_s {
+                    r[row] = big;
+                    continue;
+                }
                 h[(row, 2 + k)] = 1.0;
-                y[row] = -rel_v[k];
+                let roll = if k == 0 { self.rolling[l] } else { 0.0 };
+                y[row] = roll - rel_v[k];
                 r[row] = pr.kinematics_velocity_noise.powi(2) * infl(l);
             }
             let row = 8 + l;
@@ -390,11 +430,12 @@ impl Estimator {
             v.push(self.contact.confidence[l]);
         }
         v.push(f64::from(u8::from(self.initialized)));
+        v.extend(self.in_contact_s);
         v
     }
 
     /// Length of [`Estimator::snapshot`].
-    pub const SNAPSHOT_LEN: usize = N + N * N + 4 + 1;
+    pub const SNAPSHOT_LEN: usize = N + N * N + 4 + 1 + 2;
 
     /// Restores [`Estimator::snapshot`]; `false` (and nothing changed) if `v` has the wrong
     /// length.
@@ -410,6 +451,7 @@ impl Estimator {
             self.contact.confidence[l] = c[2 * l + 1];
         }
         self.initialized = c[4] != 0.0;
+        self.in_contact_s = [c[5], c[6]];
         true
     }
 }

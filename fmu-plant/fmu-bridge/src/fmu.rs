@@ -1,8 +1,10 @@
 //! `A1Bridge`: the bridge as an FMI 2.0 co-simulation FMU.
 //!
 //! The interface is `modelDescription/A1Bridge.xml`: every input and output of A1Plant, plus
-//! the bridge's parameters and diagnostic locals. fmi2ExitInitializationMode opens the UDP
-//! socket and waits for the first valid state (`connect_timeout`); each fmi2DoStep sends the
+//! the bridge's parameters and diagnostic locals. Until fmi2ExitInitializationMode the outputs
+//! are the assumed standing start ([`Bridge::assumed_start`]); fmi2ExitInitializationMode opens
+//! the UDP socket and waits for the first valid state (`connect_timeout`), which then defines
+//! them; each fmi2DoStep sends the
 //! command and takes the newest state; a stop (watchdog, limit, emergency stop) makes the step
 //! return fmi2Discard with the reason, logged through the master's logger.
 //!
@@ -16,7 +18,7 @@ use a1_model::{A1Params, PlanarModel};
 use fmi2::export::{DecodeError, Decoder, Encoder, InstantiateContext, Logger, Model, StepError};
 use fmi2::vars::{Causality, VarType};
 
-use crate::bridge::{Bridge, BridgeConfig, Limits, Safety};
+use crate::bridge::{Bridge, BridgeConfig, BridgeOutputs, Limits, LinkCounters, Safety};
 use crate::estimator::EstimatorParams;
 use crate::mapping::PlanarCommand;
 use crate::transport::UdpTransport;
@@ -159,6 +161,7 @@ impl A1BridgeFmu {
                 foot_height_noise: self.p(vr::KF_FOOT_HEIGHT_NOISE),
                 swing_inflation: self.p(vr::KF_SWING_INFLATION),
                 velocity_gate: self.p(vr::KF_VELOCITY_GATE),
+                settle_s: self.p(vr::KF_SETTLE),
                 force_on_n: on,
                 force_off_n: off,
             },
@@ -167,10 +170,16 @@ impl A1BridgeFmu {
         })
     }
 
-    fn bridge(&self) -> Result<&Bridge, String> {
-        self.bridge
-            .as_ref()
-            .ok_or_else(|| "outputs are defined once initialization has connected".to_string())
+    /// The outputs: the bridge's, or before it connected the assumed start
+    /// ([`Bridge::assumed_start`]).
+    fn outputs(&self) -> Result<BridgeOutputs, String> {
+        match &self.bridge {
+            Some(b) => Ok(*b.outputs()),
+            None => Ok(Bridge::assumed_start(
+                &self.config()?,
+                &PlanarModel::nominal(),
+            )),
+        }
     }
 }
 
@@ -267,8 +276,7 @@ impl Model for A1BridgeFmu {
         if let Some(v) = self.reals.get(&r) {
             return Ok(*v);
         }
-        let b = self.bridge()?;
-        let o = b.outputs();
+        let o = self.outputs()?;
         let e = &o.estimate;
         let j = &o.joints;
         Ok(match r {
@@ -322,6 +330,7 @@ impl Model for A1BridgeFmu {
             vr::JOINT_ASYMMETRY => j.asymmetry_rad,
             vr::LINK_STATE_AGE => o.state_age_s,
             vr::LINK_RTT => o.rtt_s,
+            vr::LINK_TICK => o.tick_s,
             _ => return Err(format!("no Real variable with value reference {r}")),
         })
     }
@@ -345,12 +354,15 @@ impl Model for A1BridgeFmu {
         if r == vr::STONE_COUNT {
             return Ok(self.stone_count);
         }
-        let b = self.bridge()?;
-        let c = b.counters();
+        let o = self.outputs()?;
+        let c = self
+            .bridge
+            .as_ref()
+            .map_or(LinkCounters::default(), Bridge::counters);
         let n = |x: u64| i32::try_from(x).unwrap_or(i32::MAX);
         Ok(match r {
-            vr::STONE_FRONT => b.outputs().stone[0],
-            vr::STONE_REAR => b.outputs().stone[1],
+            vr::STONE_FRONT => o.stone[0],
+            vr::STONE_REAR => o.stone[1],
             vr::LINK_SENT => n(c.sent),
             vr::LINK_RECEIVED => n(c.received),
             vr::LINK_ACCEPTED => n(c.accepted),
@@ -380,15 +392,15 @@ impl Model for A1BridgeFmu {
             vr::E_STOP => return Ok(self.e_stop),
             _ => {}
         }
-        let b = self.bridge()?;
-        let o = b.outputs();
+        let o = self.outputs()?;
+        let b = self.bridge.as_ref();
         Ok(match r {
             vr::CONTACT_FRONT => o.contact[0],
             vr::CONTACT_REAR => o.contact[1],
             vr::COLLISION => false,
             vr::FALLEN => o.fallen,
-            vr::WATCHDOG_FIRED => b.watchdog_events() > 0,
-            vr::STOPPED => *b.safety() != Safety::Running,
+            vr::WATCHDOG_FIRED => b.is_some_and(|b| b.watchdog_events() > 0),
+            vr::STOPPED => b.is_some_and(|b| *b.safety() != Safety::Running),
             _ => return Err(format!("no Boolean variable with value reference {r}")),
         })
     }
