@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- A1Bridge: the hardware swap-in for A1Plant. The source of truth for the FMU's interface:
      fmu-plant/fmu-bridge/build.rs generates its Rust variable table from this file. It has every
-     input and output of A1Plant (same names, types and units: --replace Plant=A1Bridge.fmu
+     input and output of A1Plant (same names, types and units: replacing Plant by A1Bridge.fmu
      passes the interface check); what only a simulation knows is estimated or documented as
      constant (see the descriptions). Change the guid whenever the interface changes. -->
 <fmiModelDescription

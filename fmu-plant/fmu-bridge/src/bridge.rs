@@ -185,7 +185,7 @@ pub const ASSUMED_STANDING_Q: [f64; 4] = [0.9, -1.8, 0.9, -1.8];
 impl Bridge {
     /// A bridge on `link`.
     pub fn new(cfg: BridgeConfig, model: PlanarModel, link: Box<dyn Transport>) -> Self {
-        let estimator = Estimator::new(cfg.estimator, model.clone(), cfg.stones.clone());
+        let estimator = Estimator::new(cfg.estimator, model, cfg.stones.clone());
         Self {
             cfg,
             model,
@@ -424,7 +424,7 @@ impl Bridge {
     /// standing level on its start stone in [`ASSUMED_STANDING_Q`], both feet loaded, at rest.
     pub fn assumed_start(cfg: &BridgeConfig, model: &PlanarModel) -> BridgeOutputs {
         let (link, _) = crate::transport::MemoryTransport::pair();
-        let mut b = Bridge::new(cfg.clone(), model.clone(), Box::new(link));
+        let mut b = Bridge::new(cfg.clone(), *model, Box::new(link));
         let m = Measurement {
             dt_s: 0.0,
             pitch_rad: 0.0,

@@ -42,6 +42,10 @@
 //! `force_off`; the confidence `w` ramps linearly from 0 at `force_off` to 1 at `force_on`
 //! (and is 0 while the trigger is off).
 
+// The filter indexes state rows, feet and axes together (`x[4 + 2 l + k]`); index loops say
+// that more plainly than zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use a1_model::{FootState, Leg, PlanarModel, Poses, QVec, Twists};
 use nalgebra::{SMatrix, SVector};
 
@@ -148,6 +152,9 @@ pub struct Measurement {
 }
 
 const N: usize = 8;
+/// Variance of a foot's position while it is out of contact (m²): (1 m)², far above anything
+/// the legs' reach makes plausible, so a touchdown measurement places the foot alone.
+const SWING_FOOT_VARIANCE_M2: f64 = 1.0;
 const M: usize = 10;
 
 /// The filter.
@@ -319,6 +326,25 @@ impl Estimator {
             q[5 + 2 * l] = v;
         }
         self.p = f * self.p * f.transpose() + SMatrix::from_diagonal(&(q * dt.max(1e-4)));
+        // A foot out of contact is where the legs put it, with no memory of where it stood and
+        // no correlation with the trunk: at its touchdown the position measurement then places
+        // the foot and leaves the trunk alone. (Kept at its lift-off point instead, a foot that
+        // flew 0.7 m pulls the trunk back by its share of the innovation: 5-10 cm per landing,
+        // measured on Case I through the bridge.)
+        for l in 0..2 {
+            if w[l] > 0.0 {
+                continue;
+            }
+            for k in 0..2 {
+                let i = 4 + 2 * l + k;
+                self.x[i] = self.x[k] + self.rel_feet[l][k];
+                for j in 0..N {
+                    self.p[(i, j)] = 0.0;
+                    self.p[(j, i)] = 0.0;
+                }
+                self.p[(i, i)] = SWING_FOOT_VARIANCE_M2;
+            }
+        }
 
         // Update.
         let mut h = SMatrix::<f64, M, N>::zeros();

@@ -215,9 +215,9 @@ fn filter_tracks_a_recorded_hop_with_known_truth() {
             .filter(|(o, c)| o.foot_contact != **c)
             .count();
         eprintln!("contact disagreement: {disagree} ms");
-        // Bounds: about 1.5x what was measured (no noise / noise, 2026-12-18: RMS x 6.3 / 6.0
-        // cm, max 14.9 / 15.1 cm; z RMS 0.6 / 1.2 mm, max 2.7 / 6.5 mm; contact 12 ms off the
-        // truth, at the transitions). The x error is this crude hop's: its push-off spins the
+        // Bounds: about 1.5x what was measured (no noise, 2026-12-18: RMS x 9.8 cm, max 15.1
+        // cm; z RMS 0.6 / 1.2 mm with noise, max 2.7 / 6.5 mm; contact 12 ms off the truth, at
+        // the transitions). The x error is this crude hop's: its push-off spins the
         // calves while the plant keeps the foot centres in place (the contact slides), against
         // the filter's rolling-foot model, and the flight integrates the take-off velocity
         // error. On Case I's take-off through the bridge the rolling term took the take-off

@@ -4,7 +4,9 @@
 //! hosts the packaged `A1Plant.fmu` through the project's importer (so the emulated physics is
 //! exactly the validated FMU), steps it in real time at 1 kHz, and speaks the A1's low-level
 //! UDP messages ([`fmu_bridge::wire`]). It reports what the robot reports and nothing else
-//! ([`fmu_bridge::robot`]): encoders and IMU with the plant's seeded white noise, an IMU bias,
+//! ([`fmu_bridge::robot`]): encoders and gyroscope with the plant's seeded white noise, an
+//! accelerometer that reports the mean specific force over each millisecond (from the trunk's
+//! velocity change, as an oversampling IMU does) with seeded noise and bias,
 //! foot force sensors with noise; never the base position. It applies the motor commands as the
 //! A1's motor drivers do (`tau + Kp (q_d − q) + Kd (dq_d − dq)`, saturated: the plant's motor
 //! PD), has its own watchdog (no valid command for 20 ms → damping), and writes its ground

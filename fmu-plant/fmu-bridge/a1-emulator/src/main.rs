@@ -336,7 +336,8 @@ fn run(a: &RunArgs) -> Result<bool> {
         ("joint_noise_std", Literal::Float(a.joint_noise)),
         ("joint_rate_noise_std", Literal::Float(a.joint_rate_noise)),
         ("imu_gyro_noise_std", Literal::Float(a.gyro_noise)),
-        ("imu_acc_noise_std", Literal::Float(a.acc_noise)),
+        // The accelerometer is the emulator's own (see the loop).
+        ("imu_acc_noise_std", Literal::Float(0.0)),
         ("noise_seed", Literal::Int(noise_seed)),
     ] {
         plant.set(name, &v)?;
@@ -407,6 +408,7 @@ fn run(a: &RunArgs) -> Result<bool> {
     let mut buf = [0u8; 2048];
     let mut row = String::new();
     let mut tick: u64 = 0;
+    let mut v_prev = [0.0f64; 2];
     loop {
         // The robot clock: one tick per millisecond of wall time.
         let deadline = start + Duration::from_micros(tick * 1000);
@@ -493,7 +495,25 @@ fn run(a: &RunArgs) -> Result<bool> {
         for k in 0..4 {
             errors.foot_force_noise_n[k] = (2.0 * unit() - 1.0) * a.force_noise;
         }
-        let s = plant.sensed()?;
+        let mut s = plant.sensed()?;
+        // The accelerometer as an IMU with internal oversampling reports it: the mean specific
+        // force over the millisecond, from the change of the trunk velocity, plus noise. (The
+        // plant's imu_acc_* is the last 0.1 ms substep's value: at a touchdown it samples the
+        // contact spike, which a 1 kHz integration then turns into a velocity jump.)
+        let v_now = [plant.real("base_vx")?, plant.real("base_vz")?];
+        if physics_from_tick.is_some() {
+            let g = a1_model::A1Params::nominal().gravity_m_s2;
+            let f = [
+                (v_now[0] - v_prev[0]) / 1e-3,
+                (v_now[1] - v_prev[1]) / 1e-3 + g,
+            ];
+            let (sn, c) = s.pitch_rad.sin_cos();
+            s.accel_body_m_s2 = [
+                c * f[0] - sn * f[1] + a.acc_noise * normal(&mut unit),
+                sn * f[0] + c * f[1] + a.acc_noise * normal(&mut unit),
+            ];
+        }
+        v_prev = v_now;
         let state = low_state(&s, &errors, (tick * 1000) as u32, last_seq.unwrap_or(0));
         outbound.push(now_s, state.encode().to_vec());
         for d in outbound.due(now_s) {
@@ -554,6 +574,13 @@ fn run(a: &RunArgs) -> Result<bool> {
         std::fs::write(p, &summary).with_context(|| format!("writing {}", p.display()))?;
     }
     Ok(true)
+}
+
+/// A standard normal draw from uniform draws (Box–Muller).
+fn normal(unit: &mut impl FnMut() -> f64) -> f64 {
+    let u1 = unit().max(1e-300);
+    let u2 = unit();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
 /// A CSV of numbers by column name.
