@@ -8,7 +8,8 @@
 //!
 //! Options: `--loss P`, `--latency S`, `--jitter S`, `--cut-at S` (drop everything for 50 ms at
 //! S s after the first command), `--seed N`, `--stop-time T`, `--watchdog S` (the bridge's,
-//! default 10 ms), `--scenario FILE`, `--name NAME` (output folder).
+//! default 10 ms), `--set COMPONENT.VAR=VALUE` (to the orchestrator), `--scenario FILE`,
+//! `--name NAME` (output folder).
 
 use std::net::UdpSocket;
 use std::path::Path;
@@ -42,6 +43,10 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
                 orchestrator_args.push(a.clone());
                 orchestrator_args.push(value()?);
             }
+            "--set" => {
+                orchestrator_args.push("--set".into());
+                orchestrator_args.push(value()?);
+            }
             "--watchdog" => {
                 orchestrator_args.push("--set".into());
                 orchestrator_args.push(format!("Plant.watchdog={}", value()?));
@@ -50,8 +55,8 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
             "--name" => name = value()?,
             other => bail!(
                 "cargo xtask bridge: unknown option {other} (options: --loss P, --latency S, \
-                 --jitter S, --cut-at S, --seed N, --stop-time T, --watchdog S, --scenario FILE, \
-                 --name NAME)"
+                 --jitter S, --cut-at S, --seed N, --stop-time T, --watchdog S, --set C.V=X, \
+                 --scenario FILE, --name NAME)"
             ),
         }
     }

@@ -692,52 +692,86 @@ fn evaluate(a: &EvalArgs) -> Result<bool> {
         ("Plant.base_vx", "base_vx"),
         ("Plant.base_vz", "base_vz"),
     ];
-    let mut sq = [0.0; 5];
-    let mut max = [0.0f64; 5];
-    let mut n = 0usize;
     let cols: Vec<(usize, usize)> = pairs
         .iter()
         .map(|(e, t)| Ok((results.col(e)?, truth.col(t)?)))
         .collect::<Result<_>>()?;
-    for r in &results.rows {
-        let Some(&i) = by_tick.get(&((r[res_tick] * 1e6).round() as i64)) else {
-            continue;
-        };
-        n += 1;
-        for (k, (ce, ct)) in cols.iter().enumerate() {
-            let d = r[*ce] - truth.rows[i][*ct];
-            sq[k] += d * d;
-            max[k] = max[k].max(d.abs());
+    // The first collision or fall in the truth: after it the robot tumbles and the errors
+    // say more about the tumble than about the filter, so they are given both ways.
+    let (cc, cf) = (truth.col("collision")?, truth.col("fallen")?);
+    let t_fail = truth
+        .rows
+        .iter()
+        .find(|r| r[cc] != 0.0 || r[cf] != 0.0)
+        .map_or(f64::INFINITY, |r| r[t_col]);
+    let errors = |until: f64| {
+        let mut sq = [0.0; 5];
+        let mut max = [0.0f64; 5];
+        let mut n = 0usize;
+        for r in &results.rows {
+            let Some(&i) = by_tick.get(&((r[res_tick] * 1e6).round() as i64)) else {
+                continue;
+            };
+            if truth.rows[i][t_col] >= until {
+                continue;
+            }
+            n += 1;
+            for (k, (ce, ct)) in cols.iter().enumerate() {
+                let mut d = r[*ce] - truth.rows[i][*ct];
+                if k == 2 {
+                    // Pitch: the shorter way round.
+                    d = (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                        - std::f64::consts::PI;
+                }
+                sq[k] += d * d;
+                max[k] = max[k].max(d.abs());
+            }
         }
+        (n, sq.map(|s| (s / n.max(1) as f64).sqrt()), max)
+    };
+    let describe = |(n, rms, max): &(usize, [f64; 5], [f64; 5]), what: &str| {
+        format!(
+            "estimator vs truth {what} ({n} steps): base x RMS {:.2} cm, max {:.2} cm; base z \
+             RMS {:.2} cm, max {:.2} cm; pitch RMS {:.3} deg, max {:.3} deg; vx RMS {:.3} m/s; \
+             vz RMS {:.3} m/s (targets: max 3 cm, pitch 2 deg)",
+            rms[0] * 100.0,
+            max[0] * 100.0,
+            rms[1] * 100.0,
+            max[1] * 100.0,
+            rms[2].to_degrees(),
+            max[2].to_degrees(),
+            rms[3],
+            rms[4]
+        )
+    };
+    let to_json = |(n, rms, max): &(usize, [f64; 5], [f64; 5])| {
+        format!(
+            "{{\"steps\": {n}, \"x_rms_m\": {}, \"x_max_m\": {}, \"z_rms_m\": {}, \"z_max_m\": \
+             {}, \"pitch_rms_rad\": {}, \"pitch_max_rad\": {}, \"vx_rms_m_s\": {}, \
+             \"vz_rms_m_s\": {}}}",
+            rms[0], max[0], rms[1], max[1], rms[2], max[2], rms[3], rms[4]
+        )
+    };
+    let whole = errors(f64::INFINITY);
+    let before = errors(t_fail);
+    println!("{}", describe(&whole, "over the run"));
+    if t_fail.is_finite() {
+        println!(
+            "{}",
+            describe(
+                &before,
+                &format!("before the first collision or fall, t < {t_fail:.3} s")
+            )
+        );
     }
-    let rms = sq.map(|s| (s / n.max(1) as f64).sqrt());
-    let est = format!(
-        "estimator vs truth over {n} steps: base x RMS {:.2} cm, max {:.2} cm; base z RMS {:.2} \
-         cm, max {:.2} cm; pitch RMS {:.3} deg, max {:.3} deg; vx RMS {:.3} m/s; vz RMS {:.3} m/s \
-         (targets: max 3 cm, pitch 2 deg)",
-        rms[0] * 100.0,
-        max[0] * 100.0,
-        rms[1] * 100.0,
-        max[1] * 100.0,
-        rms[2].to_degrees(),
-        max[2].to_degrees(),
-        rms[3],
-        rms[4]
-    );
-    println!("{est}");
-    let json = format!(
-        "{{\n  \"evaluation\": {},\n  \"estimator\": {{\"steps\": {n}, \"x_rms_m\": {}, \"x_max_m\": \
-         {}, \"z_rms_m\": {}, \"z_max_m\": {}, \"pitch_rms_rad\": {}, \"pitch_max_rad\": {}, \
-         \"vx_rms_m_s\": {}, \"vz_rms_m_s\": {}}}\n}}\n",
+    let json =
+        format!(
+        "{{\n  \"evaluation\": {},\n  \"estimator\": {},\n  \"estimator_before_failure\": {},\n  \
+         \"first_collision_or_fall_s\": {}\n}}\n",
         report.json.trim(),
-        rms[0],
-        max[0],
-        rms[1],
-        max[1],
-        rms[2],
-        max[2],
-        rms[3],
-        rms[4]
+        to_json(&whole),
+        to_json(&before),
+        if t_fail.is_finite() { t_fail.to_string() } else { "null".into() }
     );
     std::fs::write(&a.output, json).with_context(|| format!("writing {}", a.output.display()))?;
     Ok(report.success)
