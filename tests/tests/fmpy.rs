@@ -1,6 +1,8 @@
 //! Third-party validation: every packaged FMU passes `fmpy validate`, simulates under
 //! `fmpy.simulate_fmu` with default inputs, and our importer reproduces FMPy's outputs bit for
-//! bit when it makes the same calls (same communication points, same step sizes).
+//! bit when it makes the same calls (same communication points, same step sizes). A1Bridge
+//! needs a robot at the other end of its link, so it is validated only; its run is in
+//! `tests/tests/bridge.rs`.
 
 use std::process::Command;
 
