@@ -76,6 +76,9 @@ fn bridge_runs_over_loopback_and_its_watchdog_discards_the_step() {
     inst.enter_initialization_mode().unwrap();
     inst.set_string(&[vr(&f, "robot_address")], &[addr.as_str()])
         .unwrap();
+    // 50 ms: the robot thread must not trip the watchdog by being descheduled on a loaded
+    // test machine before the test cuts it.
+    inst.set_real(&[vr(&f, "watchdog")], &[0.05]).unwrap();
     inst.set_real(&[vr(&f, "kp_front_hip")], &[50.0]).unwrap();
     inst.set_real(&[vr(&f, "q_des_front_hip")], &[0.9]).unwrap();
     inst.exit_initialization_mode().unwrap();

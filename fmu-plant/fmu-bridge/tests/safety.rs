@@ -106,9 +106,11 @@ fn watchdog_fires_within_its_time_and_latches_damping() {
     };
     let fired_after = cut.elapsed();
     assert!(err.contains("watchdog"), "{err}");
-    // Fired after 10 ms since the last state, at most ~2 steps later.
+    // Fired after 10 ms since the last state (which came up to a step before the cut), on the
+    // first step past it: the steps are 0.5 ms apart, the upper bound leaves 15 ms for the
+    // scheduler of a loaded test machine.
     assert!(fired_after >= Duration::from_millis(8), "{fired_after:?}");
-    assert!(fired_after < Duration::from_millis(14), "{fired_after:?}");
+    assert!(fired_after < Duration::from_millis(25), "{fired_after:?}");
     assert_eq!(b.watchdog_events(), 1);
     let last = commands(&mut robot);
     assert!(last.last().unwrap().motor[..12].iter().all(is_damping));

@@ -214,7 +214,10 @@ impl Plant {
     }
 
     fn real(&self, name: &str) -> Result<f64> {
-        let (vr, _) = self.vars[name];
+        let (vr, _) = *self
+            .vars
+            .get(name)
+            .with_context(|| format!("the plant FMU has no variable {name}"))?;
         let mut v = [0.0];
         self.inst.get_real(&[vr], &mut v)?;
         Ok(v[0])
