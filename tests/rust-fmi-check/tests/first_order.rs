@@ -83,6 +83,17 @@ fn every_packaged_fmu_steps_under_rust_fmi() {
             .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         inst.setup_experiment(None, 0.0, None).expect("setup");
         inst.enter_initialization_mode().expect("enter init");
+        if path.file_stem().is_some_and(|s| s == "A1Bridge") {
+            // The hardware bridge needs a robot on its link; without one, initialization
+            // must fail cleanly (after its connect_timeout), not hang or crash. Its run over
+            // loopback is tests/tests/bridge.rs in the workspace.
+            assert!(
+                inst.exit_initialization_mode().is_err(),
+                "{}: initialized without a robot",
+                path.display()
+            );
+            continue;
+        }
         inst.exit_initialization_mode().expect("exit init");
         let h = 1e-3;
         for n in 0..100 {
