@@ -309,6 +309,8 @@ pub struct A1JumpMpcFmu {
     time: f64,
     start_time: f64,
     initialized: bool,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    in_initialization: bool,
     /// `gait_seq` of the last solve.
     last_seq: Option<i32>,
     held: Outputs,
@@ -420,11 +422,29 @@ impl A1JumpMpcFmu {
     }
 
     fn outputs(&self) -> Result<Outputs, String> {
-        if !self.initialized {
-            // Before initialization ends there is no clock yet: nothing solved.
+        if self.initialized {
+            return self.evaluate().map(|p| p.outputs);
+        }
+        if !self.in_initialization {
+            // FMI 2.0 allows no output read before Initialization Mode.
             return Ok(self.held);
         }
-        self.evaluate().map(|p| p.outputs)
+        // In Initialization Mode a master exchanging values (FMPy's container, libcosim) must
+        // see what the first communication point will compute from the values set so far: the
+        // start time's sample, due by definition. The answer depends on this point's inputs
+        // only, so solving here leaves the first step's solve unchanged.
+        if let Some(p) = *self.pending.borrow() {
+            return Ok(p.outputs);
+        }
+        let outputs = self
+            .solve()
+            .map_err(|e| format!("in Initialization Mode, with the values set so far: {e}"))?;
+        *self.pending.borrow_mut() = Some(Pending {
+            outputs,
+            sample: None,
+            solved: false,
+        });
+        Ok(outputs)
     }
 }
 
@@ -447,6 +467,7 @@ impl Model for A1JumpMpcFmu {
             time: 0.0,
             start_time: 0.0,
             initialized: false,
+            in_initialization: false,
             last_seq: None,
             held: Outputs::default(),
             pending: RefCell::new(None),
@@ -460,7 +481,14 @@ impl Model for A1JumpMpcFmu {
         Ok(())
     }
 
+    fn enter_initialization(&mut self) -> Result<(), String> {
+        self.in_initialization = true;
+        self.invalidate();
+        Ok(())
+    }
+
     fn exit_initialization(&mut self) -> Result<(), String> {
+        self.in_initialization = false;
         let settings = self.params.settings()?;
         self.engine.get_mut().build(settings)?;
         self.clock = SampleClock::new(self.params.period, self.start_time);

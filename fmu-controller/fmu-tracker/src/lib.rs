@@ -343,6 +343,12 @@ pub struct A1JumpTrackerFmu {
     held: Outputs,
     schedule: RefCell<Option<PendingSchedule>>,
     law: RefCell<Option<Outputs>>,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    in_initialization: bool,
+    /// The tracker the parameters set so far make, built when an output is read in
+    /// Initialization Mode (a master exchanging values there must see what the first
+    /// communication point will compute, not zeros); dropped when a parameter changes.
+    provisional: RefCell<Option<Tracker>>,
 }
 
 fn i32_of(v: impl TryInto<i32>) -> i32 {
@@ -355,10 +361,36 @@ impl A1JumpTrackerFmu {
         *self.law.get_mut() = None;
     }
 
-    fn tracker(&self) -> Result<&Tracker, String> {
-        self.tracker
-            .as_ref()
-            .ok_or_else(|| "the tracker is not initialized".to_string())
+    /// A parameter changed: the provisional tracker of Initialization Mode is stale too.
+    fn invalidate_parameters(&mut self) {
+        *self.provisional.get_mut() = None;
+        self.invalidate_all();
+    }
+
+    /// Runs `f` with the tracker and sample clock of the current communication point: after
+    /// initialization the committed ones; in Initialization Mode the ones
+    /// fmi2ExitInitializationMode will make from the values set so far, at the start time.
+    fn with_tracker<T>(
+        &self,
+        f: impl FnOnce(&Tracker, &SampleClock) -> Result<T, String>,
+    ) -> Result<T, String> {
+        if let Some(t) = &self.tracker {
+            return f(t, &self.clock);
+        }
+        if !self.in_initialization {
+            return Err("the tracker is not initialized".to_string());
+        }
+        let mut slot = self.provisional.borrow_mut();
+        let tracker = match &mut *slot {
+            Some(t) => t,
+            empty => empty.insert(self.params.tracker(&self.library).map_err(|e| {
+                format!("in Initialization Mode, with the parameters set so far: {e}")
+            })?),
+        };
+        f(
+            tracker,
+            &SampleClock::new(self.params.period, self.start_time),
+        )
     }
 
     fn schedule_outputs(&self, s: &ScheduleState) -> ScheduleOutputs {
@@ -389,9 +421,18 @@ impl A1JumpTrackerFmu {
         if let Some(p) = self.schedule.borrow().as_ref() {
             return Ok(p.clone());
         }
-        let tracker = self.tracker()?;
+        let p = self.with_tracker(|tracker, clock| self.schedule_at(tracker, clock))?;
+        *self.schedule.borrow_mut() = Some(p.clone());
+        Ok(p)
+    }
+
+    fn schedule_at(
+        &self,
+        tracker: &Tracker,
+        clock: &SampleClock,
+    ) -> Result<PendingSchedule, String> {
         let q = QVec::from(self.inputs.q);
-        let p = match self.clock.due(self.time) {
+        Ok(match clock.due(self.time) {
             Some((k, passed)) => {
                 let state = match &self.committed {
                     None => tracker.initial(&q, self.inputs.contact),
@@ -412,9 +453,7 @@ impl A1JumpTrackerFmu {
                 state: None,
                 outputs: self.held.schedule,
             },
-        };
-        *self.schedule.borrow_mut() = Some(p.clone());
-        Ok(p)
+        })
     }
 
     /// All outputs at the current communication point.
@@ -426,16 +465,14 @@ impl A1JumpTrackerFmu {
         let o = match &s.state {
             Some(state) => {
                 let i = &self.inputs;
-                let out = self.tracker()?.law(
-                    state,
-                    &TrackerInput {
-                        q: QVec::from(i.q),
-                        qd: QVec::from(i.qd),
-                        contact: i.contact,
-                        mpc_force_n: LegForces::from(i.force),
-                        mpc_reference_force_n: LegForces::from(i.force_ref),
-                    },
-                );
+                let input = TrackerInput {
+                    q: QVec::from(i.q),
+                    qd: QVec::from(i.qd),
+                    contact: i.contact,
+                    mpc_force_n: LegForces::from(i.force),
+                    mpc_reference_force_n: LegForces::from(i.force_ref),
+                };
+                let out = self.with_tracker(|t, _| Ok(t.law(state, &input)))?;
                 let (tau, pd) = if self.params.motor_pd {
                     let m = out.joint_pd.per_motor(&A1Params::nominal());
                     (
@@ -473,15 +510,21 @@ impl A1JumpTrackerFmu {
         Ok((s, o))
     }
 
+    /// Before fmi2EnterInitializationMode nothing is computed (FMI 2.0 allows no output read
+    /// there); from it on, the outputs are evaluated on demand.
+    fn computes(&self) -> bool {
+        self.tracker.is_some() || self.in_initialization
+    }
+
     fn outputs(&self) -> Result<Outputs, String> {
-        if self.tracker.is_none() {
+        if !self.computes() {
             return Ok(self.held);
         }
         self.evaluate().map(|(_, o)| o)
     }
 
     fn schedule_only(&self) -> Result<ScheduleOutputs, String> {
-        if self.tracker.is_none() {
+        if !self.computes() {
             return Ok(self.held.schedule);
         }
         self.evaluate_schedule().map(|p| p.outputs)
@@ -516,6 +559,8 @@ impl Model for A1JumpTrackerFmu {
             held: Outputs::default(),
             schedule: RefCell::new(None),
             law: RefCell::new(None),
+            in_initialization: false,
+            provisional: RefCell::new(None),
         })
     }
 
@@ -525,7 +570,15 @@ impl Model for A1JumpTrackerFmu {
         Ok(())
     }
 
+    fn enter_initialization(&mut self) -> Result<(), String> {
+        self.in_initialization = true;
+        self.invalidate_parameters();
+        Ok(())
+    }
+
     fn exit_initialization(&mut self) -> Result<(), String> {
+        self.in_initialization = false;
+        *self.provisional.get_mut() = None;
         self.tracker = Some(self.params.tracker(&self.library)?);
         self.clock = SampleClock::new(self.params.period, self.start_time);
         self.time = self.start_time;
@@ -598,7 +651,7 @@ impl Model for A1JumpTrackerFmu {
             *self.law.get_mut() = None;
         } else if let Some(slot) = self.params.real_mut(r) {
             *slot = v;
-            self.invalidate_all();
+            self.invalidate_parameters();
         } else {
             return Err(format!("Real variable {r} cannot be set"));
         }
@@ -629,7 +682,7 @@ impl Model for A1JumpTrackerFmu {
             vr::STONE_COUNT => self.params.stone_count = v,
             _ => return Err(format!("Integer variable {r} cannot be set")),
         }
-        self.invalidate_all();
+        self.invalidate_parameters();
         Ok(())
     }
 
@@ -658,7 +711,11 @@ impl Model for A1JumpTrackerFmu {
             vr::CONTACT_REAR => self.inputs.contact[1] = v,
             _ => return Err(format!("Boolean variable {r} cannot be set")),
         }
-        self.invalidate_all();
+        if matches!(r, vr::CONTACT_FRONT | vr::CONTACT_REAR) {
+            self.invalidate_all();
+        } else {
+            self.invalidate_parameters();
+        }
         Ok(())
     }
 
@@ -867,7 +924,7 @@ impl Model for A1JumpTrackerFmu {
         self.committed = committed;
         self.landing_error = landing_error;
         self.held = o;
-        self.invalidate_all();
+        self.invalidate_parameters();
         Ok(())
     }
 }
