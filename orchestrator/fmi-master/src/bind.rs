@@ -179,8 +179,9 @@ pub fn bind(
         let period = match &c.period {
             Some(p) => Some(p.clone()),
             None => match md.default_experiment.as_ref().and_then(|d| d.step_size) {
-                Some(h) => match Rational::from_f64_decimal(h) {
-                    Ok(r) if !r.is_zero() => {
+                // `{h}` is the shortest decimal that reads back as `h`: what the XML said.
+                Some(h) => match Rational::parse_period(&format!("{h}")) {
+                    Ok((r, note)) if !r.is_zero() => {
                         p.warn(
                             &c.origin,
                             format!(
@@ -192,8 +193,9 @@ pub fn bind(
                         Some((
                             r,
                             Origin::Derived(format!(
-                                "{} DefaultExperiment stepSize",
-                                c.fmu.display()
+                                "{} DefaultExperiment stepSize{}",
+                                c.fmu.display(),
+                                note.map(|n| format!(": {n}")).unwrap_or_default()
                             )),
                         ))
                     }

@@ -59,6 +59,21 @@ pub enum TimeError {
         /// The text.
         text: String,
     },
+    /// A long decimal period that is no fraction with a small denominator rounded: binary
+    /// noise such as `0.0333333333333334`, not a period anyone meant.
+    #[error(
+        "{text:?} is not the correctly rounded value of a fraction with a denominator up to \
+         {max}, and taken exactly it needs a time base of {den} ticks per second; write the \
+         period as a fraction (e.g. \"1/30\") or as the rounded decimal of one \
+         (\"0.0333333333333333\")",
+        max = PERIOD_MAX_DENOMINATOR
+    )]
+    NotAFraction {
+        /// The text.
+        text: String,
+        /// The exact decimal's denominator.
+        den: u64,
+    },
     /// The periods' common base would not be counted exactly in binary64.
     #[error(
         "the common time base of {what} has {ticks_per_second} ticks per second, more than \
@@ -180,6 +195,56 @@ impl Rational {
         }
         // `{:e}` is Rust's shortest round-trip representation in scientific notation.
         Rational::parse(&format!("{x:e}"))
+    }
+
+    /// A period as written by a tool that has only decimals (libcosim's `osp:StepSizeHint`,
+    /// a DefaultExperiment stepSize): `"0.0333333333333333"` is 1/30 rounded to 16 places, and
+    /// taken exactly it would need a time base of 10^16 ticks per second. When the exact
+    /// decimal has a denominator above [`PERIOD_MAX_DENOMINATOR`], has at least
+    /// [`PERIOD_MIN_DIGITS`] significant digits, and one fraction with a denominator up to
+    /// that bound rounds to it (the simplest, if several do), that fraction is the period and
+    /// the second value says so in words. With that many digits and no such fraction, the
+    /// text is refused ([`TimeError::NotAFraction`]); shorter decimals are exact, unchanged.
+    pub fn parse_period(text: &str) -> Result<(Rational, Option<String>), TimeError> {
+        let exact = Rational::parse(text)?;
+        let trimmed = text.trim();
+        if exact.den <= PERIOD_MAX_DENOMINATOR || trimmed.contains('/') {
+            return Ok((exact, None));
+        }
+        let Some((digits, places, n)) = decimal_places(trimmed) else {
+            return Ok((exact, None));
+        };
+        if digits < PERIOD_MIN_DIGITS || n == 0 {
+            return Ok((exact, None));
+        }
+        let refused = || TimeError::NotAFraction {
+            text: trimmed.to_string(),
+            den: exact.den,
+        };
+        // The decimal is n / 10^places; every value within half a unit of its last place
+        // rounds to it: [(10n - 5) / 10^(places+1), (10n + 5) / 10^(places+1)].
+        let scale = u32::try_from(places + 1)
+            .ok()
+            .and_then(|e| 10u128.checked_pow(e));
+        let ten_n = n.checked_mul(10).filter(|t| t.checked_add(5).is_some());
+        let (Some(scale), Some(ten_n)) = (scale, ten_n) else {
+            return Err(refused());
+        };
+        let (p, q) = simplest_between(ten_n - 5, scale, ten_n + 5, scale);
+        match (u64::try_from(p), u64::try_from(q)) {
+            (Ok(p), Ok(q)) if q <= PERIOD_MAX_DENOMINATOR && p > 0 => {
+                let r = Rational::new(p, q).unwrap_or(exact);
+                Ok((
+                    r,
+                    Some(format!(
+                        "{trimmed:?} read as {r} s, the fraction with a denominator up to {} \
+                         that it is the rounded value of",
+                        PERIOD_MAX_DENOMINATOR
+                    )),
+                ))
+            }
+            _ => Err(refused()),
+        }
     }
 
     /// `self * k`, `None` on overflow of the numerator.
@@ -311,6 +376,50 @@ fn parse_decimal(s: &str, whole: &str) -> Result<(u128, u128), TimeError> {
     }
 }
 
+/// The largest denominator [`Rational::parse_period`] recovers from a rounded decimal.
+pub const PERIOD_MAX_DENOMINATOR: u64 = 1_000_000;
+
+/// Significant digits a decimal needs before [`Rational::parse_period`] treats it as a
+/// rounded fraction: a period such as `0.0000125` is meant exactly as written.
+pub const PERIOD_MIN_DIGITS: usize = 12;
+
+/// (significant digits, digits after the point, all digits as one integer) of a plain
+/// decimal such as `0.0333`; `None` for anything else (exponents, fractions, overflow).
+fn decimal_places(text: &str) -> Option<(usize, usize, u128)> {
+    let (int_part, frac) = text.split_once('.')?;
+    if !int_part
+        .bytes()
+        .chain(frac.bytes())
+        .all(|b| b.is_ascii_digit())
+    {
+        return None;
+    }
+    let all = format!("{int_part}{frac}");
+    let digits = all.trim_start_matches('0');
+    let n = if digits.is_empty() {
+        0
+    } else {
+        digits.parse::<u128>().ok()?
+    };
+    Some((digits.len(), frac.len(), n))
+}
+
+/// The fraction with the smallest denominator in the closed interval `[a/b, c/d]`
+/// (`0 < a/b <= c/d`), by continued fractions.
+fn simplest_between(a: u128, b: u128, c: u128, d: u128) -> (u128, u128) {
+    let n = a / b;
+    if a.is_multiple_of(b) {
+        return (n, 1);
+    }
+    // An integer in (a/b, c/d]?
+    if (n + 1) * d <= c {
+        return (n + 1, 1);
+    }
+    // Both ends in (n, n + 1): x = n + 1/y with y in [d/(c - n d), b/(a - n b)].
+    let (p, q) = simplest_between(d, c - n * d, b, a - n * b);
+    (n * p + q, p)
+}
+
 fn gcd(mut a: u64, mut b: u64) -> u64 {
     while b != 0 {
         (a, b) = (b, a % b);
@@ -396,6 +505,39 @@ impl Timebase {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_rounded_decimal_period_is_read_as_its_small_fraction() {
+        let (p, note) = Rational::parse_period("0.0333333333333333").expect("parses");
+        assert_eq!(p, Rational::new(1, 30).expect("1/30"));
+        assert!(note.expect("a note").contains("1/30"));
+        let (p, _) = Rational::parse_period("0.333333333333333").expect("parses");
+        assert_eq!(p, Rational::new(1, 3).expect("1/3"));
+        let (p, _) = Rational::parse_period("0.00699300699300699").expect("parses");
+        assert_eq!(p, Rational::new(1, 143).expect("1/143"));
+        // Exact ones stay exact, with no note.
+        assert_eq!(
+            Rational::parse_period("0.001").expect("parses"),
+            (r("1/1000"), None)
+        );
+        assert_eq!(
+            Rational::parse_period("1/30").expect("parses"),
+            (r("1/30"), None)
+        );
+        assert_eq!(
+            Rational::parse_period("0.0000125").expect("parses"),
+            (r("0.0000125"), None)
+        );
+        // Too few digits to be a rounded repeating decimal: exact, even with a large denominator.
+        assert_eq!(
+            Rational::parse_period("0.0010001").expect("parses"),
+            (r("0.0010001"), None)
+        );
+        // Many digits but no fraction with a denominator up to 10^6 rounds to it: refused.
+        let e = Rational::parse_period("0.0333333333333334").expect_err("refused");
+        assert!(matches!(e, TimeError::NotAFraction { .. }), "{e}");
+        assert!(e.to_string().contains("\"1/30\""), "{e}");
+    }
 
     fn r(s: &str) -> Rational {
         Rational::parse(s).unwrap()

@@ -175,6 +175,11 @@ pub fn validate_system(
                         "  {}: period {} s = {p} ticks; fmi2DoStep h = {h:?} ({exact})",
                         c.name, c.period
                     ));
+                    // A decimal read as the fraction it rounds (Rational::parse_period)
+                    // carries that in its origin: show where, and what it became.
+                    if c.period_origin.to_string().contains(" read as ") {
+                        r.lines.push(format!("    {}", c.period_origin));
+                    }
                 }
                 for (conn, lat) in bound.connections.iter().zip(&t.latencies) {
                     let Some(lat) = lat else { continue };

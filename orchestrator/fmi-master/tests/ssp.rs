@@ -306,7 +306,9 @@ fn broken_files_are_refused_naming_file_line_element_and_attribute() {
 
     let l = line(OSP, r#"value="0.04""#);
     let e = error_of(&OSP.replace(r#"value="0.04""#, r#"value="fast""#));
-    let want = format!(":{l}: <osp:StepSizeHint>: attribute 'value': \"fast\" is not a time");
+    let want = format!(
+        ":{l}: <osp:StepSizeHint>: attribute 'value': component \"Controller\": \"fast\" is not a time"
+    );
     assert!(e.contains(&want), "{e}");
 
     let e = error_of(&OSP.replace(

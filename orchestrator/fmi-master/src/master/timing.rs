@@ -44,7 +44,24 @@ impl Timing {
         all.extend(bound.components.iter().map(|c| c.period));
         all.extend(bound.connections.iter().filter_map(|c| c.latency));
         all.extend(clocks.iter().copied());
-        let base = Timebase::common(&all, "the periods, latencies, start and stop times")?;
+        let base = Timebase::common(&all, "the periods, latencies, start and stop times").map_err(
+            |e| match bound.components.iter().max_by_key(|c| c.period.den()) {
+                // Name the finest period and where it was written: that is what to fix.
+                Some(c) if c.period.den() > crate::time::PERIOD_MAX_DENOMINATOR => {
+                    RunError::Setup(format!(
+                        "{}: component {:?}: period {} s has a denominator of {}: {e}; write it \
+                         as a fraction (e.g. \"1/30\") or as the correctly rounded decimal of \
+                         one with a denominator up to {}",
+                        c.period_origin,
+                        c.name,
+                        c.period,
+                        c.period.den(),
+                        crate::time::PERIOD_MAX_DENOMINATOR
+                    ))
+                }
+                _ => RunError::from(e),
+            },
+        )?;
         let start_ticks = base.ticks(start)?;
         let stop_abs = base.ticks(stop)?;
         let periods = bound

@@ -226,11 +226,34 @@ impl Ctx<'_> {
     }
 
     fn period(&self, v: &Spanned<TimeLit>, field: &str) -> Result<Rational, ScenarioError> {
-        let r = self.time(v, field)?;
+        Ok(self.component_period(v, field)?.0)
+    }
+
+    /// A component's period and where it was written; a rounded decimal such as
+    /// `0.0333333333333333` is read as its fraction (see [`Rational::parse_period`]) and the
+    /// origin says so.
+    fn component_period(
+        &self,
+        v: &Spanned<TimeLit>,
+        field: &str,
+    ) -> Result<(Rational, Origin), ScenarioError> {
+        let parsed = match v.get_ref() {
+            TimeLit::Int(_) => self.time(v, field).map(|r| (r, None))?,
+            TimeLit::Float(x) => Rational::parse_period(&format!("{x}"))
+                .map_err(|e| self.err(&v.span(), field, e.to_string()))?,
+            TimeLit::Text(s) => {
+                Rational::parse_period(s).map_err(|e| self.err(&v.span(), field, e.to_string()))?
+            }
+        };
+        let (r, note) = parsed;
         if r.is_zero() {
             return Err(self.err(&v.span(), field, "a period must be > 0"));
         }
-        Ok(r)
+        let origin = match note {
+            None => self.origin(&v.span(), field),
+            Some(note) => self.origin(&v.span(), &format!("{field}: {note}")),
+        };
+        Ok((r, origin))
     }
 }
 
@@ -379,7 +402,7 @@ impl Scenario {
                 .as_ref()
                 .map(|v| {
                     let field = format!("components.{name}.period");
-                    Ok::<_, ScenarioError>((cx.period(v, &field)?, cx.origin(&v.span(), &field)))
+                    cx.component_period(v, &field)
                 })
                 .transpose()?;
             let fmu = c.fmu.as_ref().map(|f| {

@@ -224,14 +224,13 @@ impl Reader<'_> {
                     ANNOTATION_TYPE => {
                         for c in ours_only(a.children_named("Component")) {
                             let text = c.required(self.display, "period")?;
-                            ours = Some((self.period(c, text)?, self.origin(c, "period")));
+                            ours = Some(self.period_at(c, "period", text, &name)?);
                         }
                     }
                     OSP_ANNOTATION_TYPE => {
                         for h in a.children_named("StepSizeHint") {
                             let text = h.required(self.display, "value")?;
-                            osp =
-                                Some((self.period_at(h, "value", text)?, self.origin(h, "value")));
+                            osp = Some(self.period_at(h, "value", text, &name)?);
                         }
                     }
                     _ => {}
@@ -258,16 +257,29 @@ impl Reader<'_> {
         )
     }
 
-    fn period(&self, e: &Element, text: &str) -> Result<Rational, SspError> {
-        self.period_at(e, "period", text)
-    }
-
-    fn period_at(&self, e: &Element, key: &str, text: &str) -> Result<Rational, SspError> {
-        let r = Rational::parse(text).map_err(|x| self.err(e, Some(key), &x.to_string()))?;
+    /// A period attribute and where it was written; a rounded decimal read as its fraction
+    /// (see [`Rational::parse_period`]) says so in the origin, which `validate` prints.
+    fn period_at(
+        &self,
+        e: &Element,
+        key: &str,
+        text: &str,
+        component: &str,
+    ) -> Result<(Rational, Origin), SspError> {
+        let (r, note) = Rational::parse_period(text)
+            .map_err(|x| self.err(e, Some(key), &format!("component {component:?}: {x}")))?;
         if r.is_zero() {
             return Err(self.err(e, Some(key), "a communication period must be > 0"));
         }
-        Ok(r)
+        let origin = match note {
+            None => self.origin(e, key),
+            Some(note) => Origin::file(
+                self.display,
+                Some(e.line),
+                format!("<{}> {key}: {note}", e.qname),
+            ),
+        };
+        Ok((r, origin))
     }
 
     fn resolve_source(&self, e: &Element, key: &str, source: &str) -> Result<PathBuf, SspError> {
