@@ -48,6 +48,11 @@ pub const FMUS: &[FmuSpec] = &[
         xml: "tests/fmu-first-order/modelDescription.xml",
         resources: None,
     },
+    FmuSpec {
+        package: "fmu-stair",
+        xml: "tests/fmu-stair/modelDescription.xml",
+        resources: None,
+    },
 ];
 
 pub fn target_dir(root: &Path) -> PathBuf {

@@ -46,15 +46,15 @@ pub use import::{
 pub use info::{describe as describe_fmu, BinaryCheck};
 pub use interface::{declared_ports, differences as port_differences, ports, Port};
 pub use master::{
-    evaluation_order, Due, Master, MasterConfig, RunError, SlotRef, Timing, ValueRef,
+    evaluation_order, Due, Master, MasterConfig, RunError, SlotRef, Termination, Timing, ValueRef,
 };
 pub use observe::csv::read as read_csv;
-pub use observe::record::sha256_file;
+pub use observe::record::{sha256_file, TerminationRecord};
 pub use origin::Origin;
 pub use pacing::PacingReport;
 pub use run::{
-    check_replacements, execute, load, open, ExecuteError, Loaded, Opened, Outcome, PrepareError,
-    RunOptions,
+    check_replacements, execute, is_fmu, load, load_fmu, open, ExecuteError, Loaded, Opened,
+    Outcome, PrepareError, RunOptions,
 };
 pub use scenario::{
     split_variable, ComponentOverride, ConnectionOption, LogSpec, Scenario, ScenarioError,

@@ -75,6 +75,9 @@ pub enum PrepareError {
 /// the overrides.
 /// `tasks` are the tasks whose scenario sections the master understands.
 pub fn load(target: &Path, overrides: &Overrides, tasks: &[Task]) -> Result<Loaded, PrepareError> {
+    if is_fmu(target) {
+        return load_fmu(target, overrides, None);
+    }
     let scenario = if is_scenario(target) {
         Some(Scenario::load(target, tasks)?)
     } else {
@@ -88,6 +91,43 @@ pub fn load(target: &Path, overrides: &Overrides, tasks: &[Task]) -> Result<Load
     Ok(Loaded {
         system,
         scenario,
+        spec,
+    })
+}
+
+/// Whether `target` names a single FMU (`.fmu`), which [`load`] runs as a system of one.
+pub fn is_fmu(target: &Path) -> bool {
+    target
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("fmu"))
+}
+
+/// A single FMU as a system of one component (see [`SystemDescription::single_fmu`]), run at
+/// `step` (and where it was given) or its DefaultExperiment stepSize. A `--set` whose
+/// component is empty names a variable of that FMU: variable names may contain dots
+/// (`stone[0].x`), so the CLI cannot split them for a single FMU.
+pub fn load_fmu(
+    target: &Path,
+    overrides: &Overrides,
+    step: Option<(crate::time::Rational, crate::origin::Origin)>,
+) -> Result<Loaded, PrepareError> {
+    let unpacked = UnpackedFmu::open(target, &OpenOptions::default())?;
+    let system = SystemDescription::single_fmu(target, unpacked.model_description(), step)?;
+    let name = system
+        .components
+        .first()
+        .map(|c| c.name.clone())
+        .unwrap_or_default();
+    let mut overrides = overrides.clone();
+    for (var, _) in &mut overrides.set {
+        if var.component.is_empty() {
+            var.component = name.clone();
+        }
+    }
+    let spec = SystemSpec::assemble(&system, None, &overrides)?;
+    Ok(Loaded {
+        system,
+        scenario: None,
         spec,
     })
 }
@@ -175,6 +215,8 @@ pub struct Outcome {
     pub pacing: Option<PacingReport>,
     /// Binding warnings (each names its file and line).
     pub warnings: Vec<String>,
+    /// Set when an FMU ended the run before the stop time.
+    pub terminated_by: Option<record::TerminationRecord>,
 }
 
 /// Why a run did not complete.
@@ -184,7 +226,14 @@ pub enum ExecuteError {
     #[error(transparent)]
     Prepare(#[from] PrepareError),
     /// It stopped on an error; the results up to it and the run record were written.
-    #[error("{error}\n(results up to the error: {}; run record: {})", results.display(), record.display())]
+    #[error(
+        "{error}\n(results up to the error: {}; {})",
+        results.display(),
+        match record_error {
+            None => format!("run record: {}", record.display()),
+            Some(e) => format!("run record {} NOT written: {e}", record.display()),
+        }
+    )]
     Stopped {
         /// The error, naming the component, call and time.
         error: Box<RunError>,
@@ -192,6 +241,8 @@ pub enum ExecuteError {
         results: PathBuf,
         /// run.json.
         record: PathBuf,
+        /// Why run.json could not be written, if it could not.
+        record_error: Option<String>,
     },
     /// An output file could not be written.
     #[error("cannot write {}: {error}", path.display())]
@@ -251,6 +302,45 @@ fn resolve_signals(
     }
     observed.extend(vars);
     Ok(Resolved { groups })
+}
+
+/// A component the scenario's task must evaluate (a required signal group) that the system
+/// does not have is the scenario's error, not a reason to skip the evaluation quietly.
+fn check_roles(
+    evaluator: &dyn Evaluator,
+    bound: &Bound,
+    scenario: Option<&Scenario>,
+) -> Result<(), PrepareError> {
+    let names: Vec<&str> = bound.components.iter().map(|c| c.name.as_str()).collect();
+    let mut problems = Vec::new();
+    for group in evaluator.signals() {
+        if group.optional || bound.component_index(&group.component).is_some() {
+            continue;
+        }
+        // The scenario names the role's component as a TOML string; its first mention is
+        // where to fix it (the default roles name none, so then the file alone).
+        let place = match scenario {
+            Some(s) => {
+                let quoted = format!("\"{}\"", group.component);
+                match s.text.lines().position(|l| l.contains(&quoted)) {
+                    Some(i) => format!("{}:{}", s.file.display(), i + 1),
+                    None => s.file.display().to_string(),
+                }
+            }
+            None => "the scenario".to_string(),
+        };
+        problems.push(format!(
+            "{place}: the evaluation reads component {:?}, which the system does not have \
+             (it has {})",
+            group.component,
+            names.join(", ")
+        ));
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(PrepareError::Problems { problems })
+    }
 }
 
 /// A loaded system with its FMUs opened (binaries loaded, nothing instantiated) and bound.
@@ -322,6 +412,15 @@ pub fn open(spec: &SystemSpec) -> Result<Opened, PrepareError> {
     })
 }
 
+/// A write error of results.csv, with what the file still holds.
+fn kept_note(error: std::io::Error, (rows, last): (u64, Option<f64>)) -> std::io::Error {
+    let kept = match last {
+        Some(t) => format!("{rows} whole rows up to t = {t:?} s are kept"),
+        None => "only the header is kept".to_string(),
+    };
+    std::io::Error::new(error.kind(), format!("{error}; {kept}"))
+}
+
 /// Opens the FMUs, binds the system to them and runs it.
 pub fn execute(
     loaded: &Loaded,
@@ -332,6 +431,9 @@ pub fn execute(
     let opened = open(spec)?;
     let bound = &opened.bound;
     let warnings = opened.warnings.clone();
+    if let Some(e) = &spec.evaluator {
+        check_roles(&*(e.make)(), bound, loaded.scenario.as_ref())?;
+    }
 
     fs::create_dir_all(&options.output).map_err(|error| ExecuteError::Output {
         path: options.output.clone(),
@@ -340,8 +442,20 @@ pub fn execute(
     let results = options.output.join("results.csv");
     let record_path = options.output.join("run.json");
     let summary_path = options.output.join("summary.json");
-    // Stale files from an earlier run would be mistaken for this one's.
-    let _ = fs::remove_file(&summary_path);
+    // An earlier run's files go together, before anything of this run is written: a folder
+    // never holds one run's run.json beside another's results.csv, even after a crash.
+    for stale in [&record_path, &summary_path, &results] {
+        match fs::remove_file(stale) {
+            Ok(()) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(error) => {
+                return Err(ExecuteError::Output {
+                    path: stale.clone(),
+                    error,
+                })
+            }
+        }
+    }
 
     let mut observed = bound.log_columns.clone();
     let ncols = observed.len();
@@ -400,6 +514,7 @@ pub fn execute(
             failed_component: None,
             failed_at_s: None,
             simulated_until_s: spec.start.to_f64(),
+            terminated_by: None,
         },
     };
     for (c, b) in spec.components.iter().zip(&bound.components) {
@@ -430,11 +545,12 @@ pub fn execute(
         record.outcome.failed_at_s = error.time();
         record.outcome.simulated_until_s = simulated;
         record.wall_time_s = wall.elapsed().as_secs_f64();
-        let _ = record.write(&record_path);
+        let record_error = record.write(&record_path).err().map(|e| e.to_string());
         ExecuteError::Stopped {
             error: Box::new(error),
             results: results.clone(),
             record: record_path.clone(),
+            record_error,
         }
     };
 
@@ -529,7 +645,7 @@ pub fn execute(
             });
             written.map_err(|error| RunError::Output {
                 path: results.clone(),
-                error,
+                error: kept_note(error, csv.kept()),
             })?;
             if let Some(ev) = evaluator.as_mut() {
                 for (g, c, slots) in &eval_slots {
@@ -540,6 +656,17 @@ pub fn execute(
                     }
                 }
             }
+            if let Some(end) = master.termination() {
+                let at = end.at_s;
+                master.read_at_termination()?;
+                simulated = at;
+                csv.last(at, &master).map_err(|error| RunError::Output {
+                    path: results.clone(),
+                    error,
+                })?;
+                progress(at, stop);
+                break;
+            }
             progress(t, stop);
         }
         master.terminate()
@@ -548,7 +675,7 @@ pub fn execute(
     for (i, c) in record.components.iter_mut().enumerate() {
         c.steps = master.steps(i);
     }
-    let flushed = csv.flush();
+    let flushed = csv.flush().map_err(|e| kept_note(e, csv.kept()));
     if let Err(e) = result {
         drop(master);
         return Err(stopped(e, &mut record, simulated));
@@ -557,6 +684,21 @@ pub fn execute(
         path: results.clone(),
         error,
     })?;
+    let terminated_by = master.termination().map(|end| record::TerminationRecord {
+        component: end.component.clone(),
+        at_s: end.at_s,
+        step_from_s: end.step_from_s,
+        reason: format!(
+            "fmi2DoStep from t = {} s returned fmi2Discard and fmi2GetBooleanStatus(fmi2Terminated) \
+             is true{}",
+            end.step_from_s,
+            if end.message.is_empty() {
+                String::new()
+            } else {
+                format!(": {}", end.message)
+            }
+        ),
+    });
     let steps: Vec<(String, u64)> = (0..bound.components.len())
         .map(|i| (bound.components[i].name.clone(), master.steps(i)))
         .collect();
@@ -570,6 +712,7 @@ pub fn execute(
         failed_component: None,
         failed_at_s: None,
         simulated_until_s: simulated,
+        terminated_by: terminated_by.clone(),
     };
     record
         .write(&record_path)
@@ -580,12 +723,12 @@ pub fn execute(
     let summary = match evaluator {
         Some(ev) => {
             let report = ev.finish(simulated - spec.start.to_f64(), wall_time_s);
-            fs::write(&summary_path, format!("{}\n", report.json)).map_err(|error| {
-                ExecuteError::Output {
+            record::write_atomic(&summary_path, format!("{}\n", report.json).as_bytes()).map_err(
+                |error| ExecuteError::Output {
                     path: summary_path.clone(),
                     error,
-                }
-            })?;
+                },
+            )?;
             Some((report, summary_path))
         }
         None => None,
@@ -601,5 +744,6 @@ pub fn execute(
         wall_time_s,
         pacing: pacer.map(|p| p.report()),
         warnings,
+        terminated_by,
     })
 }

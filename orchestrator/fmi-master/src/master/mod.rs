@@ -60,9 +60,15 @@
 //! then fmi2ExitInitializationMode for every component. The first tick at the start time
 //! then evaluates everything again in step mode before the first step.
 //!
-//! ## Errors
+//! ## Errors and termination
 //!
-//! Any call returning fmi2Discard, fmi2Error or fmi2Fatal, and any NaN on a connection,
+//! An fmi2DoStep returning fmi2Discard after which fmi2GetBooleanStatus(fmi2Terminated) is
+//! true is the FMU ending the simulation, not a failure (FMI 2.0.4 section 4.2.3): the run
+//! ends normally at that component's fmi2LastSuccessfulTime ([`Termination`]), its outputs
+//! are read once more there (a master may read them in state stepFailed), no other component
+//! steps from that tick, and fmi2Terminate is called as usual.
+//!
+//! Any other call returning fmi2Discard, fmi2Error or fmi2Fatal, and any NaN on a connection,
 //! stops the run with an error naming the component, the call or the connection, and the
 //! time. Dropping the master frees every instance; [`Master::terminate`] first calls
 //! fmi2Terminate on those that are still healthy.
@@ -83,7 +89,7 @@ pub use slots::{Kind, SlotRef, ValueRef};
 pub use timing::Timing;
 
 use crate::bind::{Bound, BoundParameter, VarInfo};
-use crate::import::{CallError, Fmu, Instance};
+use crate::import::{CallError, Fmu, Instance, Status, StatusKind};
 use crate::time::{Rational, Timebase};
 use crate::value::Value;
 use graph::{GetBatch, Graph, Input, Mode, Op, Plan, SetBatch, Source};
@@ -114,6 +120,21 @@ struct Comp {
 struct Conn {
     linear: Option<(f64, f64)>,
     label: String,
+}
+
+/// An FMU ended the simulation itself: fmi2DoStep returned fmi2Discard and
+/// fmi2GetBooleanStatus(fmi2Terminated) said true.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Termination {
+    /// The component.
+    pub component: String,
+    /// The communication point its refused step started from (s).
+    pub step_from_s: f64,
+    /// Its fmi2LastSuccessfulTime, where the run ends (s); the step's start when the FMU
+    /// does not report one.
+    pub at_s: f64,
+    /// What the FMU logged with the refusal.
+    pub message: String,
 }
 
 /// What the master is built from.
@@ -148,6 +169,8 @@ pub struct Master {
     terminated: bool,
     /// The last tick whose evaluation (all reads and sets) completed.
     evaluated: Option<Due>,
+    /// Set when an FMU ended the simulation; no tick runs after it.
+    ended: Option<Termination>,
 }
 
 impl std::fmt::Debug for Master {
@@ -248,6 +271,7 @@ impl Master {
             initialized: false,
             terminated: false,
             evaluated: None,
+            ended: None,
         })
     }
 
@@ -285,6 +309,11 @@ impl Master {
     /// an error, the observers can still record that tick.
     pub fn evaluated(&self) -> Option<Due> {
         self.evaluated
+    }
+
+    /// Whether, and how, an FMU ended the simulation itself.
+    pub fn termination(&self) -> Option<&Termination> {
+        self.ended.as_ref()
     }
 
     /// Completed fmi2DoStep calls of component `c`.
@@ -402,6 +431,9 @@ impl Master {
         if !self.initialized {
             return Err(RunError::Setup("step before initialize".to_string()));
         }
+        if self.ended.is_some() {
+            return Ok(None);
+        }
         let Some(due) = self.schedule.next_due() else {
             return Ok(None);
         };
@@ -433,6 +465,18 @@ impl Master {
                 if due.is_due(c) && self.schedule.steps_at(c, due.n) {
                     let h = self.comps[c].h;
                     let r = self.comps[c].instance.do_step(t, h, true);
+                    let r = match r {
+                        Err(e) if e.status() == Some(Status::Discard) => {
+                            match self.termination_of(c, t, &e) {
+                                Some(end) => {
+                                    self.ended = Some(end);
+                                    return Ok(Some(due));
+                                }
+                                None => Err(e),
+                            }
+                        }
+                        r => r,
+                    };
                     self.check_call(c, Some(t), r)?;
                     self.comps[c].steps += 1;
                 }
@@ -440,6 +484,64 @@ impl Master {
         }
         self.evaluated = Some(due);
         Ok(Some(due))
+    }
+
+    /// After component `c`'s step from `t` was discarded: the termination, if the FMU says
+    /// it terminated. A failing status query counts as "not terminated", so the Discard is
+    /// reported as the error it then is.
+    fn termination_of(&self, c: usize, t: f64, e: &CallError) -> Option<Termination> {
+        let inst = &self.comps[c].instance;
+        if !inst.get_boolean_status(StatusKind::Terminated).ok()? {
+            return None;
+        }
+        let at_s = inst
+            .get_real_status(StatusKind::LastSuccessfulTime)
+            .ok()
+            .filter(|x| x.is_finite() && *x >= t)
+            .unwrap_or(t);
+        let message = e
+            .messages()
+            .iter()
+            .map(|m| m.message.as_str())
+            .collect::<Vec<_>>()
+            .join("; ");
+        Some(Termination {
+            component: self.comps[c].name.clone(),
+            step_from_s: t,
+            at_s,
+            message,
+        })
+    }
+
+    /// After a [`Termination`], once the observers have recorded the tick it happened at:
+    /// reads the terminated component's outputs again, at its last successful time, for a
+    /// final row there. Does nothing without a termination.
+    pub fn read_at_termination(&mut self) -> Result<(), RunError> {
+        let Some(end) = &self.ended else {
+            return Ok(());
+        };
+        let at = Some(end.at_s);
+        let Some(c) = self.comps.iter().position(|x| x.name == end.component) else {
+            return Ok(());
+        };
+        let full = mask(&vec![true; self.comps.len()]);
+        let Some(index) = self.plans.iter().position(|(m, _)| *m == full) else {
+            return Ok(());
+        };
+        let plan = std::mem::take(&mut self.plans[index].1);
+        let mut result = Ok(());
+        for op in &plan.ops {
+            if let Op::Get(b) = op {
+                if b.comp == c {
+                    result = self.get_batch(b, at);
+                    if result.is_err() {
+                        break;
+                    }
+                }
+            }
+        }
+        self.plans[index].1 = plan;
+        result
     }
 
     fn execute(&mut self, plan: &Plan, n: u64, time: Option<f64>) -> Result<(), RunError> {

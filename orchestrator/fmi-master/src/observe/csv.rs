@@ -5,15 +5,29 @@
 //! the file holds exactly the binary64 values the master read and two identical runs give
 //! identical files. Integers as integers, Booleans as `1`/`0`, Strings quoted with `""` for
 //! a quote.
+//!
+//! Rows reach the file whole: they are buffered here and written in blocks, and a block
+//! that fails (a full disk) is cut back off the file, so it ends after the last whole row
+//! and [`CsvWriter::kept`] says which.
 
 use std::fs::File;
-use std::io::{self, BufWriter, Write};
+use std::io::{self, Write};
 use std::path::Path;
+
+/// Bytes buffered before a block is written.
+const BLOCK: usize = 1 << 16;
 
 use crate::master::{Master, SlotRef, ValueRef};
 
 pub struct CsvWriter {
-    out: BufWriter<File>,
+    out: File,
+    /// Whole rows not yet written.
+    pending: Vec<u8>,
+    /// Bytes of the file known written: the header and whole rows.
+    on_disk: u64,
+    /// Rows known written, and the time of the last of them.
+    rows_on_disk: u64,
+    last_on_disk: Option<f64>,
     columns: Vec<SlotRef>,
     decimation: u32,
     /// Output-period rows offered so far (kept or not).
@@ -31,7 +45,7 @@ impl CsvWriter {
         columns: Vec<SlotRef>,
         decimation: u32,
     ) -> io::Result<CsvWriter> {
-        let mut out = BufWriter::new(File::create(path)?);
+        let mut out = File::create(path)?;
         let mut header = String::from("\"time\"");
         for n in names {
             header.push(',');
@@ -41,6 +55,10 @@ impl CsvWriter {
         out.write_all(header.as_bytes())?;
         Ok(CsvWriter {
             out,
+            pending: Vec::with_capacity(BLOCK),
+            on_disk: header.len() as u64,
+            rows_on_disk: 0,
+            last_on_disk: None,
             columns,
             decimation: decimation.max(1),
             offered: 0,
@@ -92,14 +110,48 @@ impl CsvWriter {
             }
         }
         line.push('\n');
-        self.out.write_all(line.as_bytes())?;
+        self.pending.extend_from_slice(line.as_bytes());
         self.rows += 1;
         self.last_time = Some(time);
+        if self.pending.len() >= BLOCK {
+            self.write_block()?;
+        }
         Ok(())
     }
 
+    /// Writes the buffered rows; on failure cuts the file back to its last whole row.
+    fn write_block(&mut self) -> io::Result<()> {
+        if self.pending.is_empty() {
+            return Ok(());
+        }
+        match self.out.write_all(&self.pending) {
+            Ok(()) => {
+                self.on_disk += self.pending.len() as u64;
+                self.rows_on_disk = self.rows;
+                self.last_on_disk = self.last_time;
+                self.pending.clear();
+                Ok(())
+            }
+            Err(e) => {
+                // A cut row would be read as data; the truncation frees space, so it works
+                // on a full disk. Later rows are dropped: the file must end where it is whole.
+                let _ = self.out.set_len(self.on_disk);
+                self.pending.clear();
+                self.rows = self.rows_on_disk;
+                self.last_time = self.last_on_disk;
+                Err(e)
+            }
+        }
+    }
+
     pub fn flush(&mut self) -> io::Result<()> {
+        self.write_block()?;
         self.out.flush()
+    }
+
+    /// What the file holds for certain: whole rows, and the time of the last.
+    pub fn kept(&self) -> (u64, Option<f64>) {
+        (self.rows_on_disk, self.last_on_disk)
     }
 }
 

@@ -87,13 +87,52 @@ pub struct Outcome {
     pub failed_at_s: Option<f64>,
     /// Time of the last completed tick.
     pub simulated_until_s: f64,
+    /// Set when an FMU ended the run itself (fmi2Discard with fmi2Terminated = true): the run
+    /// completed, at that FMU's last successful time, before the stop time.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub terminated_by: Option<TerminationRecord>,
+}
+
+/// Which FMU ended the run and why.
+#[derive(Clone, Debug, Serialize)]
+pub struct TerminationRecord {
+    /// The component whose FMU ended the run.
+    pub component: String,
+    /// Its fmi2LastSuccessfulTime, where the results end.
+    pub at_s: f64,
+    /// The communication point of the step it refused.
+    pub step_from_s: f64,
+    /// The calls and what the FMU logged with them.
+    pub reason: String,
 }
 
 impl RunRecord {
+    /// Writes the record atomically (see [`write_atomic`]).
     pub fn write(&self, path: &Path) -> io::Result<()> {
         let text = serde_json::to_string_pretty(self).map_err(io::Error::other)?;
-        std::fs::write(path, text + "\n")
+        write_atomic(path, (text + "\n").as_bytes())
     }
+}
+
+/// Writes `path` whole or not at all: into a temporary file beside it, synced, then renamed
+/// over it. On a full disk the reader finds the previous file or none, never a cut one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    use std::io::Write;
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.tmp"));
+    let result = (|| {
+        let mut f = File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
 }
 
 /// SHA-256 of a file, lowercase hex.

@@ -232,6 +232,88 @@ impl SystemDescription {
         ssd::parse_file(&ssd, display, Some(dir))
     }
 
+    /// A system of one FMU and nothing else, as FMPy's and fmusim's users simulate one: the
+    /// component is named after the FMU's model identifier, its period is `step` or else the
+    /// FMU's DefaultExperiment stepSize, and the start and stop times are its
+    /// DefaultExperiment's. `path` stands for the system in messages.
+    pub fn single_fmu(
+        path: &Path,
+        md: &model_description::ModelDescription,
+        step: Option<(Rational, Origin)>,
+    ) -> Result<SystemDescription, SspError> {
+        let Some(cs) = &md.co_simulation else {
+            return Err(SspError::file(
+                path,
+                "not a co-simulation FMU (no <CoSimulation> in its modelDescription.xml)",
+            ));
+        };
+        let experiment = md.default_experiment.clone().unwrap_or_default();
+        let decimal = |what: &str, x: Option<f64>| -> Result<Option<Rational>, SspError> {
+            x.map(|x| {
+                Rational::from_f64_decimal(x).map_err(|e| {
+                    SspError::file(
+                        path,
+                        format!("modelDescription.xml DefaultExperiment {what}: {e}"),
+                    )
+                })
+            })
+            .transpose()
+        };
+        let period = match step {
+            Some(s) => s,
+            None => {
+                let Some(h) = experiment.step_size else {
+                    return Err(SspError::file(
+                        path,
+                        "no step size: its modelDescription.xml has no DefaultExperiment \
+                         stepSize; give --step H",
+                    ));
+                };
+                // `{h}` is the shortest decimal that reads back as `h`: what the XML said.
+                let (r, note) = Rational::parse_period(&format!("{h}")).map_err(|e| {
+                    SspError::file(
+                        path,
+                        format!("modelDescription.xml DefaultExperiment stepSize: {e}"),
+                    )
+                })?;
+                if r.is_zero() {
+                    return Err(SspError::file(
+                        path,
+                        "modelDescription.xml DefaultExperiment stepSize is 0; give --step H",
+                    ));
+                }
+                let what = match note {
+                    Some(n) => format!("DefaultExperiment stepSize: {n}"),
+                    None => "DefaultExperiment stepSize".to_string(),
+                };
+                (
+                    r,
+                    Origin::file(&path.join("modelDescription.xml"), None, what),
+                )
+            }
+        };
+        let component = Component {
+            name: cs.model_identifier.clone(),
+            source: path.display().to_string(),
+            fmu: path.to_path_buf(),
+            connectors: Vec::new(),
+            period: Some(period),
+            parameters: Vec::new(),
+            line: 0,
+        };
+        Ok(SystemDescription {
+            ssd: path.to_path_buf(),
+            display: path.to_path_buf(),
+            name: md.model_name.clone(),
+            system_name: md.model_name.clone(),
+            components: vec![component],
+            connections: Vec::new(),
+            start_time: decimal("startTime", experiment.start_time)?,
+            stop_time: decimal("stopTime", experiment.stop_time)?,
+            _extracted: None,
+        })
+    }
+
     /// The component of that name.
     pub fn component(&self, name: &str) -> Option<&Component> {
         self.components.iter().find(|c| c.name == name)

@@ -1,0 +1,153 @@
+//! Conformance FMUs under our master against FMPy's `simulate_fmu` at the same step (issue
+//! 12): each FMU is run as `orchestrator run X.fmu --step H` does (a system of one, through
+//! [`fmi_master::load_fmu`]), and its results.csv is compared with FMPy's result.
+//!
+//! Values are compared bit for bit. Times are compared to 4 ulp: FMPy's communication
+//! points are `start + n·h` in binary64 (0.6000000000000001 for n = 3, h = 0.2), ours the
+//! binary64 nearest the exact `n·h` (0.6); the FMUs here do not depend on that last bit.
+//! FMPy records the final sample twice after an FMU terminates (once after the last step,
+//! once more at fmi2LastSuccessfulTime with `force=True`); that repeat is dropped.
+
+use std::path::Path;
+use std::process::Command;
+
+use fmi_master::{execute, load_fmu, read_csv, Origin, Overrides, Rational, RunOptions};
+use serde_json::Value;
+use tests::{fmu, python, workspace_root};
+
+/// FMPy's rows: names (with `time` first) and values as JSON.
+fn fmpy(fmu: &Path, step: &str, stop: &str) -> (Vec<String>, Vec<Vec<Value>>) {
+    let script = workspace_root().join("tests/python/conformance.py");
+    let out = Command::new(python())
+        .arg(&script)
+        .arg(fmu)
+        .arg(step)
+        .arg(stop)
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {}: {e}", script.display()));
+    assert!(
+        out.status.success(),
+        "{}: FMPy failed: {}\n{}",
+        fmu.display(),
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: Value = serde_json::from_slice(&out.stdout).expect("FMPy's output is JSON");
+    let names = json["names"]
+        .as_array()
+        .expect("names")
+        .iter()
+        .map(|n| n.as_str().expect("a name").to_string())
+        .collect();
+    let rows = json["rows"]
+        .as_array()
+        .expect("rows")
+        .iter()
+        .map(|r| r.as_array().expect("a row").clone())
+        .collect();
+    (names, rows)
+}
+
+/// Our run of `fmu` at `step` until `stop`; returns the output folder, the CSV header and
+/// the rows.
+fn ours(
+    fmu: &Path,
+    step: &str,
+    stop: &str,
+    out: &Path,
+) -> (fmi_master::Outcome, Vec<String>, Vec<Vec<String>>) {
+    let overrides = Overrides {
+        stop_time: Some(Rational::parse(stop).expect("stop")),
+        ..Overrides::default()
+    };
+    let step = (
+        Rational::parse(step).expect("step"),
+        Origin::CommandLine(format!("--step {step}")),
+    );
+    let loaded = load_fmu(fmu, &overrides, Some(step)).unwrap_or_else(|e| panic!("{e}"));
+    let outcome = execute(
+        &loaded,
+        &RunOptions {
+            output: out.to_path_buf(),
+            real_time: None,
+            fmu_logging: false,
+        },
+        &mut |_, _| {},
+    )
+    .unwrap_or_else(|e| panic!("{}: {e}", fmu.display()));
+    let (header, rows) = read_csv(&out.join("results.csv")).expect("results.csv");
+    (outcome, header, rows)
+}
+
+/// Compares our rows with FMPy's, column by FMPy's column name (`Component.name` on our side).
+fn compare(component: &str, ours: (&[String], &[Vec<String>]), fmpy: (&[String], &[Vec<Value>])) {
+    let (header, rows) = ours;
+    let (names, mut expected) = (fmpy.0, fmpy.1.to_vec());
+    if expected.len() >= 2 && expected[expected.len() - 1] == expected[expected.len() - 2] {
+        expected.pop();
+    }
+    assert_eq!(
+        rows.len(),
+        expected.len(),
+        "{component}: {} rows, FMPy {}",
+        rows.len(),
+        expected.len()
+    );
+    for (j, name) in names.iter().enumerate() {
+        let col = if name == "time" {
+            "time".to_string()
+        } else {
+            format!("{component}.{name}")
+        };
+        let k = header
+            .iter()
+            .position(|h| *h == col)
+            .unwrap_or_else(|| panic!("{component}: no column {col} in {header:?}"));
+        for (i, (mine, theirs)) in rows.iter().zip(&expected).enumerate() {
+            let a: f64 = mine[k].parse().unwrap_or(f64::NAN);
+            let b = theirs[j].as_f64().unwrap_or(f64::NAN);
+            let ok = if name == "time" {
+                (a - b).abs() <= 4.0 * f64::EPSILON * b.abs().max(1.0)
+            } else {
+                a.to_bits() == b.to_bits()
+            };
+            assert!(ok, "{component}: row {i}, {col}: ours {a:?}, FMPy {b:?}");
+        }
+    }
+}
+
+#[test]
+fn stair_ends_itself_at_9_s_with_counter_10_as_under_fmpy() {
+    let stair = fmu("Stair");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (outcome, header, rows) = ours(&stair, "0.2", "10", dir.path());
+    let (names, expected) = fmpy(&stair, "0.2", "10");
+    compare("Stair", (&header, &rows), (&names, &expected));
+    // The run completed at the FMU's last successful time, kept its last row, and says why.
+    assert_eq!(outcome.simulated_s, 9.0);
+    let last = rows.last().expect("rows");
+    assert_eq!(last[0], "9.0");
+    assert_eq!(last[1], "10");
+    let end = outcome.terminated_by.expect("terminated_by");
+    assert_eq!(end.component, "Stair");
+    assert_eq!(end.at_s, 9.0);
+    let record: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("run.json")).expect("run.json"),
+    )
+    .expect("run.json is JSON");
+    assert_eq!(record["outcome"]["status"], "completed");
+    assert_eq!(record["outcome"]["terminated_by"]["at_s"], 9.0);
+    assert!(record["outcome"]["terminated_by"]["reason"]
+        .as_str()
+        .is_some_and(|r| r.contains("fmi2Terminated")));
+}
+
+#[test]
+fn first_order_matches_fmpy_bit_for_bit_at_a_binary_exact_step() {
+    // h = 1/64 is exact in binary64 and so is every n·h: both masters make the same calls.
+    let lag = fmu("FirstOrder");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (_, header, rows) = ours(&lag, "0.015625", "1", dir.path());
+    let (names, expected) = fmpy(&lag, "0.015625", "1");
+    compare("FirstOrder", (&header, &rows), (&names, &expected));
+}
