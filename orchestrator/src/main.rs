@@ -27,13 +27,17 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run a scenario (.toml) or a system (SSP folder, .ssd or .ssp).
+    /// Run a scenario (.toml), a system (SSP folder, .ssd or .ssp) or a single FMU (.fmu).
     Run {
-        /// The scenario or system.
+        /// The scenario, system or FMU.
         target: PathBuf,
         /// Stop time in seconds, exact (e.g. 10, 2.5, 1/3).
         #[arg(long, value_name = "T")]
         stop_time: Option<String>,
+        /// A single FMU's communication step in seconds [default: its DefaultExperiment
+        /// stepSize].
+        #[arg(long, value_name = "H")]
+        step: Option<String>,
         /// Folder for results.csv, run.json and summary.json [default: results/<name>].
         #[arg(long, value_name = "DIR")]
         output: Option<PathBuf>,
@@ -43,7 +47,7 @@ enum Command {
         /// Pace the run against the wall clock, FACTOR times faster than real time.
         #[arg(long, value_name = "FACTOR", num_args = 0..=1, default_missing_value = "1")]
         real_time: Option<f64>,
-        /// Give a parameter (or an unconnected input) a value.
+        /// Give a parameter (or an unconnected input) a value; for a single FMU, VAR=VALUE.
         #[arg(long, value_name = "COMPONENT.VAR=VALUE")]
         set: Vec<String>,
         /// Pass loggingOn=true to the FMUs (their messages go to stderr).
@@ -117,6 +121,7 @@ fn main() -> ExitCode {
         Command::Run {
             target,
             stop_time,
+            step,
             output,
             replace,
             real_time,
@@ -125,6 +130,7 @@ fn main() -> ExitCode {
         } => cli::run(cli::RunArgs {
             target,
             stop_time,
+            step,
             output,
             replace,
             real_time,

@@ -17,6 +17,11 @@ pub struct BinaryCheck {
     pub functions: usize,
 }
 
+/// Columns are padded to at most this many characters; a longer name (FMI sets no limit)
+/// overflows its column. `format!` refuses widths above u16::MAX with a panic, so an
+/// unbounded width would turn a 65,536-character variable name into a crash.
+const MAX_PAD: usize = 80;
+
 /// The whole report for one FMU.
 pub fn describe(fmu: &UnpackedFmu, check: Option<&BinaryCheck>) -> String {
     let md = fmu.model_description();
@@ -97,7 +102,12 @@ pub fn describe(fmu: &UnpackedFmu, check: Option<&BinaryCheck>) -> String {
     if let Some(n) = md.number_of_event_indicators {
         identity.push(("Event indicators", n.to_string()));
     }
-    let width = identity.iter().map(|(l, _)| l.len()).max().unwrap_or(0);
+    let width = identity
+        .iter()
+        .map(|(l, _)| l.len())
+        .max()
+        .unwrap_or(0)
+        .min(MAX_PAD);
     for (label, value) in &identity {
         let _ = writeln!(out, "{label:<width$}  {value}");
     }
@@ -127,7 +137,12 @@ pub fn describe(fmu: &UnpackedFmu, check: Option<&BinaryCheck>) -> String {
                 cs.provides_directional_derivative,
             ),
         ];
-        let width = flags.iter().map(|(n, _)| n.len()).max().unwrap_or(0);
+        let width = flags
+            .iter()
+            .map(|(n, _)| n.len())
+            .max()
+            .unwrap_or(0)
+            .min(MAX_PAD);
         for (name, value) in flags {
             let _ = writeln!(out, "  {name:<width$}  {value}");
         }
@@ -152,7 +167,12 @@ pub fn describe(fmu: &UnpackedFmu, check: Option<&BinaryCheck>) -> String {
         }
         let _ = writeln!(out, "\n{title} (ModelStructure, {})", unknowns.len());
         let names: Vec<String> = unknowns.iter().map(|u| name_at(md, u.index)).collect();
-        let width = names.iter().map(|n| n.chars().count()).max().unwrap_or(0);
+        let width = names
+            .iter()
+            .map(|n| n.chars().count())
+            .max()
+            .unwrap_or(0)
+            .min(MAX_PAD);
         for (u, name) in unknowns.iter().zip(&names) {
             let _ = writeln!(out, "  {name:<width$}  depends on: {}", dependencies(md, u));
         }
@@ -202,7 +222,7 @@ fn variable_table(md: &ModelDescription) -> String {
     let mut widths = header.map(str::len);
     for row in &rows {
         for (w, cell) in widths.iter_mut().zip(row) {
-            *w = (*w).max(cell.chars().count());
+            *w = (*w).max(cell.chars().count()).min(MAX_PAD);
         }
     }
     let mut out = String::new();

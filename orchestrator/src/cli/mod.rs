@@ -11,15 +11,35 @@ use anyhow::{anyhow, bail, Context, Result};
 
 use a1_jump::sweep::{self, Shard, SweepOptions, SweepSpec};
 use fmi_master::{
-    describe_fmu, execute, is_scenario, load, split_assignment, split_variable, validate_fmu,
-    validate_system, BinaryCheck, Fmu, OpenOptions, Overrides, Rational, RunOptions, UnpackedFmu,
-    VarRef,
+    describe_fmu, execute, is_fmu, is_scenario, load, load_fmu, split_assignment, split_variable,
+    validate_fmu, validate_system, BinaryCheck, Fmu, OpenOptions, Origin, Overrides, Rational,
+    RunOptions, UnpackedFmu, VarRef,
 };
 use orchestrator::TASKS;
+
+/// Writes to stdout. A reader that went away (`orchestrator info X.fmu | head -1`) is not an
+/// error of ours: the rest of the output is dropped instead of panicking as `print!` would.
+fn emit(text: &str) -> Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => r.context("cannot write to stdout"),
+    }
+}
+
+macro_rules! say {
+    ($($arg:tt)*) => { emit(&format!($($arg)*))? };
+}
+
+macro_rules! sayln {
+    ($($arg:tt)*) => { emit(&format!("{}\n", format_args!($($arg)*)))? };
+}
 
 pub struct RunArgs {
     pub target: PathBuf,
     pub stop_time: Option<String>,
+    pub step: Option<String>,
     pub output: Option<PathBuf>,
     pub replace: Vec<String>,
     pub real_time: Option<f64>,
@@ -28,6 +48,17 @@ pub struct RunArgs {
 }
 
 fn overrides(stop_time: Option<&str>, replace: &[String], set: &[String]) -> Result<Overrides> {
+    overrides_for(stop_time, replace, set, false)
+}
+
+/// `single`: the target is one FMU, so `--set VAR=VALUE` names its variable whole (names may
+/// hold dots) and the component is left empty for [`fmi_master::load_fmu`] to fill in.
+fn overrides_for(
+    stop_time: Option<&str>,
+    replace: &[String],
+    set: &[String],
+    single: bool,
+) -> Result<Overrides> {
     let stop_time = stop_time
         .map(|t| Rational::parse(t).map_err(|e| anyhow!("--stop-time: {e}")))
         .transpose()?;
@@ -44,6 +75,15 @@ fn overrides(stop_time: Option<&str>, replace: &[String], set: &[String]) -> Res
         .map(|s| {
             let (target, value) = split_assignment(s)
                 .ok_or_else(|| anyhow!("--set {s:?}: expected COMPONENT.VAR=VALUE"))?;
+            if single {
+                return Ok((
+                    VarRef {
+                        component: String::new(),
+                        variable: target.to_string(),
+                    },
+                    value.to_string(),
+                ));
+            }
             let (component, variable) = split_variable(target)
                 .ok_or_else(|| anyhow!("--set {s:?}: {target:?} is not COMPONENT.VAR"))?;
             Ok((
@@ -76,8 +116,30 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
             bail!("--real-time {f}: the factor must be a positive number");
         }
     }
-    let overrides = overrides(args.stop_time.as_deref(), &args.replace, &args.set)?;
-    let loaded = load(&args.target, &overrides, TASKS)?;
+    let single = is_fmu(&args.target);
+    let overrides = overrides_for(args.stop_time.as_deref(), &args.replace, &args.set, single)?;
+    let loaded = if single {
+        let step = args
+            .step
+            .as_deref()
+            .map(|h| {
+                let (r, _) = Rational::parse_period(h).map_err(|e| anyhow!("--step {h}: {e}"))?;
+                if r.is_zero() {
+                    bail!("--step {h}: the step must be > 0");
+                }
+                Ok((r, Origin::CommandLine(format!("--step {h}"))))
+            })
+            .transpose()?;
+        load_fmu(&args.target, &overrides, step)?
+    } else {
+        if let Some(h) = &args.step {
+            bail!(
+                "--step {h}: only for a single FMU; a system's periods are in its SSP \
+                 annotations or the scenario's [components.NAME] period"
+            );
+        }
+        load(&args.target, &overrides, TASKS)?
+    };
     let options = RunOptions {
         output: args.output.unwrap_or_else(|| default_output(&args.target)),
         real_time: args.real_time,
@@ -90,7 +152,7 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
     for w in &outcome.warnings {
         eprintln!("warning: {w}");
     }
-    println!(
+    sayln!(
         "completed: {:.6} s simulated in {:.3} s ({} rows in {}; run record {})",
         outcome.simulated_s,
         outcome.wall_time_s,
@@ -103,16 +165,24 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
         .iter()
         .map(|(n, s)| format!("{n} {s}"))
         .collect();
-    println!("steps: {}", steps.join(", "));
+    sayln!("steps: {}", steps.join(", "));
+    if let Some(end) = &outcome.terminated_by {
+        sayln!(
+            "ended by {} at t = {} s: {}",
+            end.component,
+            end.at_s,
+            end.reason
+        );
+    }
     if let Some(p) = &outcome.pacing {
-        println!("{}", p.describe());
+        sayln!("{}", p.describe());
     }
     if let Some(note) = &outcome.evaluation_note {
-        println!("{note}");
+        sayln!("{note}");
     }
     if let Some((report, path)) = &outcome.summary {
-        print!("{}", report.text);
-        println!("(summary: {})", path.display());
+        say!("{}", report.text);
+        sayln!("(summary: {})", path.display());
         if !report.success {
             return Ok(ExitCode::from(1));
         }
@@ -133,7 +203,7 @@ pub fn info(path: &Path, check: bool) -> Result<()> {
         None
     };
     let unpacked = UnpackedFmu::open(path, &options)?;
-    print!("{}", describe_fmu(&unpacked, binary.as_ref()));
+    say!("{}", describe_fmu(&unpacked, binary.as_ref()));
     Ok(())
 }
 
@@ -153,7 +223,7 @@ pub fn validate(target: &Path, replace: &[String], set: &[String]) -> Result<Exi
             }
         })?
     };
-    print!("{}", report.render());
+    say!("{}", report.render());
     Ok(if report.ok() {
         ExitCode::SUCCESS
     } else {
@@ -197,12 +267,12 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
     let bar = progress::Courses::new(std::io::stderr().is_terminal());
     let outcome = sweep::run(&spec, &options, &|done, total| bar.update(done, total));
     bar.finish();
-    print!("{}", outcome?.describe());
+    say!("{}", outcome?.describe());
     Ok(ExitCode::SUCCESS)
 }
 
 pub fn sweep_merge(shards: &[PathBuf], output: &Path) -> Result<ExitCode> {
     let outcome = sweep::merge(shards, output)?;
-    print!("{}", outcome.describe());
+    say!("{}", outcome.describe());
     Ok(ExitCode::SUCCESS)
 }

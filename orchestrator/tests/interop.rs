@@ -1,0 +1,320 @@
+//! Interoperability (issue 12): a single FMU run directly, as FMPy's and fmusim's users do
+//! (item 4), and periods written as the rounded decimals a libcosim user writes (item 3).
+#![cfg(target_os = "linux")]
+
+#[path = "../fmi-master/tests/common/mod.rs"]
+mod common;
+
+use std::fs;
+use std::path::Path;
+use std::process::{Command, Output};
+
+use common::probe::{self, Comp};
+
+fn orchestrator(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+        .args(args)
+        .output()
+        .expect("cannot run the orchestrator binary")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+#[test]
+fn a_single_fmu_runs_directly_with_step_stop_time_and_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::fmu("FirstOrder");
+    let out = dir.path().join("o");
+    let o = orchestrator(&[
+        "run",
+        fmu.to_str().unwrap(),
+        "--stop-time",
+        "0.5",
+        "--step",
+        "1/100",
+        "--set",
+        "k=2",
+        "--set",
+        "u=1",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "stderr: {}", text(&o.stderr));
+    let csv = fs::read_to_string(out.join("results.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(
+        lines[0].starts_with("\"time\",\"FirstOrder.x\",\"FirstOrder.y\""),
+        "{}",
+        lines[0]
+    );
+    // 0, 0.01, ..., 0.5: 51 rows and the header.
+    assert_eq!(lines.len(), 52, "{csv}");
+    // x(0.5) = k·u·(1 − e^(−0.5)) with T = 1, exactly as the FMU's discretization gives it.
+    let last: Vec<&str> = lines[51].split(',').collect();
+    assert_eq!(last[0], "0.5");
+    let x: f64 = last[1].parse().unwrap();
+    assert!(
+        (x - 2.0 * (1.0 - (-0.5f64).exp())).abs() < 1e-12,
+        "x(0.5) = {x}"
+    );
+    let record = fs::read_to_string(out.join("run.json")).unwrap();
+    assert!(record.contains("\"FirstOrder.k\""), "{record}");
+    assert!(record.contains("\"period_s\": \"0.01\""), "{record}");
+
+    // Its DefaultExperiment when no step or stop time is given (stepSize 0.01, stop 10).
+    let out2 = dir.path().join("o2");
+    let o = orchestrator(&[
+        "run",
+        fmu.to_str().unwrap(),
+        "--output",
+        out2.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "stderr: {}", text(&o.stderr));
+    let rows = fs::read_to_string(out2.join("results.csv"))
+        .unwrap()
+        .lines()
+        .count();
+    assert_eq!(rows, 1002);
+
+    // --step belongs to single FMUs; an unknown variable is named.
+    let o = orchestrator(&[
+        "run",
+        fmu.to_str().unwrap(),
+        "--set",
+        "nope=1",
+        "--output",
+        dir.path().join("o3").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("nope"), "{}", text(&o.stderr));
+}
+
+/// One FirstOrder at `period` (as written in our annotation) feeding another at 1/1000 s.
+fn pair(dir: &Path, period: &str) -> std::path::PathBuf {
+    let sys = dir.join("pair");
+    fs::create_dir_all(&sys).unwrap();
+    fs::copy(common::fmu("FirstOrder"), sys.join("FirstOrder.fmu")).unwrap();
+    let ssd = probe::ssd(
+        &[
+            Comp {
+                name: "A",
+                source: "FirstOrder.fmu",
+                period,
+                parameters: &[],
+            },
+            Comp {
+                name: "B",
+                source: "FirstOrder.fmu",
+                period: "1/1000",
+                parameters: &[],
+            },
+        ],
+        &[("A.y", "B.u", "")],
+        "1",
+    );
+    fs::write(sys.join("SystemStructure.ssd"), ssd).unwrap();
+    sys
+}
+
+#[test]
+fn a_rounded_decimal_period_is_read_as_its_fraction_and_others_are_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let sys = pair(dir.path(), "0.0333333333333333");
+    let o = orchestrator(&["validate", sys.to_str().unwrap()]);
+    let out = text(&o.stdout);
+    assert!(o.status.success(), "{out}\n{}", text(&o.stderr));
+    for needle in [
+        "A: period 1/30 s = 100 ticks",
+        "\"0.0333333333333333\" read as 1/30 s",
+        "time base: 1/3000 s",
+    ] {
+        assert!(out.contains(needle), "{needle:?} not in:\n{out}");
+    }
+    let o = orchestrator(&[
+        "run",
+        sys.to_str().unwrap(),
+        "--output",
+        dir.path().join("o").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "stderr: {}", text(&o.stderr));
+    assert!(
+        text(&o.stdout).contains("steps: A 30, B 1000"),
+        "{}",
+        text(&o.stdout)
+    );
+
+    // Not the rounded value of any fraction with a denominator up to 10^6: refused, naming
+    // the file, its line, and the component.
+    let sys = pair(&dir.path().join("bad"), "0.0333333333333334");
+    for cmd in ["validate", "run"] {
+        let o = orchestrator(&[cmd, sys.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(2), "{cmd}");
+        let err = text(&o.stderr);
+        for needle in [
+            "SystemStructure.ssd:10",
+            "component \"A\"",
+            "0.0333333333333334",
+            "1/30",
+        ] {
+            assert!(err.contains(needle), "{cmd}: {needle:?} not in:\n{err}");
+        }
+    }
+}
+
+#[test]
+fn a_full_disk_leaves_whole_rows_a_valid_run_record_and_says_what_was_kept() {
+    // RLIMIT_FSIZE stands for a full disk: writes past 2 MiB fail with EFBIG (SIGXFSZ is
+    // ignored, as the shell passes on through exec). The FMU (640 KiB) still unpacks.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let cmd = format!(
+        "trap '' XFSZ; ulimit -f 2048; exec '{}' run '{}' --stop-time 200 --step 0.001 --set u=1 --output '{}'",
+        env!("CARGO_BIN_EXE_orchestrator"),
+        common::fmu("FirstOrder").display(),
+        out.display()
+    );
+    let o = Command::new("sh").arg("-c").arg(&cmd).output().unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(err.contains("whole rows up to t = "), "{err}");
+    assert!(err.contains("are kept"), "{err}");
+    let csv = fs::read_to_string(out.join("results.csv")).unwrap();
+    assert!(csv.ends_with('\n'), "results.csv is cut mid-line");
+    let width = csv.lines().next().unwrap().split(',').count();
+    assert!(csv.lines().all(|l| l.split(',').count() == width));
+    let record = fs::read_to_string(out.join("run.json")).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&record).expect("run.json is valid JSON");
+    assert_eq!(v["outcome"]["status"], "failed");
+}
+
+#[test]
+fn a_rerun_removes_the_earlier_runs_files_before_writing_its_own() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    fs::create_dir_all(&out).unwrap();
+    for f in ["run.json", "summary.json", "results.csv"] {
+        fs::write(out.join(f), "an earlier run").unwrap();
+    }
+    // Killed mid-run: none of the earlier run's files may be left beside this one's.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+        .args([
+            "run",
+            common::fmu("FirstOrder").to_str().unwrap(),
+            "--stop-time",
+            "100000",
+            "--output",
+            out.to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let csv = out.join("results.csv");
+    let started = std::time::Instant::now();
+    while !fs::read_to_string(&csv)
+        .unwrap_or_default()
+        .starts_with("\"time\"")
+    {
+        assert!(started.elapsed().as_secs() < 60, "the run never started");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(
+        !out.join("run.json").exists(),
+        "the earlier run.json is left"
+    );
+    assert!(
+        !out.join("summary.json").exists(),
+        "the earlier summary.json is left"
+    );
+    assert!(fs::read_to_string(&csv).unwrap().starts_with("\"time\""));
+}
+
+#[test]
+fn an_evaluation_role_naming_no_component_is_an_error_naming_the_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = common::workspace_root();
+    let case1 = fs::read_to_string(root.join("scenarios/case1.toml"))
+        .unwrap()
+        .replace(
+            "system = \"a1_jumping\"",
+            &format!(
+                "system = \"{}\"",
+                root.join("scenarios/a1_jumping").display()
+            ),
+        );
+    let scenario = dir.path().join("nope.toml");
+    fs::write(
+        &scenario,
+        format!("{case1}\n[evaluate]\nplant = \"Nope\"\n"),
+    )
+    .unwrap();
+    let line = case1.lines().count() + 3;
+    let o = orchestrator(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--stop-time",
+        "0.01",
+        "--output",
+        dir.path().join("o").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stdout));
+    let err = text(&o.stderr);
+    assert!(
+        err.contains(&format!(
+            "nope.toml:{line}: the evaluation reads component \"Nope\""
+        )),
+        "{err}"
+    );
+    assert!(
+        !dir.path().join("o/results.csv").exists(),
+        "nothing may run"
+    );
+}
+
+#[test]
+fn info_survives_a_huge_variable_name_and_a_closed_pipe() {
+    // A 70,000-character name: FMI sets no limit, and padding a column to it used to panic.
+    let dir = tempfile::tempdir().unwrap();
+    let long = "v".repeat(70_000);
+    let entries: Vec<(String, Vec<u8>)> = common::read_entries(&common::fmu("FirstOrder"))
+        .into_iter()
+        .map(|(name, bytes)| {
+            if name == "modelDescription.xml" {
+                let xml = String::from_utf8(bytes).unwrap();
+                (
+                    name,
+                    xml.replace("name=\"label_echo\"", &format!("name=\"{long}\""))
+                        .into_bytes(),
+                )
+            } else {
+                (name, bytes)
+            }
+        })
+        .collect();
+    let refs: Vec<(&str, &[u8])> = entries
+        .iter()
+        .map(|(n, b)| (n.as_str(), b.as_slice()))
+        .collect();
+    let fmu = dir.path().join("Long.fmu");
+    common::write_zip(&fmu, &refs);
+    let o = orchestrator(&["info", fmu.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains(&long));
+
+    // The reader goes away after the first line (`| head -1`): no panic, exit 0.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+        .args(["info", common::fmu("A1Plant").to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    let err = text(&o.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(o.status.success(), "{:?}: {err}", o.status);
+}
