@@ -127,9 +127,29 @@ fn fmpy_validates_and_simulates_every_fmu_and_our_importer_agrees() {
                 .collect()
         };
         let mut rows = vec![sample(&inst)];
+        let mut terminated = false;
         for &(t, h) in &fmpy.do_steps {
-            inst.do_step(t, h, true).unwrap_or_else(|e| panic!("{e}"));
+            match inst.do_step(t, h, true) {
+                Ok(()) => {}
+                // An FMU that ends the simulation itself (Stair): FMPy samples once more at
+                // fmi2LastSuccessfulTime and stops.
+                Err(e) if e.status() == Some(fmi_master::Status::Discard) => {
+                    let ended = inst
+                        .get_boolean_status(fmi_master::StatusKind::Terminated)
+                        .unwrap_or_else(|e| panic!("{e}"));
+                    assert!(
+                        ended,
+                        "{}: fmi2Discard without fmi2Terminated: {e}",
+                        path.display()
+                    );
+                    terminated = true;
+                }
+                Err(e) => panic!("{e}"),
+            }
             rows.push(sample(&inst));
+            if terminated {
+                break;
+            }
         }
         let time = &fmpy.time;
         assert_eq!(
@@ -141,7 +161,7 @@ fn fmpy_validates_and_simulates_every_fmu_and_our_importer_agrees() {
             fmpy.do_steps.len()
         );
         assert!(
-            fmpy.time.len() as f64 >= stop / interval,
+            terminated || fmpy.time.len() as f64 >= stop / interval,
             "{}: FMPy stopped early at {:?}",
             path.display(),
             fmpy.time.last()
