@@ -318,3 +318,188 @@ fn info_survives_a_huge_variable_name_and_a_closed_pipe() {
     assert!(!err.contains("panicked"), "{err}");
     assert!(o.status.success(), "{:?}: {err}", o.status);
 }
+
+#[test]
+fn setting_a_connected_input_is_refused_naming_the_connection() {
+    let dir = tempfile::tempdir().unwrap();
+    let sys = pair(dir.path(), "1/30");
+    let o = orchestrator(&[
+        "run",
+        sys.to_str().unwrap(),
+        "--set",
+        "B.u=5",
+        "--output",
+        dir.path().join("o").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = text(&o.stderr);
+    assert!(err.contains("command line (--set B.u=5)"), "{err}");
+    assert!(err.contains("B.u: cannot be set"), "{err}");
+    assert!(err.contains("A.y -> B.u"), "{err}");
+    // An unconnected input still takes its value.
+    let o = orchestrator(&[
+        "run",
+        sys.to_str().unwrap(),
+        "--set",
+        "A.u=5",
+        "--output",
+        dir.path().join("o2").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+}
+
+#[test]
+fn run_json_records_the_real_time_report_and_marks_wall_clock_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let o = orchestrator(&[
+        "run",
+        common::fmu("FirstOrder").to_str().unwrap(),
+        "--stop-time",
+        "0.1",
+        "--real-time",
+        "20",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(v["pacing"]["factor"], 20.0, "{v}");
+    assert!(v["pacing"]["ticks"].as_u64().is_some_and(|n| n > 0), "{v}");
+    assert!(v["pacing"]["jitter_p99_us"].is_number(), "{v}");
+    assert_eq!(v["wall_clock_columns"], serde_json::json!([]));
+
+    // The MPC's solve time is a wall-clock measurement: marked, so comparisons can drop it.
+    let root = common::workspace_root();
+    let out = dir.path().join("case1");
+    let o = orchestrator(&[
+        "run",
+        root.join("scenarios/case1.toml").to_str().unwrap(),
+        "--stop-time",
+        "0.05",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    assert!(out.join("run.json").exists(), "{}", text(&o.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(
+        v["wall_clock_columns"],
+        serde_json::json!(["MPC.solve_time_ms"]),
+        "{v}"
+    );
+    assert!(v["pacing"].is_null());
+}
+
+#[test]
+fn a_run_that_never_started_leaves_no_results_file_and_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    // T = 0 is refused at fmi2ExitInitializationMode: no row is ever computed.
+    let o = orchestrator(&[
+        "run",
+        common::fmu("FirstOrder").to_str().unwrap(),
+        "--set",
+        "T=0",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = text(&o.stderr);
+    assert!(err.contains("'T' must be > 0"), "{err}");
+    assert!(
+        err.contains("no results: it stopped before the first row"),
+        "{err}"
+    );
+    assert!(!err.contains("results up to the error"), "{err}");
+    assert!(!out.join("results.csv").exists());
+    let v: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(v["outcome"]["status"], "failed");
+    assert!(v["results"].is_null());
+}
+
+#[test]
+fn a_folder_given_as_an_fmu_is_named_as_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("x.fmu");
+    fs::create_dir_all(&folder).unwrap();
+    for cmd in ["info", "run", "validate"] {
+        let o = orchestrator(&[cmd, folder.to_str().unwrap()]);
+        let all = format!("{}{}", text(&o.stdout), text(&o.stderr));
+        assert!(!o.status.success(), "{cmd}");
+        assert!(
+            all.contains("it is a folder, not an .fmu file"),
+            "{cmd}: {all}"
+        );
+        assert!(!all.contains("os error 22"), "{cmd}: {all}");
+    }
+}
+
+#[test]
+fn a_stop_time_before_the_start_time_names_the_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let sys = pair(dir.path(), "1/30");
+    let scenario = dir.path().join("late.toml");
+    fs::write(
+        &scenario,
+        "system = \"pair\"\nstart_time = 5\nstop_time = 2\n",
+    )
+    .unwrap();
+    let o = orchestrator(&["run", scenario.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = text(&o.stderr);
+    assert!(err.contains("late.toml (stop_time)"), "{err}");
+    assert!(err.contains("before the start time 5 s (from"), "{err}");
+    assert!(sys.exists());
+}
+
+/// FirstOrder.fmu with its binary replaced by `binary`.
+fn with_binary(dir: &Path, name: &str, binary: &[u8]) -> std::path::PathBuf {
+    let entries: Vec<(String, Vec<u8>)> = common::read_entries(&common::fmu("FirstOrder"))
+        .into_iter()
+        .map(|(n, b)| {
+            if n.ends_with("FirstOrder.so") {
+                (n, binary.to_vec())
+            } else {
+                (n, b)
+            }
+        })
+        .collect();
+    let refs: Vec<(&str, &[u8])> = entries
+        .iter()
+        .map(|(n, b)| (n.as_str(), b.as_slice()))
+        .collect();
+    let fmu = dir.join(name);
+    common::write_zip(&fmu, &refs);
+    fmu
+}
+
+#[test]
+fn a_binary_the_loader_refuses_or_without_fmi2_symbols_is_named_with_the_loaders_words() {
+    let dir = tempfile::tempdir().unwrap();
+    // Not an ELF file: dlerror() says why, and that text reaches the user.
+    let garbage = with_binary(dir.path(), "garbage.fmu", b"not a shared object\n");
+    for cmd in ["validate", "run", "info"] {
+        let mut args = vec![cmd, garbage.to_str().unwrap()];
+        if cmd == "info" {
+            args.push("--check");
+        }
+        let o = orchestrator(&args);
+        let all = format!("{}{}", text(&o.stdout), text(&o.stderr));
+        assert!(!o.status.success(), "{cmd}: {all}");
+        assert!(all.contains("dlopen failed: "), "{cmd}: {all}");
+        assert!(
+            all.contains("invalid ELF header") || all.contains("file too short"),
+            "{cmd}: {all}"
+        );
+    }
+    // A real shared object without the fmi2 functions: validate loads it as run does.
+    let libm = fs::read("/lib/x86_64-linux-gnu/libm.so.6").unwrap();
+    let plain = with_binary(dir.path(), "plain.fmu", &libm);
+    let o = orchestrator(&["validate", plain.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stdout));
+    let out = text(&o.stdout);
+    assert!(out.contains("does not export fmi2"), "{out}");
+}

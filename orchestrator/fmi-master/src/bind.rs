@@ -408,6 +408,22 @@ pub fn bind(
             );
             continue;
         }
+        // A value for a connected input would be overwritten by the connection at the first
+        // tick and have no effect, while run.json listed it as applied.
+        if var.causality == Causality::Input {
+            if let Some(label) = connected_inputs.get(&(i, var.vr, base_type(var.ty))) {
+                p.error(
+                    &s.origin,
+                    format!(
+                        "{}: cannot be set: it is an input driven by the connection {label}, \
+                         which overwrites it at every step (set the source, or drop the \
+                         connection)",
+                        s.target
+                    ),
+                );
+                continue;
+            }
+        }
         let value = match s.value.to_value(var.ty) {
             Ok(v) => v,
             Err(m) => {

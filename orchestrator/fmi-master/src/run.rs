@@ -227,8 +227,11 @@ pub enum ExecuteError {
     Prepare(#[from] PrepareError),
     /// It stopped on an error; the results up to it and the run record were written.
     #[error(
-        "{error}\n(results up to the error: {}; {})",
-        results.display(),
+        "{error}\n({}; {})",
+        match results {
+            Some(r) => format!("results up to the error: {}", r.display()),
+            None => "no results: it stopped before the first row".to_string(),
+        },
         match record_error {
             None => format!("run record: {}", record.display()),
             Some(e) => format!("run record {} NOT written: {e}", record.display()),
@@ -237,8 +240,8 @@ pub enum ExecuteError {
     Stopped {
         /// The error, naming the component, call and time.
         error: Box<RunError>,
-        /// results.csv.
-        results: PathBuf,
+        /// results.csv, when it holds a row.
+        results: Option<PathBuf>,
         /// run.json.
         record: PathBuf,
         /// Why run.json could not be written, if it could not.
@@ -508,6 +511,21 @@ pub fn execute(
             })
             .collect(),
         results: Some("results.csv".to_string()),
+        wall_clock_columns: bound
+            .log_columns
+            .iter()
+            .filter(|(c, v)| {
+                bound.components[*c]
+                    .description
+                    .model_variables
+                    .iter()
+                    .find(|m| m.value_reference == v.vr && m.var_type == v.ty)
+                    .and_then(|m| m.description.as_deref())
+                    .is_some_and(|d| d.contains("not deterministic"))
+            })
+            .map(|(c, v)| format!("{}.{}", bound.components[*c].name, v.name))
+            .collect(),
+        pacing: None,
         outcome: record::Outcome {
             status: "failed",
             error: None,
@@ -539,7 +557,13 @@ pub fn execute(
         .map(|(c, v)| format!("{}.{}", bound.components[*c].name, v.name))
         .collect();
 
-    let stopped = |error: RunError, record: &mut RunRecord, simulated: f64| {
+    // `rows`: rows in results.csv. With none the run never produced a result, and a
+    // header-only file would only pass for one: it is removed, and the message says so.
+    let stopped = |error: RunError, record: &mut RunRecord, simulated: f64, rows: u64| {
+        if rows == 0 {
+            let _ = fs::remove_file(&results);
+            record.results = None;
+        }
         record.outcome.error = Some(error.to_string());
         record.outcome.failed_component = error.component().map(str::to_string);
         record.outcome.failed_at_s = error.time();
@@ -548,7 +572,7 @@ pub fn execute(
         let record_error = record.write(&record_path).err().map(|e| e.to_string());
         ExecuteError::Stopped {
             error: Box::new(error),
-            results: results.clone(),
+            results: (rows > 0).then(|| results.clone()),
             record: record_path.clone(),
             record_error,
         }
@@ -562,13 +586,7 @@ pub fn execute(
         fmu_logging: options.fmu_logging,
     }) {
         Ok(m) => m,
-        Err(e) => {
-            // Nothing was simulated, but the header says what would have been.
-            if let Ok(mut csv) = CsvWriter::create(&results, &names, Vec::new(), 1) {
-                let _ = csv.flush();
-            }
-            return Err(stopped(e, &mut record, spec.start.to_f64()));
-        }
+        Err(e) => return Err(stopped(e, &mut record, spec.start.to_f64(), 0)),
     };
     record.timebase_ticks_per_second = master.timebase().ticks_per_second();
     let columns: Vec<SlotRef> = (0..ncols).map(|i| master.observed(i)).collect();
@@ -678,7 +696,7 @@ pub fn execute(
     let flushed = csv.flush().map_err(|e| kept_note(e, csv.kept()));
     if let Err(e) = result {
         drop(master);
-        return Err(stopped(e, &mut record, simulated));
+        return Err(stopped(e, &mut record, simulated, csv.kept().0));
     }
     flushed.map_err(|error| ExecuteError::Output {
         path: results.clone(),
@@ -706,6 +724,7 @@ pub fn execute(
 
     let wall_time_s = wall.elapsed().as_secs_f64();
     record.wall_time_s = wall_time_s;
+    record.pacing = pacer.as_ref().map(|p| p.report());
     record.outcome = record::Outcome {
         status: "completed",
         error: None,

@@ -197,6 +197,7 @@ impl SystemSpec {
             }
         }
         let mut start = system.start_time.unwrap_or(Rational::ZERO);
+        let mut start_origin = Origin::file(ssd, None, "<ssd:DefaultExperiment> startTime");
         let mut stop = system.stop_time.map(|s| {
             (
                 s,
@@ -226,6 +227,7 @@ impl SystemSpec {
         if let Some(s) = scenario {
             if let Some(t) = s.start_time {
                 start = t;
+                start_origin = Origin::file(&s.file, None, "start_time");
             }
             if let Some(t) = s.stop_time {
                 stop = Some((t, Origin::file(&s.file, None, "stop_time")));
@@ -328,6 +330,19 @@ impl SystemSpec {
         }
         if let Some(t) = overrides.stop_time {
             stop = Some((t, Origin::CommandLine(format!("--stop-time {t}"))));
+        }
+        if let Some((t, origin)) = &stop {
+            let before = u128::from(t.num()) * u128::from(start.den())
+                < u128::from(start.num()) * u128::from(t.den());
+            if before {
+                return Err(SpecError {
+                    origin: origin.clone(),
+                    message: format!(
+                        "the stop time {t} s is before the start time {start} s (from \
+                         {start_origin})"
+                    ),
+                });
+            }
         }
 
         Ok(SystemSpec {

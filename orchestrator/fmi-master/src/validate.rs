@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use crate::bind;
-use crate::import::{OpenOptions, UnpackedFmu};
+use crate::import::{Fmu, OpenOptions, UnpackedFmu};
 use crate::interface;
 use crate::master::{evaluation_order, Timing};
 use crate::run::{check_replacements, load, PrepareError};
@@ -252,7 +252,19 @@ pub fn validate_fmu(path: &Path) -> Report {
                         "{}: no binary for this platform ({bin} is missing)",
                         path.display()
                     )),
-                    _ => {}
+                    // Load it as `run` does (dlopen, every fmi2 co-simulation function, the
+                    // types platform and version): a binary lacking the fmi2 symbols, or
+                    // one the loader refuses, is no valid FMU.
+                    _ => match Fmu::open(path) {
+                        Ok(fmu) => r.lines.push(format!(
+                            "  binary loads: {} FMI 2.0 co-simulation functions, \
+                             fmi2GetTypesPlatform {:?}, fmi2GetVersion {:?}",
+                            fmi2::abi::CS_FUNCTION_NAMES.len(),
+                            fmu.types_platform(),
+                            fmu.version()
+                        )),
+                        Err(e) => r.errors.push(e.to_string()),
+                    },
                 },
             }
             let ports = interface::ports(md);

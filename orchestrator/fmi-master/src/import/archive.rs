@@ -43,6 +43,14 @@ impl Default for Limits {
 
 /// Extracts the archive at `fmu` into the empty folder `dest`.
 pub(crate) fn extract(fmu: &Path, dest: &Path, limits: &Limits) -> Result<(), ImportErrorKind> {
+    // Linux opens a folder for reading; the zip reader then fails with EINVAL, which says
+    // nothing about the cause.
+    if fmu.is_dir() {
+        return Err(ImportErrorKind::Read(std::io::Error::other(
+            "it is a folder, not an .fmu file (an FMU is a zip archive; an unpacked one must \
+             be zipped again)",
+        )));
+    }
     let file = File::open(fmu).map_err(ImportErrorKind::Read)?;
     let mut archive = ZipArchive::new(BufReader::new(file)).map_err(ImportErrorKind::Zip)?;
 

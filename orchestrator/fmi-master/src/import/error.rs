@@ -247,7 +247,7 @@ pub enum ImportErrorKind {
         available: Vec<String>,
     },
     /// The binary cannot be loaded.
-    #[error("cannot load {}: {error}", library.display())]
+    #[error("cannot load {}: {}", library.display(), loader_text(error))]
     LoadLibrary {
         /// The binary.
         library: PathBuf,
@@ -431,4 +431,14 @@ pub enum CallErrorKind {
         /// What was wrong.
         what: String,
     },
+}
+
+/// libloading's message with the loader's own text: its Display says only "dlopen failed",
+/// and dlerror()'s words (`undefined symbol: _Py_NoneStruct`, `invalid ELF header`) are in
+/// the source, which is what tells the user what the binary needs.
+fn loader_text(error: &libloading::Error) -> String {
+    match std::error::Error::source(error) {
+        Some(cause) => format!("{error}: {cause}"),
+        None => error.to_string(),
+    }
 }

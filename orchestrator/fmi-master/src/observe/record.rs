@@ -29,6 +29,12 @@ pub struct RunRecord {
     /// What the master set, with where each value came from.
     pub parameters_set: Vec<ParameterSetRecord>,
     pub results: Option<String>,
+    /// results.csv columns holding wall-clock measurements (a variable whose description
+    /// calls it "not deterministic", e.g. `MPC.solve_time_ms`): the only ones that differ
+    /// between two runs, for comparisons to leave out.
+    pub wall_clock_columns: Vec<String>,
+    /// With `--real-time`: deadline overruns and release jitter.
+    pub pacing: Option<crate::pacing::PacingReport>,
     pub outcome: Outcome,
 }
 

@@ -147,7 +147,11 @@ const KEYS: [&str; 7] = [
 ];
 
 #[derive(Deserialize)]
-#[serde(untagged)]
+#[serde(
+    untagged,
+    expecting = "a time in seconds: a number (10, 2.5) or a string holding a decimal or a \
+                 fraction (\"0.001\", \"1/30\")"
+)]
 enum TimeLit {
     Int(i64),
     Float(f64),
@@ -372,13 +376,22 @@ impl Scenario {
         };
         let present = check_keys(path, &text, tasks)?;
         let file: File = toml::from_str(&text).map_err(|e| {
-            let span = e.span();
+            // A missing key has no place in the file: toml points at the table that lacks
+            // it, which named an unrelated first key (`stop_time`) as the culprit.
+            let missing = e.message().starts_with("missing field");
+            let span = e.span().filter(|_| !missing);
             let field = span.as_ref().and_then(|s| field_at(&text, s.start));
             ScenarioError {
                 file: path.to_path_buf(),
                 line: span.map(|s| line_of(&text, s.start)),
                 field,
-                message: e.message().to_string(),
+                message: if e.message() == "missing field `system`" {
+                    "missing field `system`: name the SSP system to run (a folder, .ssd or \
+                     .ssp), e.g. system = \"a1_jumping\""
+                        .to_string()
+                } else {
+                    e.message().to_string()
+                },
             }
         })?;
         let base = path.parent().unwrap_or(Path::new("."));
@@ -573,6 +586,23 @@ mod tests {
 
     fn parse(text: &str) -> Result<Scenario, ScenarioError> {
         Scenario::parse(Path::new("/x/s.toml"), text.to_string(), &[GAIN])
+    }
+
+    #[test]
+    fn a_missing_system_is_named_without_blaming_another_field() {
+        let e = parse("stop_time = 10\n").expect_err("refused");
+        let text = e.to_string();
+        assert!(text.contains("missing field `system`"), "{text}");
+        assert!(!text.contains("stop_time"), "{text}");
+    }
+
+    #[test]
+    fn a_time_of_the_wrong_type_says_which_forms_are_accepted() {
+        let e = parse("system = \"s\"\nstop_time = true\n").expect_err("refused");
+        let text = e.to_string();
+        assert!(text.contains("/x/s.toml:2"), "{text}");
+        assert!(text.contains("\"1/30\""), "{text}");
+        assert!(!text.contains("untagged"), "{text}");
     }
 
     #[test]
