@@ -503,3 +503,59 @@ fn a_binary_the_loader_refuses_or_without_fmi2_symbols_is_named_with_the_loaders
     let out = text(&o.stdout);
     assert!(out.contains("does not export fmi2"), "{out}");
 }
+
+#[test]
+fn sigint_sigterm_and_sighup_stop_the_run_with_a_record_and_no_leftovers() {
+    for (signal, code) in [("INT", 130), ("TERM", 143), ("HUP", 129)] {
+        let dir = tempfile::tempdir().unwrap();
+        let tmp = dir.path().join("tmp");
+        fs::create_dir_all(&tmp).unwrap();
+        let out = dir.path().join("o");
+        let child = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+            .args([
+                "run",
+                common::fmu("FirstOrder").to_str().unwrap(),
+                "--stop-time",
+                "100000",
+                "--output",
+                out.to_str().unwrap(),
+            ])
+            // The FMU is unpacked here, so what is left after the run can be seen.
+            .env("TMPDIR", &tmp)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let csv = out.join("results.csv");
+        let started = std::time::Instant::now();
+        while fs::read_to_string(&csv).unwrap_or_default().lines().count() < 2 {
+            assert!(started.elapsed().as_secs() < 60, "the run never started");
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        let sent = Command::new("kill")
+            .arg(format!("-{signal}"))
+            .arg(child.id().to_string())
+            .status()
+            .unwrap();
+        assert!(sent.success());
+        let o = child.wait_with_output().unwrap();
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(code), "SIG{signal}: {err}");
+        assert!(
+            err.contains(&format!("interrupted by SIG{signal}")),
+            "{err}"
+        );
+        let v: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+        assert_eq!(v["outcome"]["status"], "interrupted", "{v}");
+        assert!(v["outcome"]["simulated_until_s"]
+            .as_f64()
+            .is_some_and(|t| t > 0.0));
+        assert!(fs::read_to_string(&csv).unwrap().ends_with('\n'));
+        let left: Vec<_> = fs::read_dir(&tmp).unwrap().collect();
+        assert!(
+            left.is_empty(),
+            "SIG{signal}: left in the temp folder: {left:?}"
+        );
+    }
+}

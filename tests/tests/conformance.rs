@@ -151,3 +151,45 @@ fn first_order_matches_fmpy_bit_for_bit_at_a_binary_exact_step() {
     let (names, expected) = fmpy(&lag, "0.015625", "1");
     compare("FirstOrder", (&header, &rows), (&names, &expected));
 }
+
+#[test]
+fn fmpy_reads_our_results_csv_and_strings_go_beside_it() {
+    // FirstOrder has a String output (label_echo): FMPy's read_csv converts every field to a
+    // number, so Strings are written to strings.csv instead.
+    let lag = fmu("FirstOrder");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (_, header, rows) = ours(&lag, "0.1", "1", dir.path());
+    assert!(
+        !header.iter().any(|h| h.ends_with("label_echo")),
+        "{header:?}"
+    );
+    let (sheader, srows) = read_csv(&dir.path().join("strings.csv")).expect("strings.csv");
+    assert_eq!(sheader, ["time", "FirstOrder.label_echo"]);
+    assert_eq!(srows.len(), rows.len());
+    assert_eq!(srows[0][1], "first-order lag");
+    let record: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("run.json")).expect("run.json"),
+    )
+    .expect("JSON");
+    assert_eq!(record["string_results"], "strings.csv");
+
+    let check = "import sys, fmpy.util as u\n\
+                 r = u.read_csv(sys.argv[1])\n\
+                 print(len(r), ','.join(r.dtype.names))\n";
+    let o = Command::new(python())
+        .arg("-c")
+        .arg(check)
+        .arg(dir.path().join("results.csv"))
+        .output()
+        .expect("python runs");
+    assert!(
+        o.status.success(),
+        "fmpy.util.read_csv refused results.csv: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.starts_with(&format!("{} time,FirstOrder.x,", rows.len())),
+        "{out}"
+    );
+}

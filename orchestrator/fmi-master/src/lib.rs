@@ -23,6 +23,7 @@ mod bind;
 mod import;
 mod info;
 mod interface;
+mod interrupt;
 mod master;
 mod observe;
 mod origin;
@@ -45,6 +46,7 @@ pub use import::{
 };
 pub use info::{describe as describe_fmu, BinaryCheck};
 pub use interface::{declared_ports, differences as port_differences, ports, Port};
+pub use interrupt::{catch_termination_signals, pending as pending_signal};
 pub use master::{
     evaluation_order, Due, Master, MasterConfig, RunError, SlotRef, Termination, Timing, ValueRef,
 };

@@ -447,7 +447,8 @@ pub fn execute(
     let summary_path = options.output.join("summary.json");
     // An earlier run's files go together, before anything of this run is written: a folder
     // never holds one run's run.json beside another's results.csv, even after a crash.
-    for stale in [&record_path, &summary_path, &results] {
+    let strings_path = options.output.join(crate::observe::csv::STRINGS_FILE);
+    for stale in [&record_path, &summary_path, &results, &strings_path] {
         match fs::remove_file(stale) {
             Ok(()) => {}
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
@@ -511,6 +512,11 @@ pub fn execute(
             })
             .collect(),
         results: Some("results.csv".to_string()),
+        string_results: bound
+            .log_columns
+            .iter()
+            .any(|(_, v)| v.ty == model_description::VarType::String)
+            .then(|| crate::observe::csv::STRINGS_FILE.to_string()),
         wall_clock_columns: bound
             .log_columns
             .iter()
@@ -562,7 +568,12 @@ pub fn execute(
     let stopped = |error: RunError, record: &mut RunRecord, simulated: f64, rows: u64| {
         if rows == 0 {
             let _ = fs::remove_file(&results);
+            let _ = fs::remove_file(&strings_path);
             record.results = None;
+            record.string_results = None;
+        }
+        if matches!(error, RunError::Interrupted { .. }) {
+            record.outcome.status = "interrupted";
         }
         record.outcome.error = Some(error.to_string());
         record.outcome.failed_component = error.component().map(str::to_string);
@@ -686,6 +697,9 @@ pub fn execute(
                 break;
             }
             progress(t, stop);
+            if let Some(signal) = crate::interrupt::pending() {
+                return Err(RunError::Interrupted { signal, time: t });
+            }
         }
         master.terminate()
     })();

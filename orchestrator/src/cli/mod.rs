@@ -11,9 +11,9 @@ use anyhow::{anyhow, bail, Context, Result};
 
 use a1_jump::sweep::{self, Shard, SweepOptions, SweepSpec};
 use fmi_master::{
-    describe_fmu, execute, is_fmu, is_scenario, load, load_fmu, split_assignment, split_variable,
-    validate_fmu, validate_system, BinaryCheck, Fmu, OpenOptions, Origin, Overrides, Rational,
-    RunOptions, UnpackedFmu, VarRef,
+    catch_termination_signals, describe_fmu, execute, is_fmu, is_scenario, load, load_fmu,
+    split_assignment, split_variable, validate_fmu, validate_system, BinaryCheck, Fmu, OpenOptions,
+    Origin, Overrides, Rational, RunOptions, UnpackedFmu, VarRef,
 };
 use orchestrator::TASKS;
 
@@ -145,9 +145,20 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
         real_time: args.real_time,
         fmu_logging: args.fmu_logging,
     };
+    // From here on SIGINT, SIGTERM and SIGHUP stop the run after its current tick, with
+    // run.json written and the instances and extracted FMUs freed.
+    catch_termination_signals().map_err(|e| anyhow!(e))?;
     let mut bar = progress::Progress::new(std::io::stdout().is_terminal());
     let outcome = execute(&loaded, &options, &mut |t, stop| bar.update(t, stop));
     bar.finish();
+    if let Err(e) = &outcome {
+        if let Some(fmi_master::RunError::Interrupted { signal, .. }) = e.run_error() {
+            eprintln!("{e}");
+            return Ok(ExitCode::from(
+                u8::try_from(128 + signal).unwrap_or(u8::MAX),
+            ));
+        }
+    }
     let outcome = outcome?;
     for w in &outcome.warnings {
         eprintln!("warning: {w}");

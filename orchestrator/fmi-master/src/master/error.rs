@@ -63,6 +63,14 @@ pub enum RunError {
     /// The master was built from inconsistent parts (e.g. an FMU missing for a component).
     #[error("{0}")]
     Setup(String),
+    /// SIGINT, SIGTERM or SIGHUP arrived; the run stopped after the tick at `time`.
+    #[error("interrupted by {} at t = {time:?} s", crate::interrupt::name(*signal))]
+    Interrupted {
+        /// The signal's number.
+        signal: i32,
+        /// The last tick completed (s).
+        time: f64,
+    },
     /// An observer's output could not be written.
     #[error("cannot write {}: {error}", path.display())]
     Output {
@@ -94,6 +102,7 @@ impl RunError {
         match self {
             RunError::Call { time, .. } => *time,
             RunError::NotANumber { time, .. } => *time,
+            RunError::Interrupted { time, .. } => Some(*time),
             _ => None,
         }
     }

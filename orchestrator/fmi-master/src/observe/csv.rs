@@ -3,8 +3,11 @@
 //!
 //! Reals are written in Rust's shortest round-trip form (`0.001`, `1e-7`, `NaN`, `inf`), so
 //! the file holds exactly the binary64 values the master read and two identical runs give
-//! identical files. Integers as integers, Booleans as `1`/`0`, Strings quoted with `""` for
-//! a quote.
+//! identical files. Integers as integers, Booleans as `1`/`0`.
+//!
+//! String variables go to a file of their own beside it, `strings.csv` (same time column,
+//! values quoted with `""` for a quote): FMPy's `read_csv` (and its plotting) converts every
+//! field of a results file to a number, and FMPy itself records no Strings.
 //!
 //! Rows reach the file whole: they are buffered here and written in blocks, and a block
 //! that fails (a full disk) is cut back off the file, so it ends after the last whole row
@@ -17,7 +20,10 @@ use std::path::Path;
 /// Bytes buffered before a block is written.
 const BLOCK: usize = 1 << 16;
 
-use crate::master::{Master, SlotRef, ValueRef};
+use crate::master::{Kind, Master, SlotRef, ValueRef};
+
+/// The file String columns go to, beside results.csv.
+pub const STRINGS_FILE: &str = "strings.csv";
 
 pub struct CsvWriter {
     out: File,
@@ -35,11 +41,42 @@ pub struct CsvWriter {
     rows: u64,
     last_time: Option<f64>,
     line: String,
+    /// The String columns' file, when there are any.
+    strings: Option<Box<CsvWriter>>,
 }
 
 impl CsvWriter {
-    /// Creates the file and writes the header.
+    /// Creates the file (and [`STRINGS_FILE`] beside it for String columns) and writes the
+    /// header.
     pub fn create(
+        path: &Path,
+        names: &[String],
+        columns: Vec<SlotRef>,
+        decimation: u32,
+    ) -> io::Result<CsvWriter> {
+        let (text, numbers): (Vec<_>, Vec<_>) = names
+            .iter()
+            .cloned()
+            .zip(columns)
+            .partition(|(_, c)| c.kind == Kind::Str);
+        let strings = if text.is_empty() {
+            None
+        } else {
+            let (n, c): (Vec<String>, Vec<SlotRef>) = text.into_iter().unzip();
+            Some(Box::new(CsvWriter::create_plain(
+                &path.with_file_name(STRINGS_FILE),
+                &n,
+                c,
+                decimation,
+            )?))
+        };
+        let (n, c): (Vec<String>, Vec<SlotRef>) = numbers.into_iter().unzip();
+        let mut w = CsvWriter::create_plain(path, &n, c, decimation)?;
+        w.strings = strings;
+        Ok(w)
+    }
+
+    fn create_plain(
         path: &Path,
         names: &[String],
         columns: Vec<SlotRef>,
@@ -59,6 +96,7 @@ impl CsvWriter {
             on_disk: header.len() as u64,
             rows_on_disk: 0,
             last_on_disk: None,
+            strings: None,
             columns,
             decimation: decimation.max(1),
             offered: 0,
@@ -92,6 +130,9 @@ impl CsvWriter {
 
     fn write_row(&mut self, time: f64, master: &Master) -> io::Result<()> {
         use std::fmt::Write as _;
+        if let Some(s) = self.strings.as_mut() {
+            s.write_row(time, master)?;
+        }
         let line = &mut self.line;
         line.clear();
         // Writing to a String cannot fail.
@@ -145,6 +186,9 @@ impl CsvWriter {
     }
 
     pub fn flush(&mut self) -> io::Result<()> {
+        if let Some(s) = self.strings.as_mut() {
+            s.flush()?;
+        }
         self.write_block()?;
         self.out.flush()
     }

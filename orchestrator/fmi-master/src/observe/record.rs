@@ -29,6 +29,8 @@ pub struct RunRecord {
     /// What the master set, with where each value came from.
     pub parameters_set: Vec<ParameterSetRecord>,
     pub results: Option<String>,
+    /// The file of the String columns (strings.csv), kept apart so FMPy reads results.csv.
+    pub string_results: Option<String>,
     /// results.csv columns holding wall-clock measurements (a variable whose description
     /// calls it "not deterministic", e.g. `MPC.solve_time_ms`): the only ones that differ
     /// between two runs, for comparisons to leave out.
