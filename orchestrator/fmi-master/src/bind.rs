@@ -179,8 +179,9 @@ pub fn bind(
         let period = match &c.period {
             Some(p) => Some(p.clone()),
             None => match md.default_experiment.as_ref().and_then(|d| d.step_size) {
-                Some(h) => match Rational::from_f64_decimal(h) {
-                    Ok(r) if !r.is_zero() => {
+                // `{h}` is the shortest decimal that reads back as `h`: what the XML said.
+                Some(h) => match Rational::parse_period(&format!("{h}")) {
+                    Ok((r, note)) if !r.is_zero() => {
                         p.warn(
                             &c.origin,
                             format!(
@@ -192,8 +193,9 @@ pub fn bind(
                         Some((
                             r,
                             Origin::Derived(format!(
-                                "{} DefaultExperiment stepSize",
-                                c.fmu.display()
+                                "{} DefaultExperiment stepSize{}",
+                                c.fmu.display(),
+                                note.map(|n| format!(": {n}")).unwrap_or_default()
                             )),
                         ))
                     }
@@ -405,6 +407,22 @@ pub fn bind(
                 ),
             );
             continue;
+        }
+        // A value for a connected input would be overwritten by the connection at the first
+        // tick and have no effect, while run.json listed it as applied.
+        if var.causality == Causality::Input {
+            if let Some(label) = connected_inputs.get(&(i, var.vr, base_type(var.ty))) {
+                p.error(
+                    &s.origin,
+                    format!(
+                        "{}: cannot be set: it is an input driven by the connection {label}, \
+                         which overwrites it at every step (set the source, or drop the \
+                         connection)",
+                        s.target
+                    ),
+                );
+                continue;
+            }
         }
         let value = match s.value.to_value(var.ty) {
             Ok(v) => v,

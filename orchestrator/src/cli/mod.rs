@@ -14,15 +14,35 @@ use anyhow::{anyhow, bail, Context, Result};
 
 use a1_jump::sweep::{self, Shard, SweepOptions, SweepSpec};
 use fmi_master::{
-    describe_fmu, execute, is_scenario, load, split_assignment, split_variable, validate_fmu,
-    validate_system, BinaryCheck, Fmu, OpenOptions, Overrides, Rational, RunOptions, UnpackedFmu,
-    VarRef,
+    catch_termination_signals, describe_fmu, execute, is_fmu, is_scenario, load, load_fmu,
+    split_assignment, split_variable, validate_fmu, validate_system, BinaryCheck, Fmu, OpenOptions,
+    Origin, Overrides, Rational, RunOptions, UnpackedFmu, VarRef,
 };
 use orchestrator::TASKS;
+
+/// Writes to stdout. A reader that went away (`orchestrator info X.fmu | head -1`) is not an
+/// error of ours: the rest of the output is dropped instead of panicking as `print!` would.
+fn emit(text: &str) -> Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => r.context("cannot write to stdout"),
+    }
+}
+
+macro_rules! say {
+    ($($arg:tt)*) => { emit(&format!($($arg)*))? };
+}
+
+macro_rules! sayln {
+    ($($arg:tt)*) => { emit(&format!("{}\n", format_args!($($arg)*)))? };
+}
 
 pub struct RunArgs {
     pub target: PathBuf,
     pub stop_time: Option<String>,
+    pub step: Option<String>,
     pub output: Option<PathBuf>,
     pub replace: Vec<String>,
     pub real_time: Option<f64>,
@@ -33,6 +53,17 @@ pub struct RunArgs {
 }
 
 fn overrides(stop_time: Option<&str>, replace: &[String], set: &[String]) -> Result<Overrides> {
+    overrides_for(stop_time, replace, set, false)
+}
+
+/// `single`: the target is one FMU, so `--set VAR=VALUE` names its variable whole (names may
+/// hold dots) and the component is left empty for [`fmi_master::load_fmu`] to fill in.
+fn overrides_for(
+    stop_time: Option<&str>,
+    replace: &[String],
+    set: &[String],
+    single: bool,
+) -> Result<Overrides> {
     let stop_time = stop_time
         .map(|t| Rational::parse(t).map_err(|e| anyhow!("--stop-time: {e}")))
         .transpose()?;
@@ -49,6 +80,15 @@ fn overrides(stop_time: Option<&str>, replace: &[String], set: &[String]) -> Res
         .map(|s| {
             let (target, value) = split_assignment(s)
                 .ok_or_else(|| anyhow!("--set {s:?}: expected COMPONENT.VAR=VALUE"))?;
+            if single {
+                return Ok((
+                    VarRef {
+                        component: String::new(),
+                        variable: target.to_string(),
+                    },
+                    value.to_string(),
+                ));
+            }
             let (component, variable) = split_variable(target)
                 .ok_or_else(|| anyhow!("--set {s:?}: {target:?} is not COMPONENT.VAR"))?;
             Ok((
@@ -81,16 +121,49 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
             bail!("--real-time {f}: the factor must be a positive number");
         }
     }
-    let overrides = overrides(args.stop_time.as_deref(), &args.replace, &args.set)?;
-    let loaded = load(&args.target, &overrides, TASKS)?;
+    let single = is_fmu(&args.target);
+    let overrides = overrides_for(args.stop_time.as_deref(), &args.replace, &args.set, single)?;
+    let loaded = if single {
+        let step = args
+            .step
+            .as_deref()
+            .map(|h| {
+                let (r, _) = Rational::parse_period(h).map_err(|e| anyhow!("--step {h}: {e}"))?;
+                if r.is_zero() {
+                    bail!("--step {h}: the step must be > 0");
+                }
+                Ok((r, Origin::CommandLine(format!("--step {h}"))))
+            })
+            .transpose()?;
+        load_fmu(&args.target, &overrides, step)?
+    } else {
+        if let Some(h) = &args.step {
+            bail!(
+                "--step {h}: only for a single FMU; a system's periods are in its SSP \
+                 annotations or the scenario's [components.NAME] period"
+            );
+        }
+        load(&args.target, &overrides, TASKS)?
+    };
     let options = RunOptions {
         output: args.output.unwrap_or_else(|| default_output(&args.target)),
         real_time: args.real_time,
         fmu_logging: args.fmu_logging,
     };
+    // From here on SIGINT, SIGTERM and SIGHUP stop the run after its current tick, with
+    // run.json written and the instances and extracted FMUs freed.
+    catch_termination_signals().map_err(|e| anyhow!(e))?;
     let mut bar = progress::Progress::new(std::io::stdout().is_terminal());
     let outcome = execute(&loaded, &options, &mut |t, stop| bar.update(t, stop));
     bar.finish();
+    if let Err(e) = &outcome {
+        if let Some(fmi_master::RunError::Interrupted { signal, .. }) = e.run_error() {
+            eprintln!("{e}");
+            return Ok(ExitCode::from(
+                u8::try_from(128 + signal).unwrap_or(u8::MAX),
+            ));
+        }
+    }
     let outcome = match (outcome, &args.report) {
         // A failed run still has its run record and the results up to the failure: its
         // report is where to look at the failure. The run's error is the one returned.
@@ -107,7 +180,7 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
     for w in &outcome.warnings {
         eprintln!("warning: {w}");
     }
-    println!(
+    sayln!(
         "completed: {:.6} s simulated in {:.3} s ({} rows in {}; run record {})",
         outcome.simulated_s,
         outcome.wall_time_s,
@@ -120,17 +193,25 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
         .iter()
         .map(|(n, s)| format!("{n} {s}"))
         .collect();
-    println!("steps: {}", steps.join(", "));
+    sayln!("steps: {}", steps.join(", "));
+    if let Some(end) = &outcome.terminated_by {
+        sayln!(
+            "ended by {} at t = {} s: {}",
+            end.component,
+            end.at_s,
+            end.reason
+        );
+    }
     if let Some(p) = &outcome.pacing {
-        println!("{}", p.describe());
+        sayln!("{}", p.describe());
     }
     if let Some(note) = &outcome.evaluation_note {
-        println!("{note}");
+        sayln!("{note}");
     }
     let mut code = ExitCode::SUCCESS;
     if let Some((report, path)) = &outcome.summary {
-        print!("{}", report.text);
-        println!("(summary: {})", path.display());
+        say!("{}", report.text);
+        sayln!("(summary: {})", path.display());
         if !report.success {
             code = ExitCode::from(1);
         }
@@ -154,7 +235,7 @@ pub fn info(path: &Path, check: bool) -> Result<()> {
         None
     };
     let unpacked = UnpackedFmu::open(path, &options)?;
-    print!("{}", describe_fmu(&unpacked, binary.as_ref()));
+    say!("{}", describe_fmu(&unpacked, binary.as_ref()));
     Ok(())
 }
 
@@ -174,7 +255,7 @@ pub fn validate(target: &Path, replace: &[String], set: &[String]) -> Result<Exi
             }
         })?
     };
-    print!("{}", report.render());
+    say!("{}", report.render());
     Ok(if report.ok() {
         ExitCode::SUCCESS
     } else {
@@ -219,7 +300,7 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
     let bar = progress::Courses::new(std::io::stderr().is_terminal());
     let outcome = sweep::run(&spec, &options, &|done, total| bar.update(done, total));
     bar.finish();
-    print!("{}", outcome?.describe());
+    say!("{}", outcome?.describe());
     if args.report {
         write_sweep_report(&options.output)?;
     }
@@ -228,6 +309,6 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
 
 pub fn sweep_merge(shards: &[PathBuf], output: &Path) -> Result<ExitCode> {
     let outcome = sweep::merge(shards, output)?;
-    print!("{}", outcome.describe());
+    say!("{}", outcome.describe());
     Ok(ExitCode::SUCCESS)
 }

@@ -147,7 +147,11 @@ const KEYS: [&str; 7] = [
 ];
 
 #[derive(Deserialize)]
-#[serde(untagged)]
+#[serde(
+    untagged,
+    expecting = "a time in seconds: a number (10, 2.5) or a string holding a decimal or a \
+                 fraction (\"0.001\", \"1/30\")"
+)]
 enum TimeLit {
     Int(i64),
     Float(f64),
@@ -226,11 +230,34 @@ impl Ctx<'_> {
     }
 
     fn period(&self, v: &Spanned<TimeLit>, field: &str) -> Result<Rational, ScenarioError> {
-        let r = self.time(v, field)?;
+        Ok(self.component_period(v, field)?.0)
+    }
+
+    /// A component's period and where it was written; a rounded decimal such as
+    /// `0.0333333333333333` is read as its fraction (see [`Rational::parse_period`]) and the
+    /// origin says so.
+    fn component_period(
+        &self,
+        v: &Spanned<TimeLit>,
+        field: &str,
+    ) -> Result<(Rational, Origin), ScenarioError> {
+        let parsed = match v.get_ref() {
+            TimeLit::Int(_) => self.time(v, field).map(|r| (r, None))?,
+            TimeLit::Float(x) => Rational::parse_period(&format!("{x}"))
+                .map_err(|e| self.err(&v.span(), field, e.to_string()))?,
+            TimeLit::Text(s) => {
+                Rational::parse_period(s).map_err(|e| self.err(&v.span(), field, e.to_string()))?
+            }
+        };
+        let (r, note) = parsed;
         if r.is_zero() {
             return Err(self.err(&v.span(), field, "a period must be > 0"));
         }
-        Ok(r)
+        let origin = match note {
+            None => self.origin(&v.span(), field),
+            Some(note) => self.origin(&v.span(), &format!("{field}: {note}")),
+        };
+        Ok((r, origin))
     }
 }
 
@@ -349,13 +376,22 @@ impl Scenario {
         };
         let present = check_keys(path, &text, tasks)?;
         let file: File = toml::from_str(&text).map_err(|e| {
-            let span = e.span();
+            // A missing key has no place in the file: toml points at the table that lacks
+            // it, which named an unrelated first key (`stop_time`) as the culprit.
+            let missing = e.message().starts_with("missing field");
+            let span = e.span().filter(|_| !missing);
             let field = span.as_ref().and_then(|s| field_at(&text, s.start));
             ScenarioError {
                 file: path.to_path_buf(),
                 line: span.map(|s| line_of(&text, s.start)),
                 field,
-                message: e.message().to_string(),
+                message: if e.message() == "missing field `system`" {
+                    "missing field `system`: name the SSP system to run (a folder, .ssd or \
+                     .ssp), e.g. system = \"a1_jumping\""
+                        .to_string()
+                } else {
+                    e.message().to_string()
+                },
             }
         })?;
         let base = path.parent().unwrap_or(Path::new("."));
@@ -379,7 +415,7 @@ impl Scenario {
                 .as_ref()
                 .map(|v| {
                     let field = format!("components.{name}.period");
-                    Ok::<_, ScenarioError>((cx.period(v, &field)?, cx.origin(&v.span(), &field)))
+                    cx.component_period(v, &field)
                 })
                 .transpose()?;
             let fmu = c.fmu.as_ref().map(|f| {
@@ -550,6 +586,23 @@ mod tests {
 
     fn parse(text: &str) -> Result<Scenario, ScenarioError> {
         Scenario::parse(Path::new("/x/s.toml"), text.to_string(), &[GAIN])
+    }
+
+    #[test]
+    fn a_missing_system_is_named_without_blaming_another_field() {
+        let e = parse("stop_time = 10\n").expect_err("refused");
+        let text = e.to_string();
+        assert!(text.contains("missing field `system`"), "{text}");
+        assert!(!text.contains("stop_time"), "{text}");
+    }
+
+    #[test]
+    fn a_time_of_the_wrong_type_says_which_forms_are_accepted() {
+        let e = parse("system = \"s\"\nstop_time = true\n").expect_err("refused");
+        let text = e.to_string();
+        assert!(text.contains("/x/s.toml:2"), "{text}");
+        assert!(text.contains("\"1/30\""), "{text}");
+        assert!(!text.contains("untagged"), "{text}");
     }
 
     #[test]
