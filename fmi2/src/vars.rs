@@ -4,14 +4,9 @@
 
 pub use model_description::{Causality, Initial, VarType, Variability};
 
-/// A start value as it appears in the generated table.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum StartValue {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(&'static str),
-}
+/// A start value as it appears in the generated table: the workspace's one typed value
+/// ([`model_description::Value`]) with its string compiled in.
+pub type StartValue = model_description::Value<&'static str>;
 
 /// One scalar variable.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -44,13 +44,47 @@ pub enum Initial {
     Calculated,
 }
 
-/// A start value, typed like its variable.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Start {
+/// One typed value of an FMI 2.0 scalar variable, the only such enum in the workspace: start
+/// values read from a modelDescription, the values a master sets and records, and (with
+/// `S = &'static str`) the start values compiled into an FMU's variable table
+/// (`fmi2::vars::StartValue`). Enumerations travel as integers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value<S = String> {
+    /// fmi2Real.
     Real(f64),
+    /// fmi2Integer (and Enumeration).
     Integer(i32),
+    /// fmi2Boolean.
     Boolean(bool),
-    String(String),
+    /// fmi2String.
+    String(S),
+}
+
+/// A start value, typed like its variable.
+pub type Start = Value<String>;
+
+impl<S> Value<S> {
+    /// The FMI type's name, for messages.
+    pub fn var_type_name(&self) -> &'static str {
+        match self {
+            Value::Real(_) => "Real",
+            Value::Integer(_) => "Integer",
+            Value::Boolean(_) => "Boolean",
+            Value::String(_) => "String",
+        }
+    }
+}
+
+impl<S: std::fmt::Debug> std::fmt::Display for Value<S> {
+    /// Reals with all their digits (`{:?}`), strings quoted.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Value::Real(x) => write!(f, "{x:?}"),
+            Value::Integer(i) => write!(f, "{i}"),
+            Value::Boolean(b) => write!(f, "{b}"),
+            Value::String(s) => write!(f, "{s:?}"),
+        }
+    }
 }
 
 /// One `<ScalarVariable>`.

@@ -507,7 +507,7 @@ pub fn execute(
             .iter()
             .map(|p| record::ParameterSetRecord {
                 variable: format!("{}.{}", bound.components[p.component].name, p.var.name),
-                value: p.value.to_json(),
+                value: crate::value::value_json(&p.value),
                 from: p.origin.to_string(),
             })
             .collect(),
@@ -637,7 +637,7 @@ pub fn execute(
                 .parameters
                 .entry(component)
                 .or_default()
-                .insert(variable, value.to_json());
+                .insert(variable, crate::value::value_json(&value));
         }
         let mut observed_tick = None;
         loop {

@@ -5,18 +5,9 @@ use std::fmt;
 
 use model_description::VarType;
 
-/// One value of an FMI 2.0 scalar variable. Enumerations travel as integers.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Value {
-    /// fmi2Real.
-    Real(f64),
-    /// fmi2Integer (and Enumeration).
-    Integer(i32),
-    /// fmi2Boolean.
-    Boolean(bool),
-    /// fmi2String.
-    String(String),
-}
+/// One value of an FMI 2.0 scalar variable: the workspace's one typed value, shared with the
+/// modelDescription's start values.
+pub use model_description::Value;
 
 /// A value as written by a user, before the variable's type is known.
 #[derive(Clone, Debug, PartialEq)]
@@ -42,37 +33,14 @@ impl fmt::Display for Literal {
     }
 }
 
-impl fmt::Display for Value {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Value::Real(x) => write!(f, "{x:?}"),
-            Value::Integer(i) => write!(f, "{i}"),
-            Value::Boolean(b) => write!(f, "{b}"),
-            Value::String(s) => write!(f, "{s:?}"),
-        }
-    }
-}
-
-impl Value {
-    /// The FMI type's name, for messages.
-    pub fn var_type_name(&self) -> &'static str {
-        match self {
-            Value::Real(_) => "Real",
-            Value::Integer(_) => "Integer",
-            Value::Boolean(_) => "Boolean",
-            Value::String(_) => "String",
-        }
-    }
-
-    /// For run.json: numbers as numbers (non-finite reals as strings, which JSON lacks).
-    pub fn to_json(&self) -> serde_json::Value {
-        match self {
-            Value::Real(x) if x.is_finite() => serde_json::json!(x),
-            Value::Real(x) => serde_json::json!(format!("{x}")),
-            Value::Integer(i) => serde_json::json!(i),
-            Value::Boolean(b) => serde_json::json!(b),
-            Value::String(s) => serde_json::json!(s),
-        }
+/// For run.json: numbers as numbers (non-finite reals as strings, which JSON lacks).
+pub fn value_json(v: &Value) -> serde_json::Value {
+    match v {
+        Value::Real(x) if x.is_finite() => serde_json::json!(x),
+        Value::Real(x) => serde_json::json!(format!("{x}")),
+        Value::Integer(i) => serde_json::json!(i),
+        Value::Boolean(b) => serde_json::json!(b),
+        Value::String(s) => serde_json::json!(s),
     }
 }
 
