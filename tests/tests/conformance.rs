@@ -7,22 +7,35 @@
 //! binary64 nearest the exact `n·h` (0.6); the FMUs here do not depend on that last bit.
 //! FMPy records the final sample twice after an FMU terminates (once after the last step,
 //! once more at fmi2LastSuccessfulTime with `force=True`); that repeat is dropped.
+//! Strings are compared as text: ours come from strings.csv (results.csv holds numbers only).
+//! Every FMU written for this set also passes `fmpy validate`.
 
 use std::path::Path;
 use std::process::Command;
 
-use fmi_master::{execute, load_fmu, read_csv, Origin, Overrides, Rational, RunOptions};
+use fmi_master::{execute, load_fmu, read_csv, Origin, Overrides, Rational, RunOptions, VarRef};
 use serde_json::Value;
 use tests::{fmu, python, workspace_root};
 
 /// FMPy's rows: names (with `time` first) and values as JSON.
 fn fmpy(fmu: &Path, step: &str, stop: &str) -> (Vec<String>, Vec<Vec<Value>>) {
+    fmpy_with(fmu, step, stop, &[])
+}
+
+/// [`fmpy`] with start values (`NAME=VALUE`, FMPy's `start_values`).
+fn fmpy_with(
+    fmu: &Path,
+    step: &str,
+    stop: &str,
+    sets: &[(&str, &str)],
+) -> (Vec<String>, Vec<Vec<Value>>) {
     let script = workspace_root().join("tests/python/conformance.py");
     let out = Command::new(python())
         .arg(&script)
         .arg(fmu)
         .arg(step)
         .arg(stop)
+        .args(sets.iter().map(|(n, v)| format!("{n}={v}")))
         .output()
         .unwrap_or_else(|e| panic!("cannot run {}: {e}", script.display()));
     assert!(
@@ -48,16 +61,39 @@ fn fmpy(fmu: &Path, step: &str, stop: &str) -> (Vec<String>, Vec<Vec<Value>>) {
     (names, rows)
 }
 
-/// Our run of `fmu` at `step` until `stop`; returns the output folder, the CSV header and
-/// the rows.
+/// Our run of `fmu` at `step` until `stop`; returns the outcome, the CSV header and the
+/// rows.
 fn ours(
     fmu: &Path,
     step: &str,
     stop: &str,
     out: &Path,
 ) -> (fmi_master::Outcome, Vec<String>, Vec<Vec<String>>) {
+    ours_with(fmu, step, stop, out, &[])
+}
+
+/// [`ours`] with `--set NAME=VALUE` for each of `sets`.
+fn ours_with(
+    fmu: &Path,
+    step: &str,
+    stop: &str,
+    out: &Path,
+    sets: &[(&str, &str)],
+) -> (fmi_master::Outcome, Vec<String>, Vec<Vec<String>>) {
     let overrides = Overrides {
         stop_time: Some(Rational::parse(stop).expect("stop")),
+        set: sets
+            .iter()
+            .map(|(n, v)| {
+                (
+                    VarRef {
+                        component: String::new(),
+                        variable: n.to_string(),
+                    },
+                    v.to_string(),
+                )
+            })
+            .collect(),
         ..Overrides::default()
     };
     let step = (
@@ -79,8 +115,29 @@ fn ours(
     (outcome, header, rows)
 }
 
+/// Our strings.csv beside results.csv in `out` (header and rows), empty if there is none.
+fn strings(out: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let path = out.join("strings.csv");
+    if path.exists() {
+        read_csv(&path).expect("strings.csv")
+    } else {
+        (Vec::new(), Vec::new())
+    }
+}
+
 /// Compares our rows with FMPy's, column by FMPy's column name (`Component.name` on our side).
 fn compare(component: &str, ours: (&[String], &[Vec<String>]), fmpy: (&[String], &[Vec<Value>])) {
+    compare_all(component, ours, (&[], &[]), fmpy);
+}
+
+/// [`compare`] with our String columns (strings.csv, same rows as results.csv): FMPy's
+/// String values are compared with them as text.
+fn compare_all(
+    component: &str,
+    ours: (&[String], &[Vec<String>]),
+    ours_strings: (&[String], &[Vec<String>]),
+    fmpy: (&[String], &[Vec<Value>]),
+) {
     let (header, rows) = ours;
     let (names, mut expected) = (fmpy.0, fmpy.1.to_vec());
     if expected.len() >= 2 && expected[expected.len() - 1] == expected[expected.len() - 2] {
@@ -99,6 +156,22 @@ fn compare(component: &str, ours: (&[String], &[Vec<String>]), fmpy: (&[String],
         } else {
             format!("{component}.{name}")
         };
+        if expected.first().is_some_and(|r| r[j].is_string()) {
+            let (sheader, srows) = ours_strings;
+            let k = sheader
+                .iter()
+                .position(|h| *h == col)
+                .unwrap_or_else(|| panic!("{component}: no column {col} in {sheader:?}"));
+            assert_eq!(srows.len(), expected.len(), "{component}: strings.csv rows");
+            for (i, (mine, theirs)) in srows.iter().zip(&expected).enumerate() {
+                assert_eq!(
+                    Some(mine[k].as_str()),
+                    theirs[j].as_str(),
+                    "{component}: row {i}, {col}"
+                );
+            }
+            continue;
+        }
         let k = header
             .iter()
             .position(|h| *h == col)
@@ -148,8 +221,14 @@ fn first_order_matches_fmpy_bit_for_bit_at_a_binary_exact_step() {
     let lag = fmu("FirstOrder");
     let dir = tempfile::tempdir().expect("temp dir");
     let (_, header, rows) = ours(&lag, "0.015625", "1", dir.path());
+    let (sheader, srows) = strings(dir.path());
     let (names, expected) = fmpy(&lag, "0.015625", "1");
-    compare("FirstOrder", (&header, &rows), (&names, &expected));
+    compare_all(
+        "FirstOrder",
+        (&header, &rows),
+        (&sheader, &srows),
+        (&names, &expected),
+    );
 }
 
 #[test]
@@ -192,4 +271,84 @@ fn fmpy_reads_our_results_csv_and_strings_go_beside_it() {
         out.starts_with(&format!("{} time,FirstOrder.x,", rows.len())),
         "{out}"
     );
+}
+
+/// `fmpy validate` on a packaged FMU: no problems (every unit declared, structure consistent).
+fn fmpy_validates(fmu: &Path) {
+    let out = Command::new(python())
+        .args([
+            "-c",
+            "import sys; from fmpy.validation import validate_fmu; p = validate_fmu(sys.argv[1]); print(p); sys.exit(1 if p else 0)",
+        ])
+        .arg(fmu)
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run python: {e}"));
+    assert!(
+        out.status.success(),
+        "{}: fmpy validate: {}{}",
+        fmu.display(),
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn feedthrough_of_every_type_matches_fmpy_with_defaults_and_with_every_value_set() {
+    let ft = fmu("Feedthrough");
+    fmpy_validates(&ft);
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (_, header, rows) = ours(&ft, "0.5", "2", dir.path());
+    let (sheader, srows) = strings(dir.path());
+    let (names, expected) = fmpy(&ft, "0.5", "2");
+    assert_eq!(
+        names,
+        [
+            "time",
+            "real_output",
+            "integer_output",
+            "boolean_output",
+            "string_output"
+        ]
+    );
+    compare_all(
+        "Feedthrough",
+        (&header, &rows),
+        (&sheader, &srows),
+        (&names, &expected),
+    );
+    // The start values went through: 0.1 to the last bit, the String with its comma and quotes.
+    assert_eq!(rows[0][1], "0.1");
+    assert_eq!(rows[0][2], "-3");
+    assert_eq!(rows[0][3], "1");
+    assert_eq!(srows[0][1], "feed, \"through\"");
+
+    // Every parameter and input set, by both masters, to values that catch a lost bit or
+    // character: a subnormal, a sum at the edge of fmi2Integer, a negation, non-ASCII and CSV's
+    // special characters.
+    let sets = [
+        ("real_offset", "0.2"),
+        ("integer_offset", "2147483000"),
+        ("boolean_invert", "true"),
+        ("string_prefix", "<ü> "),
+        ("real_input", "4.9e-324"),
+        ("integer_input", "647"),
+        ("boolean_input", "true"),
+        ("string_input", "x,\"y\""),
+    ];
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (_, header, rows) = ours_with(&ft, "0.5", "2", dir.path(), &sets);
+    let (sheader, srows) = strings(dir.path());
+    let (names, expected) = fmpy_with(&ft, "0.5", "2", &sets);
+    compare_all(
+        "Feedthrough",
+        (&header, &rows),
+        (&sheader, &srows),
+        (&names, &expected),
+    );
+    assert_eq!(rows.len(), 5);
+    assert_eq!(rows[4][1].parse::<f64>().ok(), Some(0.2 + 4.9e-324));
+    assert_eq!(rows[4][2], "2147483647");
+    assert_eq!(rows[4][3], "0");
+    assert_eq!(srows[4][1], "<ü> x,\"y\"");
 }

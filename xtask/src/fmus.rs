@@ -58,6 +58,11 @@ pub const FMUS: &[FmuSpec] = &[
         xml: "tests/fmu-stair/modelDescription.xml",
         resources: None,
     },
+    FmuSpec {
+        package: "fmu-feedthrough",
+        xml: "tests/fmu-feedthrough/modelDescription.xml",
+        resources: None,
+    },
 ];
 
 pub fn target_dir(root: &Path) -> PathBuf {
