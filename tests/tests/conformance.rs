@@ -352,3 +352,80 @@ fn feedthrough_of_every_type_matches_fmpy_with_defaults_and_with_every_value_set
     assert_eq!(rows[4][3], "0");
     assert_eq!(srows[4][1], "<ü> x,\"y\"");
 }
+
+#[test]
+fn resource_reads_its_file_through_fmu_resource_location_as_under_fmpy() {
+    let res = fmu("Resource");
+    fmpy_validates(&res);
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (_, header, rows) = ours(&res, "0.25", "1", dir.path());
+    let (names, expected) = fmpy(&res, "0.25", "1");
+    compare("Resource", (&header, &rows), (&names, &expected));
+    // The number in resources/value.txt, correctly rounded: e.
+    assert_eq!(rows.len(), 5);
+    assert!(rows
+        .iter()
+        .all(|r| r[1].parse::<f64>().ok() == Some(std::f64::consts::E)));
+}
+
+#[test]
+fn resource_without_its_file_refuses_to_instantiate_naming_it_under_both_masters() {
+    use std::io::{Read, Write};
+    // The same FMU with resources/ left out.
+    let res = fmu("Resource");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let stripped = dir.path().join("Resource.fmu");
+    {
+        let mut src = zip::ZipArchive::new(std::fs::File::open(&res).expect("open")).expect("zip");
+        let mut dst = zip::ZipWriter::new(std::fs::File::create(&stripped).expect("create"));
+        for i in 0..src.len() {
+            let mut entry = src.by_index(i).expect("entry");
+            let name = entry.name().expect("entry name").to_string();
+            if name.starts_with("resources/") {
+                continue;
+            }
+            let mut data = Vec::new();
+            entry.read_to_end(&mut data).expect("read");
+            dst.start_file(name.as_str(), zip::write::SimpleFileOptions::default())
+                .expect("start");
+            dst.write_all(&data).expect("write");
+        }
+        dst.finish().expect("finish");
+    }
+
+    let overrides = Overrides::default();
+    let loaded = load_fmu(&stripped, &overrides, None).unwrap_or_else(|e| panic!("{e}"));
+    let out = dir.path().join("out");
+    let err = execute(
+        &loaded,
+        &RunOptions {
+            output: out.clone(),
+            real_time: None,
+            fmu_logging: false,
+        },
+        &mut |_, _| {},
+    )
+    .err()
+    .expect("the run must fail")
+    .to_string();
+    assert!(
+        err.contains("fmi2Instantiate") && err.contains("resources/value.txt"),
+        "{err}"
+    );
+    assert!(!out.join("results.csv").exists());
+
+    let o = Command::new(python())
+        .arg(workspace_root().join("tests/python/conformance.py"))
+        .arg(&stripped)
+        .args(["0.25", "1"])
+        .output()
+        .expect("python runs");
+    assert!(!o.status.success(), "FMPy ran an FMU without its resource");
+    // FMPy prints the FMU's log on stdout and the exception on stderr.
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stdout.contains("resources/value.txt") && stderr.contains("Failed to instantiate"),
+        "{stdout}\n{stderr}"
+    );
+}

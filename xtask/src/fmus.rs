@@ -63,6 +63,11 @@ pub const FMUS: &[FmuSpec] = &[
         xml: "tests/fmu-feedthrough/modelDescription.xml",
         resources: None,
     },
+    FmuSpec {
+        package: "fmu-resource",
+        xml: "tests/fmu-resource/modelDescription.xml",
+        resources: Some("tests/fmu-resource/resources"),
+    },
 ];
 
 pub fn target_dir(root: &Path) -> PathBuf {
