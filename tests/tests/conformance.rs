@@ -405,8 +405,7 @@ fn resource_without_its_file_refuses_to_instantiate_naming_it_under_both_masters
         },
         &mut |_, _| {},
     )
-    .err()
-    .expect("the run must fail")
+    .expect_err("the run must fail")
     .to_string();
     assert!(
         err.contains("fmi2Instantiate") && err.contains("resources/value.txt"),
@@ -428,4 +427,27 @@ fn resource_without_its_file_refuses_to_instantiate_naming_it_under_both_masters
         stdout.contains("resources/value.txt") && stderr.contains("Failed to instantiate"),
         "{stdout}\n{stderr}"
     );
+}
+
+#[test]
+fn bouncing_ball_bounces_and_rests_as_under_fmpy() {
+    let ball = fmu("BouncingBall");
+    fmpy_validates(&ball);
+    // h = 0.01 is not exact in binary64, so the two masters' communication points differ in
+    // the last bits; the FMU's internal 1 ms grid (counted, not summed) is the same for both.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (_, header, rows) = ours(&ball, "0.01", "3", dir.path());
+    let (names, expected) = fmpy(&ball, "0.01", "3");
+    assert_eq!(names, ["time", "h", "v"]);
+    compare("BouncingBall", (&header, &rows), (&names, &expected));
+    assert_eq!(rows.len(), 301);
+    let h: Vec<f64> = rows.iter().map(|r| r[1].parse().expect("h")).collect();
+    let v: Vec<f64> = rows.iter().map(|r| r[2].parse().expect("v")).collect();
+    // State events: the velocity turns from falling to rising several times, and the ball
+    // never goes (visibly) below the floor.
+    let bounces = v.windows(2).filter(|w| w[0] < 0.0 && w[1] > 0.0).count();
+    assert!(bounces >= 4, "{bounces} bounces");
+    assert!(h.iter().all(|&x| x > -0.1), "{h:?}");
+    // At rest at the end, as the Reference FMU: h = 0, v = 0 (g switched off).
+    assert_eq!((h[300], v[300]), (0.0, 0.0));
 }

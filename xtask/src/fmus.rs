@@ -68,6 +68,11 @@ pub const FMUS: &[FmuSpec] = &[
         xml: "tests/fmu-resource/modelDescription.xml",
         resources: Some("tests/fmu-resource/resources"),
     },
+    FmuSpec {
+        package: "fmu-bouncing-ball",
+        xml: "tests/fmu-bouncing-ball/modelDescription.xml",
+        resources: None,
+    },
 ];
 
 pub fn target_dir(root: &Path) -> PathBuf {
