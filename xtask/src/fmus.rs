@@ -58,6 +58,21 @@ pub const FMUS: &[FmuSpec] = &[
         xml: "tests/fmu-stair/modelDescription.xml",
         resources: None,
     },
+    FmuSpec {
+        package: "fmu-feedthrough",
+        xml: "tests/fmu-feedthrough/modelDescription.xml",
+        resources: None,
+    },
+    FmuSpec {
+        package: "fmu-resource",
+        xml: "tests/fmu-resource/modelDescription.xml",
+        resources: Some("tests/fmu-resource/resources"),
+    },
+    FmuSpec {
+        package: "fmu-bouncing-ball",
+        xml: "tests/fmu-bouncing-ball/modelDescription.xml",
+        resources: None,
+    },
 ];
 
 pub fn target_dir(root: &Path) -> PathBuf {
