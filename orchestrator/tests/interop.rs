@@ -4,23 +4,14 @@
 
 #[path = "../fmi-master/tests/common/mod.rs"]
 mod common;
+mod support;
 
 use std::fs;
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Command;
 
 use common::probe::{self, Comp};
-
-fn orchestrator(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orchestrator"))
-        .args(args)
-        .output()
-        .expect("cannot run the orchestrator binary")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use support::{orchestrator, text};
 
 #[test]
 fn a_single_fmu_runs_directly_with_step_stop_time_and_set() {

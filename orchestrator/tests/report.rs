@@ -6,23 +6,13 @@
 
 #[path = "../fmi-master/tests/common/mod.rs"]
 mod common;
+mod support;
 
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use common::probe::{self, Comp, ProbeSpec};
-
-fn orchestrator(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orchestrator"))
-        .args(args)
-        .output()
-        .expect("cannot run the orchestrator binary")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use support::{orchestrator, text};
 
 /// Two FirstOrder lags in an SSP and a scenario logging them for 1 s.
 fn lags(dir: &Path) -> PathBuf {

@@ -6,23 +6,13 @@
 // The master's test helpers (test FMUs, SSP writers), shared rather than copied.
 #[path = "../fmi-master/tests/common/mod.rs"]
 mod common;
+mod support;
 
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use common::probe::{self, Comp, ProbeSpec};
-
-fn orchestrator(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orchestrator"))
-        .args(args)
-        .output()
-        .expect("cannot run the orchestrator binary")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use support::{orchestrator, text};
 
 /// Three FirstOrder lags in a chain at two rates, and a scenario running it for 2 s.
 fn chain(dir: &Path) -> PathBuf {
