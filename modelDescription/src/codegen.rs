@@ -3,13 +3,17 @@
 //!
 //! An FMU crate's `build.rs` calls [`build_script`] with the path of its XML; its code then
 //! `include!`s `$OUT_DIR/model_description.rs`, which holds `MODEL_INFO` (identity + every
-//! variable as an `fmi2::vars::VarDesc`) and `vr::NAME` constants. Because the table is derived
+//! variable as an `fmi2::vars::VarDesc`), `vr::NAME` constants, and the value structs
+//! `Parameters`, `Inputs`, `Outputs` ([`structs`]: a field per variable, start values as
+//! `Default`, access by value reference, `Encode`/`Decode` for FMU states). Because the table is derived
 //! from the XML on every build, the FMU and the file it ships cannot drift.
 
 use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::model::*;
+
+mod structs;
 
 /// Reads, parses and checks `xml_path`, writes `$OUT_DIR/model_description.rs`, and tells cargo
 /// to rebuild when the file changes. Panics with a message naming the file on any error:
@@ -149,6 +153,14 @@ pub fn generate(md: &ModelDescription) -> Result<String, String> {
     }
     s.push_str("}\n");
     array_lengths(md, &mut s)?;
+    s.push('\n');
+    for (causality, name) in [
+        (Causality::Parameter, "Parameters"),
+        (Causality::Input, "Inputs"),
+        (Causality::Output, "Outputs"),
+    ] {
+        structs::generate_struct(md, causality, name, &mut s)?;
+    }
     Ok(s)
 }
 
@@ -234,7 +246,7 @@ pub fn const_ident(name: &str) -> String {
     out
 }
 
-fn f64_literal(x: f64) -> String {
+pub(crate) fn f64_literal(x: f64) -> String {
     if x.is_nan() {
         "f64::NAN".into()
     } else if x == f64::INFINITY {
