@@ -39,9 +39,9 @@ use std::path::Path;
 use std::sync::Arc;
 
 use a1_model::A1Params;
-use a1_model::{idx, QVec};
+use a1_model::QVec;
 use fmi2::export::{
-    DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
+    Decode, DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
 };
 use fmu_controller::clock::SampleClock;
 use fmu_controller::gait_mpc::{GaitMpc, GaitMpcSettings, MeasuredRobot, StateReference};
@@ -54,7 +54,7 @@ use nalgebra::Vector2;
 pub mod md {
     include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 }
-pub use md::{vr, MODEL_INFO, VARIABLES};
+pub use md::{vr, Inputs, Outputs, Parameters, MODEL_INFO, VARIABLES};
 
 /// `qp_status` of a gait command the library cannot serve.
 pub const STATUS_INVALID_COMMAND: i32 = -7;
@@ -65,191 +65,46 @@ pub fn load_library(dir: &Path) -> Result<Library, String> {
         .map_err(|e| format!("cannot load the gait library from {}: {e}", dir.display()))
 }
 
-/// The `f64` field behind Real value reference `r` of the parameters (`param_slot`) or the
-/// inputs (`input_slot`), shared or (with `mut`) exclusive: one table for reads and writes,
-/// and a read copies nothing.
-macro_rules! param_slot {
-    ($p:expr, $r:expr $(, $m:tt)?) => {
-        match $r {
-            vr::PERIOD => Some(&$($m)? $p.period),
-            vr::STAGE_DURATION => Some(&$($m)? $p.stage_duration),
-            vr::SIGMA_POSITION => Some(&$($m)? $p.sigma[0]),
-            vr::SIGMA_PITCH => Some(&$($m)? $p.sigma[1]),
-            vr::SIGMA_VELOCITY => Some(&$($m)? $p.sigma[2]),
-            vr::SIGMA_PITCH_RATE => Some(&$($m)? $p.sigma[3]),
-            vr::SIGMA_FORCE => Some(&$($m)? $p.sigma[4]),
-            vr::TERMINAL_WEIGHT_FACTOR => Some(&$($m)? $p.terminal_weight_factor),
-            vr::FRICTION_MU => Some(&$($m)? $p.friction_mu),
-            vr::FZ_MIN => Some(&$($m)? $p.fz_min),
-            vr::FZ_MAX => Some(&$($m)? $p.fz_max),
-            vr::TOLERANCE => Some(&$($m)? $p.tolerance),
-            vr::TIME_BUDGET => Some(&$($m)? $p.time_budget),
-            _ => None,
-        }
-    };
-}
-
-macro_rules! input_slot {
-    ($p:expr, $r:expr $(, $m:tt)?) => {
-        match $r {
-            vr::BASE_X => Some(&$($m)? $p.q[idx::X]),
-            vr::BASE_Z => Some(&$($m)? $p.q[idx::Z]),
-            vr::BASE_PITCH => Some(&$($m)? $p.q[idx::PITCH]),
-            vr::BASE_VX => Some(&$($m)? $p.qd[idx::X]),
-            vr::BASE_VZ => Some(&$($m)? $p.qd[idx::Z]),
-            vr::BASE_PITCH_RATE => Some(&$($m)? $p.qd[idx::PITCH]),
-            vr::Q_FRONT_HIP => Some(&$($m)? $p.q[idx::FRONT_HIP]),
-            vr::Q_FRONT_KNEE => Some(&$($m)? $p.q[idx::FRONT_KNEE]),
-            vr::Q_REAR_HIP => Some(&$($m)? $p.q[idx::REAR_HIP]),
-            vr::Q_REAR_KNEE => Some(&$($m)? $p.q[idx::REAR_KNEE]),
-            vr::DQ_FRONT_HIP => Some(&$($m)? $p.qd[idx::FRONT_HIP]),
-            vr::DQ_FRONT_KNEE => Some(&$($m)? $p.qd[idx::FRONT_KNEE]),
-            vr::DQ_REAR_HIP => Some(&$($m)? $p.qd[idx::REAR_HIP]),
-            vr::DQ_REAR_KNEE => Some(&$($m)? $p.qd[idx::REAR_KNEE]),
-            vr::JUMP_DISTANCE => Some(&$($m)? $p.jump_distance),
-            vr::GAIT_TIME => Some(&$($m)? $p.gait_time),
-            vr::GAIT_ORIGIN_X => Some(&$($m)? $p.origin[0]),
-            vr::GAIT_ORIGIN_Z => Some(&$($m)? $p.origin[1]),
-            _ => None,
-        }
-    };
-}
-
-/// The parameters, as the XML names them.
-#[derive(Clone, Debug, PartialEq)]
-struct Params {
-    period: f64,
-    horizon: i32,
-    stage_duration: f64,
-    sigma: [f64; 5],
-    terminal_weight_factor: f64,
-    friction_mu: f64,
-    fz_min: f64,
-    fz_max: f64,
-    state_reference: i32,
-    max_iterations: i32,
-    tolerance: f64,
-    time_budget: f64,
-    resolve_on_event: bool,
-}
-
-impl Params {
-    /// Placeholders: the glue applies the XML's start values right after instantiation.
-    fn placeholder() -> Self {
-        Self {
-            period: 1.0,
-            horizon: 1,
-            stage_duration: 1.0,
-            sigma: [1.0; 5],
-            terminal_weight_factor: 1.0,
-            friction_mu: 0.0,
-            fz_min: 0.0,
-            fz_max: 0.0,
-            state_reference: 0,
-            max_iterations: 1,
-            tolerance: 1e-8,
-            time_budget: 0.0,
-            resolve_on_event: false,
-        }
+/// The MPC settings from the parameters; an error names the parameter.
+fn settings(p: &Parameters) -> Result<GaitMpcSettings, String> {
+    if p.fz_min > p.fz_max {
+        return Err(format!(
+            "fz_min ({} N) exceeds fz_max ({} N)",
+            p.fz_min, p.fz_max
+        ));
     }
-
-    fn real_mut(&mut self, r: u32) -> Option<&mut f64> {
-        param_slot!(self, r, mut)
-    }
-
-    fn real(&self, r: u32) -> Option<f64> {
-        param_slot!(self, r).copied()
-    }
-
-    /// The MPC settings; an error names the parameter.
-    fn settings(&self) -> Result<GaitMpcSettings, String> {
-        if self.fz_min > self.fz_max {
-            return Err(format!(
-                "fz_min ({} N) exceeds fz_max ({} N)",
-                self.fz_min, self.fz_max
-            ));
-        }
-        let state_reference = StateReference::from_code(self.state_reference).ok_or_else(|| {
-            format!(
-                "state_reference must be 0 or 1, got {}",
-                self.state_reference
-            )
-        })?;
-        let stages = usize::try_from(self.horizon)
-            .map_err(|_| format!("horizon must be positive, got {}", self.horizon))?;
-        let [p, th, v, w, f] = self.sigma;
-        let weights = StageWeights::bryson(p, th, v, w, f);
-        Ok(GaitMpcSettings {
-            plan: HorizonPlan {
-                stages,
-                step_s: self.stage_duration,
-                weights,
-                terminal_weights: weights.scaled(self.terminal_weight_factor),
-                limits: ForceLimits {
-                    friction_coefficient: self.friction_mu,
-                    fz_min_n: self.fz_min,
-                    fz_max_n: self.fz_max,
-                },
+    let state_reference = StateReference::from_code(p.state_reference)
+        .ok_or_else(|| format!("state_reference must be 0 or 1, got {}", p.state_reference))?;
+    let stages = usize::try_from(p.horizon)
+        .map_err(|_| format!("horizon must be positive, got {}", p.horizon))?;
+    let weights = StageWeights::bryson(
+        p.sigma_position,
+        p.sigma_pitch,
+        p.sigma_velocity,
+        p.sigma_pitch_rate,
+        p.sigma_force,
+    );
+    Ok(GaitMpcSettings {
+        plan: HorizonPlan {
+            stages,
+            step_s: p.stage_duration,
+            weights,
+            terminal_weights: weights.scaled(p.terminal_weight_factor),
+            limits: ForceLimits {
+                friction_coefficient: p.friction_mu,
+                fz_min_n: p.fz_min,
+                fz_max_n: p.fz_max,
             },
-            solver: MpcSettings {
-                stages,
-                max_iterations: u32::try_from(self.max_iterations).unwrap_or(1),
-                wall_time_budget_s: (self.time_budget > 0.0).then_some(self.time_budget),
-                tolerance: self.tolerance,
-                ..MpcSettings::default()
-            },
-            state_reference,
-        })
-    }
-}
-
-/// The inputs.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Inputs {
-    /// `[x, z, pitch]` then joints, as `q`.
-    q: [f64; 7],
-    qd: [f64; 7],
-    contact: [bool; 2],
-    gait_kind: i32,
-    jump_distance: f64,
-    gait_time: f64,
-    origin: [f64; 2],
-    hold: bool,
-    seq: i32,
-}
-
-impl Inputs {
-    fn placeholder() -> Self {
-        Self {
-            q: [0.0; 7],
-            qd: [0.0; 7],
-            contact: [false; 2],
-            gait_kind: 0,
-            jump_distance: 0.0,
-            gait_time: 0.0,
-            origin: [0.0; 2],
-            hold: false,
-            seq: 0,
-        }
-    }
-
-    fn real_mut(&mut self, r: u32) -> Option<&mut f64> {
-        input_slot!(self, r, mut)
-    }
-}
-
-/// The outputs of a solve, held until the next one.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Outputs {
-    force: [f64; 4],
-    force_ref: [f64; 4],
-    status: i32,
-    iterations: i32,
-    solve_time_ms: f64,
-    fallback: bool,
-    mpc_seq: i32,
-    solve_count: i32,
-    sample_time: f64,
+        },
+        solver: MpcSettings {
+            stages,
+            max_iterations: u32::try_from(p.max_iterations).unwrap_or(1),
+            wall_time_budget_s: (p.time_budget > 0.0).then_some(p.time_budget),
+            tolerance: p.tolerance,
+            ..MpcSettings::default()
+        },
+        state_reference,
+    })
 }
 
 /// The MPC engine: built from the settings, and rebuilt rather than copied when the model is
@@ -301,7 +156,7 @@ struct Pending {
 /// One A1JumpMPC instance.
 #[derive(Clone)]
 pub struct A1JumpMpcFmu {
-    params: Params,
+    params: Parameters,
     inputs: Inputs,
     logger: Logger,
     engine: RefCell<Engine>,
@@ -325,10 +180,28 @@ impl A1JumpMpcFmu {
     }
 
     fn robot(&self) -> MeasuredRobot {
+        let i = &self.inputs;
+        // `q` order: x, z, pitch, then the joints (a1_model::idx).
         MeasuredRobot {
-            q: QVec::from(self.inputs.q),
-            qd: QVec::from(self.inputs.qd),
-            contact: self.inputs.contact,
+            q: QVec::from([
+                i.base_x,
+                i.base_z,
+                i.base_pitch,
+                i.q_front_hip,
+                i.q_front_knee,
+                i.q_rear_hip,
+                i.q_rear_knee,
+            ]),
+            qd: QVec::from([
+                i.base_vx,
+                i.base_vz,
+                i.base_pitch_rate,
+                i.dq_front_hip,
+                i.dq_front_knee,
+                i.dq_rear_hip,
+                i.dq_rear_knee,
+            ]),
+            contact: [i.contact_front, i.contact_rear],
         }
     }
 
@@ -338,17 +211,16 @@ impl A1JumpMpcFmu {
             kind: kind_from_code(i.gait_kind)?,
             distance_m: i.jump_distance,
             time_s: i.gait_time,
-            origin_m: Vector2::new(i.origin[0], i.origin[1]),
-            hold: i.hold,
-            seq: u32::try_from(i.seq).unwrap_or(0),
+            origin_m: Vector2::new(i.gait_origin_x, i.gait_origin_z),
+            hold: i.gait_hold,
+            seq: u32::try_from(i.gait_seq).unwrap_or(0),
         })
     }
 
     /// One solve with the current inputs.
     fn solve(&self) -> Result<Outputs, String> {
         let mut engine = self.engine.borrow_mut();
-        let settings = self.params.settings()?;
-        engine.build(settings)?;
+        engine.build(settings(&self.params)?)?;
         let mpc = engine
             .mpc
             .as_mut()
@@ -362,9 +234,9 @@ impl A1JumpMpcFmu {
                 *last = Some(why);
             }
             Outputs {
-                status: STATUS_INVALID_COMMAND,
+                qp_status: STATUS_INVALID_COMMAND,
                 fallback: true,
-                mpc_seq: self.inputs.seq,
+                mpc_seq: self.inputs.gait_seq,
                 solve_count: count,
                 sample_time: self.time,
                 ..Outputs::default()
@@ -379,14 +251,21 @@ impl A1JumpMpcFmu {
         match mpc.tick(&self.robot(), &cmd) {
             Ok(o) => {
                 *self.last_warning.borrow_mut() = None;
+                let (f, r) = (o.force_n, o.reference_force_n);
                 Ok(Outputs {
-                    force: o.force_n.into(),
-                    force_ref: o.reference_force_n.into(),
-                    status: o.status.code(),
-                    iterations: i32::try_from(o.iterations).unwrap_or(i32::MAX),
+                    f_front_x: f[0],
+                    f_front_z: f[1],
+                    f_rear_x: f[2],
+                    f_rear_z: f[3],
+                    f_ref_front_x: r[0],
+                    f_ref_front_z: r[1],
+                    f_ref_rear_x: r[2],
+                    f_ref_rear_z: r[3],
+                    qp_status: o.status.code(),
+                    qp_iterations: i32::try_from(o.iterations).unwrap_or(i32::MAX),
                     solve_time_ms: 1e3 * o.solve_time_s,
                     fallback: o.fallback,
-                    mpc_seq: self.inputs.seq,
+                    mpc_seq: self.inputs.gait_seq,
                     solve_count: count,
                     sample_time: self.time,
                 })
@@ -403,7 +282,7 @@ impl A1JumpMpcFmu {
         let due = self.clock.due(self.time);
         let event = self.params.resolve_on_event
             && self.clock.last().is_some()
-            && self.last_seq != Some(self.inputs.seq);
+            && self.last_seq != Some(self.inputs.gait_seq);
         let p = if due.is_some() || event {
             Pending {
                 outputs: self.solve()?,
@@ -455,8 +334,8 @@ impl Model for A1JumpMpcFmu {
         let dir = ctx.resource_dir()?;
         let library = Arc::new(load_library(dir)?);
         Ok(Self {
-            params: Params::placeholder(),
-            inputs: Inputs::placeholder(),
+            params: Parameters::default(),
+            inputs: Inputs::default(),
             logger: ctx.logger().clone(),
             engine: RefCell::new(Engine {
                 library,
@@ -489,8 +368,7 @@ impl Model for A1JumpMpcFmu {
 
     fn exit_initialization(&mut self) -> Result<(), String> {
         self.in_initialization = false;
-        let settings = self.params.settings()?;
-        self.engine.get_mut().build(settings)?;
+        self.engine.get_mut().build(settings(&self.params)?)?;
         self.clock = SampleClock::new(self.params.period, self.start_time);
         self.time = self.start_time;
         self.initialized = true;
@@ -501,7 +379,7 @@ impl Model for A1JumpMpcFmu {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
         let p = self.evaluate().map_err(StepError::Error)?;
         if p.solved {
-            self.last_seq = Some(self.inputs.seq);
+            self.last_seq = Some(self.inputs.gait_seq);
         }
         if let Some(k) = p.sample {
             self.clock.mark(k);
@@ -513,134 +391,77 @@ impl Model for A1JumpMpcFmu {
     }
 
     fn get_real(&self, r: u32) -> Result<f64, String> {
-        if let Some(v) = self.params.real(r) {
-            return Ok(v);
-        }
-        if let Some(v) = input_slot!(self.inputs, r) {
+        if let Some(v) = self.params.real(r).or(self.inputs.real(r)) {
             return Ok(*v);
         }
         let o = self.outputs()?;
-        Ok(match r {
-            vr::F_FRONT_X => o.force[0],
-            vr::F_FRONT_Z => o.force[1],
-            vr::F_REAR_X => o.force[2],
-            vr::F_REAR_Z => o.force[3],
-            vr::F_REF_FRONT_X => o.force_ref[0],
-            vr::F_REF_FRONT_Z => o.force_ref[1],
-            vr::F_REF_REAR_X => o.force_ref[2],
-            vr::F_REF_REAR_Z => o.force_ref[3],
-            vr::SOLVE_TIME_MS => o.solve_time_ms,
-            vr::SAMPLE_TIME => o.sample_time,
-            _ => return Err(format!("no Real variable with value reference {r}")),
-        })
+        o.real(r)
+            .copied()
+            .ok_or_else(|| format!("no Real variable with value reference {r}"))
     }
 
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
-        if let Some(slot) = self.inputs.real_mut(r) {
-            *slot = v;
-        } else if let Some(slot) = self.params.real_mut(r) {
-            *slot = v;
-        } else {
-            return Err(format!("Real variable {r} cannot be set"));
-        }
+        let slot = match self.inputs.real_mut(r) {
+            Some(slot) => slot,
+            None => self
+                .params
+                .real_mut(r)
+                .ok_or_else(|| format!("Real variable {r} cannot be set"))?,
+        };
+        *slot = v;
         self.invalidate();
         Ok(())
     }
 
     fn get_integer(&self, r: u32) -> Result<i32, String> {
-        match r {
-            vr::HORIZON => return Ok(self.params.horizon),
-            vr::STATE_REFERENCE => return Ok(self.params.state_reference),
-            vr::MAX_ITERATIONS => return Ok(self.params.max_iterations),
-            vr::GAIT_KIND => return Ok(self.inputs.gait_kind),
-            vr::GAIT_SEQ => return Ok(self.inputs.seq),
-            _ => {}
+        if let Some(v) = self.params.integer(r).or(self.inputs.integer(r)) {
+            return Ok(*v);
         }
         let o = self.outputs()?;
-        match r {
-            vr::QP_STATUS => Ok(o.status),
-            vr::QP_ITERATIONS => Ok(o.iterations),
-            vr::MPC_SEQ => Ok(o.mpc_seq),
-            vr::SOLVE_COUNT => Ok(o.solve_count),
-            _ => Err(format!("no Integer variable with value reference {r}")),
-        }
+        o.integer(r)
+            .copied()
+            .ok_or_else(|| format!("no Integer variable with value reference {r}"))
     }
 
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
-        match r {
-            vr::HORIZON => self.params.horizon = v,
-            vr::STATE_REFERENCE => self.params.state_reference = v,
-            vr::MAX_ITERATIONS => self.params.max_iterations = v,
-            vr::GAIT_KIND => self.inputs.gait_kind = v,
-            vr::GAIT_SEQ => self.inputs.seq = v,
-            _ => return Err(format!("Integer variable {r} cannot be set")),
-        }
+        let slot = match self.inputs.integer_mut(r) {
+            Some(slot) => slot,
+            None => self
+                .params
+                .integer_mut(r)
+                .ok_or_else(|| format!("Integer variable {r} cannot be set"))?,
+        };
+        *slot = v;
         self.invalidate();
         Ok(())
     }
 
     fn get_boolean(&self, r: u32) -> Result<bool, String> {
-        match r {
-            vr::RESOLVE_ON_EVENT => return Ok(self.params.resolve_on_event),
-            vr::CONTACT_FRONT => return Ok(self.inputs.contact[0]),
-            vr::CONTACT_REAR => return Ok(self.inputs.contact[1]),
-            vr::GAIT_HOLD => return Ok(self.inputs.hold),
-            _ => {}
+        if let Some(v) = self.params.boolean(r).or(self.inputs.boolean(r)) {
+            return Ok(*v);
         }
-        match r {
-            vr::FALLBACK => Ok(self.outputs()?.fallback),
-            _ => Err(format!("no Boolean variable with value reference {r}")),
-        }
+        let o = self.outputs()?;
+        o.boolean(r)
+            .copied()
+            .ok_or_else(|| format!("no Boolean variable with value reference {r}"))
     }
 
     fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
-        match r {
-            vr::RESOLVE_ON_EVENT => self.params.resolve_on_event = v,
-            vr::CONTACT_FRONT => self.inputs.contact[0] = v,
-            vr::CONTACT_REAR => self.inputs.contact[1] = v,
-            vr::GAIT_HOLD => self.inputs.hold = v,
-            _ => return Err(format!("Boolean variable {r} cannot be set")),
-        }
+        let slot = match self.inputs.boolean_mut(r) {
+            Some(slot) => slot,
+            None => self
+                .params
+                .boolean_mut(r)
+                .ok_or_else(|| format!("Boolean variable {r} cannot be set"))?,
+        };
+        *slot = v;
         self.invalidate();
         Ok(())
     }
 
     fn serialize(&self, out: &mut Encoder) {
-        let p = &self.params;
-        for v in [
-            p.period,
-            p.stage_duration,
-            p.sigma[0],
-            p.sigma[1],
-            p.sigma[2],
-            p.sigma[3],
-            p.sigma[4],
-            p.terminal_weight_factor,
-            p.friction_mu,
-            p.fz_min,
-            p.fz_max,
-            p.tolerance,
-            p.time_budget,
-        ] {
-            out.f64(v);
-        }
-        out.i32(p.horizon);
-        out.i32(p.state_reference);
-        out.i32(p.max_iterations);
-        out.bool(p.resolve_on_event);
-        let i = &self.inputs;
-        for v in i.q.iter().chain(&i.qd) {
-            out.f64(*v);
-        }
-        out.bool(i.contact[0]);
-        out.bool(i.contact[1]);
-        out.i32(i.gait_kind);
-        out.f64(i.jump_distance);
-        out.f64(i.gait_time);
-        out.f64(i.origin[0]);
-        out.f64(i.origin[1]);
-        out.bool(i.hold);
-        out.i32(i.seq);
+        out.put(&self.params);
+        out.put(&self.inputs);
         out.f64(self.clock.period_s());
         out.bool(self.clock.last().is_some());
         out.u64(self.clock.last().unwrap_or(0));
@@ -649,50 +470,12 @@ impl Model for A1JumpMpcFmu {
         out.bool(self.initialized);
         out.bool(self.last_seq.is_some());
         out.i32(self.last_seq.unwrap_or(0));
-        let o = &self.held;
-        for v in o.force.iter().chain(&o.force_ref) {
-            out.f64(*v);
-        }
-        out.i32(o.status);
-        out.i32(o.iterations);
-        out.f64(o.solve_time_ms);
-        out.bool(o.fallback);
-        out.i32(o.mpc_seq);
-        out.i32(o.solve_count);
-        out.f64(o.sample_time);
+        out.put(&self.held);
     }
 
     fn deserialize(&mut self, d: &mut Decoder<'_>) -> Result<(), DecodeError> {
-        let mut p = self.params.clone();
-        p.period = d.f64()?;
-        p.stage_duration = d.f64()?;
-        for s in &mut p.sigma {
-            *s = d.f64()?;
-        }
-        p.terminal_weight_factor = d.f64()?;
-        p.friction_mu = d.f64()?;
-        p.fz_min = d.f64()?;
-        p.fz_max = d.f64()?;
-        p.tolerance = d.f64()?;
-        p.time_budget = d.f64()?;
-        p.horizon = d.i32()?;
-        p.state_reference = d.i32()?;
-        p.max_iterations = d.i32()?;
-        p.resolve_on_event = d.bool()?;
-        let mut i = self.inputs;
-        for v in i.q.iter_mut() {
-            *v = d.f64()?;
-        }
-        for v in i.qd.iter_mut() {
-            *v = d.f64()?;
-        }
-        i.contact = [d.bool()?, d.bool()?];
-        i.gait_kind = d.i32()?;
-        i.jump_distance = d.f64()?;
-        i.gait_time = d.f64()?;
-        i.origin = [d.f64()?, d.f64()?];
-        i.hold = d.bool()?;
-        i.seq = d.i32()?;
+        let params = Parameters::decode(d)?;
+        let inputs = Inputs::decode(d)?;
         let period = d.f64()?;
         let has_last = d.bool()?;
         let last = d.u64()?;
@@ -701,29 +484,19 @@ impl Model for A1JumpMpcFmu {
         let initialized = d.bool()?;
         let has_seq = d.bool()?;
         let seq = d.i32()?;
-        let mut o = Outputs::default();
-        for v in o.force.iter_mut().chain(o.force_ref.iter_mut()) {
-            *v = d.f64()?;
-        }
-        o.status = d.i32()?;
-        o.iterations = d.i32()?;
-        o.solve_time_ms = d.f64()?;
-        o.fallback = d.bool()?;
-        o.mpc_seq = d.i32()?;
-        o.solve_count = d.i32()?;
-        o.sample_time = d.f64()?;
+        let held = Outputs::decode(d)?;
         let mut clock = SampleClock::new(period, start_time);
         if has_last {
             clock.mark(last);
         }
-        self.params = p;
-        self.inputs = i;
+        self.params = params;
+        self.inputs = inputs;
         self.clock = clock;
         self.time = time;
         self.start_time = start_time;
         self.initialized = initialized;
         self.last_seq = has_seq.then_some(seq);
-        self.held = o;
+        self.held = held;
         self.invalidate();
         Ok(())
     }

@@ -29,9 +29,9 @@ use std::path::Path;
 use std::sync::Arc;
 
 use a1_model::model::LEGS_PER_SAGITTAL_LEG;
-use a1_model::{idx, A1Params, JointVec, PlanarModel, QVec};
+use a1_model::{A1Params, JointVec, PlanarModel, QVec};
 use fmi2::export::{
-    DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
+    Decode, DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
 };
 use fmu_controller::clock::SampleClock;
 use fmu_controller::pd::{CartesianGains, JointGains};
@@ -47,14 +47,7 @@ use nalgebra::Vector2;
 pub mod md {
     include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 }
-pub use md::{vr, MODEL_INFO, VARIABLES};
-
-/// How many stones the parameters hold: the `stone[i]` array of `A1JumpTracker.xml`.
-const STONE_CAPACITY: usize = md::array_len::STONE;
-
-/// `stone[i].x`, `stone[i].length` are consecutive Real value references, stone after stone
-/// (checked against the generated table by a test).
-pub const STONE_FIELDS: u32 = 2;
+pub use md::{vr, Inputs, Parameters, MODEL_INFO, VARIABLES};
 
 /// Loads the gait library from `dir` (an FMU's `resources/`).
 pub fn load_library(dir: &Path) -> Result<Library, String> {
@@ -62,200 +55,110 @@ pub fn load_library(dir: &Path) -> Result<Library, String> {
         .map_err(|e| format!("cannot load the gait library from {}: {e}", dir.display()))
 }
 
-/// The `f64` parameter behind Real value reference `r`, shared or (with `mut`) exclusive:
-/// one table for reads and writes, and a read copies nothing.
-macro_rules! real_slot {
-    ($p:expr, $r:expr $(, $m:tt)?) => {{
-        let r = $r;
-        if let Some((i, f)) = Params::stone_slot(r) {
-            Some(&$($m)? $p.stones[i][f])
-        } else {
-            match r {
-                vr::PERIOD => Some(&$($m)? $p.period),
-                vr::FOOT_SPACING => Some(&$($m)? $p.foot_spacing),
-                vr::LANDING_ZONE => Some(&$($m)? $p.landing_zone),
-                vr::KP_STANCE_HIP => Some(&$($m)? $p.stance[0]),
-                vr::KP_STANCE_KNEE => Some(&$($m)? $p.stance[1]),
-                vr::KD_STANCE_HIP => Some(&$($m)? $p.stance[2]),
-                vr::KD_STANCE_KNEE => Some(&$($m)? $p.stance[3]),
-                vr::KP_SWING_HIP => Some(&$($m)? $p.swing[0]),
-                vr::KP_SWING_KNEE => Some(&$($m)? $p.swing[1]),
-                vr::KD_SWING_HIP => Some(&$($m)? $p.swing[2]),
-                vr::KD_SWING_KNEE => Some(&$($m)? $p.swing[3]),
-                vr::KP_CARTESIAN_X => Some(&$($m)? $p.cartesian[0]),
-                vr::KP_CARTESIAN_Z => Some(&$($m)? $p.cartesian[1]),
-                vr::KD_CARTESIAN_X => Some(&$($m)? $p.cartesian[2]),
-                vr::KD_CARTESIAN_Z => Some(&$($m)? $p.cartesian[3]),
-                vr::SETTLE_TIME => Some(&$($m)? $p.settle_time),
-                vr::MAX_REAR_WAIT => Some(&$($m)? $p.max_rear_wait),
-                vr::TOUCHDOWN_WINDOW => Some(&$($m)? $p.touchdown_window),
-                vr::FALL_DROP => Some(&$($m)? $p.fall_drop),
-                _ => None,
-            }
-        }
-    }};
-}
-
-/// The parameters, as the XML names them.
-#[derive(Clone, Debug, PartialEq)]
-struct Params {
-    period: f64,
-    stone_count: i32,
-    /// `[x, length]` per stone (m).
-    stones: [[f64; 2]; STONE_CAPACITY],
-    foot_spacing: f64,
-    landing_zone: f64,
-    /// `[kp hip, kp knee, kd hip, kd knee]` per motor, stance then swing.
-    stance: [f64; 4],
-    swing: [f64; 4],
-    /// `[kp x, kp z, kd x, kd z]` per foot.
-    cartesian: [f64; 4],
-    mpc_enabled: bool,
-    /// The motor drivers close the joint PD (`q_des_*`, `dq_des_*`, `kp_*`, `kd_*` outputs).
-    motor_pd: bool,
-    retime: bool,
-    settle_time: f64,
-    max_rear_wait: f64,
-    touchdown_window: f64,
-    fall_drop: f64,
-    recentre_stop: bool,
-}
-
-impl Params {
-    /// Placeholders: the glue applies the XML's start values right after instantiation.
-    fn placeholder() -> Self {
-        Self {
-            period: 1.0,
-            stone_count: 0,
-            stones: [[0.0; 2]; STONE_CAPACITY],
-            foot_spacing: 0.0,
-            landing_zone: 0.0,
-            stance: [0.0; 4],
-            swing: [0.0; 4],
-            cartesian: [0.0; 4],
-            mpc_enabled: false,
-            motor_pd: false,
-            retime: false,
-            settle_time: 0.0,
-            max_rear_wait: 0.0,
-            touchdown_window: 0.0,
-            fall_drop: 0.0,
-            recentre_stop: false,
-        }
-    }
-
-    fn stone_slot(r: u32) -> Option<(usize, usize)> {
-        let first = vr::STONE_0_X;
-        let last = first + STONE_CAPACITY as u32 * STONE_FIELDS;
-        (first..last).contains(&r).then(|| {
-            let k = (r - first) as usize;
-            (k / STONE_FIELDS as usize, k % STONE_FIELDS as usize)
+/// The tracker for these parameters; an error names the parameter.
+fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
+    let count = usize::try_from(p.stone_count)
+        .map_err(|_| format!("stone_count must be positive, got {}", p.stone_count))?;
+    let known: Vec<KnownStone> = p
+        .stone
+        .iter()
+        .take(count)
+        .map(|s| KnownStone {
+            x_start_m: s.x,
+            length_m: s.length,
         })
-    }
-
-    fn real_mut(&mut self, r: u32) -> Option<&mut f64> {
-        real_slot!(self, r, mut)
-    }
-
-    fn real(&self, r: u32) -> Option<f64> {
-        real_slot!(self, r).copied()
-    }
-
-    /// The tracker for these parameters; an error names the parameter.
-    fn tracker(&self, library: &Arc<Library>) -> Result<Tracker, String> {
-        let count = usize::try_from(self.stone_count)
-            .map_err(|_| format!("stone_count must be positive, got {}", self.stone_count))?;
-        let known: Vec<KnownStone> = self
-            .stones
-            .iter()
-            .take(count)
-            .map(|s| KnownStone {
-                x_start_m: s[0],
-                length_m: s[1],
-            })
-            .collect();
-        let stones = StoneMap::new(&known, self.foot_spacing, self.landing_zone)
-            .map_err(|e| e.to_string())?;
-        let config = SchedulerConfig {
-            period_s: self.period,
-            settle_s: self.settle_time,
-            retime: self.retime,
-            max_rear_wait_s: self.max_rear_wait,
-            touchdown_window_s: self.touchdown_window,
-            fall_drop_m: self.fall_drop,
-            recentre_stop: self.recentre_stop,
-        };
-        let scheduler = Scheduler::new(Arc::clone(library), PlanarModel::nominal(), stones, config)
-            .map_err(|e| e.to_string())?;
-        // Per motor (per foot) on the interface, per sagittal pair in the law.
-        let pair = LEGS_PER_SAGITTAL_LEG;
-        let joint = |g: &[f64; 4]| JointGains {
-            kp_n_m_per_rad: JointVec::from([g[0], g[1], g[0], g[1]]) * pair,
-            kd_n_m_s_per_rad: JointVec::from([g[2], g[3], g[2], g[3]]) * pair,
-        };
-        let c = &self.cartesian;
-        let gains = TrackerGains {
-            stance: joint(&self.stance),
-            swing: joint(&self.swing),
-            cartesian: CartesianGains {
-                kp_n_per_m: Vector2::new(c[0], c[1]) * pair,
-                kd_n_s_per_m: Vector2::new(c[2], c[3]) * pair,
-            },
-        };
-        Ok(Tracker::new(
-            scheduler,
-            TrackerConfig {
-                gains,
-                mpc_enabled: self.mpc_enabled,
-            },
-        ))
-    }
+        .collect();
+    let stones =
+        StoneMap::new(&known, p.foot_spacing, p.landing_zone).map_err(|e| e.to_string())?;
+    let config = SchedulerConfig {
+        period_s: p.period,
+        settle_s: p.settle_time,
+        retime: p.retime,
+        max_rear_wait_s: p.max_rear_wait,
+        touchdown_window_s: p.touchdown_window,
+        fall_drop_m: p.fall_drop,
+        recentre_stop: p.recentre_stop,
+    };
+    let scheduler = Scheduler::new(Arc::clone(library), PlanarModel::nominal(), stones, config)
+        .map_err(|e| e.to_string())?;
+    // Per motor (per foot) on the interface, per sagittal pair in the law.
+    let pair = LEGS_PER_SAGITTAL_LEG;
+    // `[kp hip, kp knee, kd hip, kd knee]` per motor.
+    let joint = |g: [f64; 4]| JointGains {
+        kp_n_m_per_rad: JointVec::from([g[0], g[1], g[0], g[1]]) * pair,
+        kd_n_m_s_per_rad: JointVec::from([g[2], g[3], g[2], g[3]]) * pair,
+    };
+    let gains = TrackerGains {
+        stance: joint([
+            p.kp_stance_hip,
+            p.kp_stance_knee,
+            p.kd_stance_hip,
+            p.kd_stance_knee,
+        ]),
+        swing: joint([
+            p.kp_swing_hip,
+            p.kp_swing_knee,
+            p.kd_swing_hip,
+            p.kd_swing_knee,
+        ]),
+        cartesian: CartesianGains {
+            kp_n_per_m: Vector2::new(p.kp_cartesian_x, p.kp_cartesian_z) * pair,
+            kd_n_s_per_m: Vector2::new(p.kd_cartesian_x, p.kd_cartesian_z) * pair,
+        },
+    };
+    Ok(Tracker::new(
+        scheduler,
+        TrackerConfig {
+            gains,
+            mpc_enabled: p.mpc_enabled,
+        },
+    ))
 }
 
-/// The inputs.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Inputs {
-    q: [f64; 7],
-    qd: [f64; 7],
-    contact: [bool; 2],
-    force: [f64; 4],
-    force_ref: [f64; 4],
+/// Whether `r` is one of the MPC's force inputs, which the schedule does not read.
+fn is_mpc_input(r: u32) -> bool {
+    matches!(
+        r,
+        vr::F_FRONT_X
+            | vr::F_FRONT_Z
+            | vr::F_REAR_X
+            | vr::F_REAR_Z
+            | vr::F_REF_FRONT_X
+            | vr::F_REF_FRONT_Z
+            | vr::F_REF_REAR_X
+            | vr::F_REF_REAR_Z
+    )
 }
 
 impl Inputs {
-    /// The plant-state inputs the schedule reads, or `None` for another input.
-    fn plant_mut(&mut self, r: u32) -> Option<&mut f64> {
-        Some(match r {
-            vr::BASE_X => &mut self.q[idx::X],
-            vr::BASE_Z => &mut self.q[idx::Z],
-            vr::BASE_PITCH => &mut self.q[idx::PITCH],
-            vr::BASE_VX => &mut self.qd[idx::X],
-            vr::BASE_VZ => &mut self.qd[idx::Z],
-            vr::BASE_PITCH_RATE => &mut self.qd[idx::PITCH],
-            vr::Q_FRONT_HIP => &mut self.q[idx::FRONT_HIP],
-            vr::Q_FRONT_KNEE => &mut self.q[idx::FRONT_KNEE],
-            vr::Q_REAR_HIP => &mut self.q[idx::REAR_HIP],
-            vr::Q_REAR_KNEE => &mut self.q[idx::REAR_KNEE],
-            vr::DQ_FRONT_HIP => &mut self.qd[idx::FRONT_HIP],
-            vr::DQ_FRONT_KNEE => &mut self.qd[idx::FRONT_KNEE],
-            vr::DQ_REAR_HIP => &mut self.qd[idx::REAR_HIP],
-            vr::DQ_REAR_KNEE => &mut self.qd[idx::REAR_KNEE],
-            _ => return None,
-        })
+    /// `q`: x, z, pitch, then the joints (a1_model::idx order).
+    fn q(&self) -> QVec {
+        QVec::from([
+            self.base_x,
+            self.base_z,
+            self.base_pitch,
+            self.q_front_hip,
+            self.q_front_knee,
+            self.q_rear_hip,
+            self.q_rear_knee,
+        ])
     }
 
-    fn mpc_mut(&mut self, r: u32) -> Option<&mut f64> {
-        Some(match r {
-            vr::F_FRONT_X => &mut self.force[0],
-            vr::F_FRONT_Z => &mut self.force[1],
-            vr::F_REAR_X => &mut self.force[2],
-            vr::F_REAR_Z => &mut self.force[3],
-            vr::F_REF_FRONT_X => &mut self.force_ref[0],
-            vr::F_REF_FRONT_Z => &mut self.force_ref[1],
-            vr::F_REF_REAR_X => &mut self.force_ref[2],
-            vr::F_REF_REAR_Z => &mut self.force_ref[3],
-            _ => return None,
-        })
+    /// `q̇`, in the order of [`Inputs::q`].
+    fn qd(&self) -> QVec {
+        QVec::from([
+            self.base_vx,
+            self.base_vz,
+            self.base_pitch_rate,
+            self.dq_front_hip,
+            self.dq_front_knee,
+            self.dq_rear_hip,
+            self.dq_rear_knee,
+        ])
+    }
+
+    fn contact(&self) -> [bool; 2] {
+        [self.contact_front, self.contact_rear]
     }
 }
 
@@ -335,7 +238,7 @@ fn pd_index(r: u32) -> Option<(usize, usize)> {
 /// One A1JumpTracker instance.
 #[derive(Clone)]
 pub struct A1JumpTrackerFmu {
-    params: Params,
+    params: Parameters,
     inputs: Inputs,
     library: Arc<Library>,
     logger: Logger,
@@ -390,7 +293,7 @@ impl A1JumpTrackerFmu {
         let mut slot = self.provisional.borrow_mut();
         let tracker = match &mut *slot {
             Some(t) => t,
-            empty => empty.insert(self.params.tracker(&self.library).map_err(|e| {
+            empty => empty.insert(tracker(&self.params, &self.library).map_err(|e| {
                 format!("in Initialization Mode, with the parameters set so far: {e}")
             })?),
         };
@@ -438,14 +341,15 @@ impl A1JumpTrackerFmu {
         tracker: &Tracker,
         clock: &SampleClock,
     ) -> Result<PendingSchedule, String> {
-        let q = QVec::from(self.inputs.q);
+        let q = self.inputs.q();
+        let contact = self.inputs.contact();
         Ok(match clock.due(self.time) {
             Some((k, passed)) => {
                 let state = match &self.committed {
-                    None => tracker.initial(&q, self.inputs.contact),
+                    None => tracker.initial(&q, contact),
                     Some(prev) => {
                         let n = i64::try_from(passed).unwrap_or(i64::MAX);
-                        tracker.advance(prev, &q, self.inputs.contact, n)
+                        tracker.advance(prev, &q, contact, n)
                     }
                 }
                 .map_err(|e| format!("t = {} s: {e}", self.time))?;
@@ -473,11 +377,21 @@ impl A1JumpTrackerFmu {
             Some(state) => {
                 let i = &self.inputs;
                 let input = TrackerInput {
-                    q: QVec::from(i.q),
-                    qd: QVec::from(i.qd),
-                    contact: i.contact,
-                    mpc_force_n: LegForces::from(i.force),
-                    mpc_reference_force_n: LegForces::from(i.force_ref),
+                    q: i.q(),
+                    qd: i.qd(),
+                    contact: i.contact(),
+                    mpc_force_n: LegForces::from([
+                        i.f_front_x,
+                        i.f_front_z,
+                        i.f_rear_x,
+                        i.f_rear_z,
+                    ]),
+                    mpc_reference_force_n: LegForces::from([
+                        i.f_ref_front_x,
+                        i.f_ref_front_z,
+                        i.f_ref_rear_x,
+                        i.f_ref_rear_z,
+                    ]),
                 };
                 let out = self.with_tracker(|t, _| Ok(t.law(state, &input)))?;
                 let (tau, pd) = if self.params.motor_pd {
@@ -545,14 +459,8 @@ impl Model for A1JumpTrackerFmu {
         let dir = ctx.resource_dir()?;
         let library = Arc::new(load_library(dir)?);
         Ok(Self {
-            params: Params::placeholder(),
-            inputs: Inputs {
-                q: [0.0; 7],
-                qd: [0.0; 7],
-                contact: [false; 2],
-                force: [0.0; 4],
-                force_ref: [0.0; 4],
-            },
+            params: Parameters::default(),
+            inputs: Inputs::default(),
             library,
             logger: ctx.logger().clone(),
             tracker: None,
@@ -586,7 +494,7 @@ impl Model for A1JumpTrackerFmu {
     fn exit_initialization(&mut self) -> Result<(), String> {
         self.in_initialization = false;
         *self.provisional.get_mut() = None;
-        self.tracker = Some(self.params.tracker(&self.library)?);
+        self.tracker = Some(tracker(&self.params, &self.library)?);
         self.clock = SampleClock::new(self.params.period, self.start_time);
         self.time = self.start_time;
         self.committed = None;
@@ -635,27 +543,24 @@ impl Model for A1JumpTrackerFmu {
             vr::GAIT_ORIGIN_X => Ok(self.schedule_only()?.origin[0]),
             vr::GAIT_ORIGIN_Z => Ok(self.schedule_only()?.origin[1]),
             vr::LANDING_ERROR => Ok(self.schedule_only()?.landing_error),
-            _ => {
-                if let Some(v) = self.params.real(r) {
-                    return Ok(v);
-                }
-                let (mut a, mut b) = (self.inputs, self.inputs);
-                a.plant_mut(r)
-                    .or_else(|| b.mpc_mut(r))
-                    .map(|v| *v)
-                    .ok_or_else(|| format!("no Real variable with value reference {r}"))
-            }
+            _ => self
+                .params
+                .real(r)
+                .or(self.inputs.real(r))
+                .copied()
+                .ok_or_else(|| format!("no Real variable with value reference {r}")),
         }
     }
 
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
-        if let Some(slot) = self.inputs.plant_mut(r) {
+        if let Some(slot) = self.inputs.real_mut(r) {
             *slot = v;
-            self.invalidate_all();
-        } else if let Some(slot) = self.inputs.mpc_mut(r) {
-            // The schedule does not read the MPC's forces: only the law is stale.
-            *slot = v;
-            *self.law.get_mut() = None;
+            if is_mpc_input(r) {
+                // The schedule does not read the MPC's forces: only the law is stale.
+                *self.law.get_mut() = None;
+            } else {
+                self.invalidate_all();
+            }
         } else if let Some(slot) = self.params.real_mut(r) {
             *slot = v;
             self.invalidate_parameters();
@@ -666,8 +571,8 @@ impl Model for A1JumpTrackerFmu {
     }
 
     fn get_integer(&self, r: u32) -> Result<i32, String> {
-        if r == vr::STONE_COUNT {
-            return Ok(self.params.stone_count);
+        if let Some(v) = self.params.integer(r) {
+            return Ok(*v);
         }
         if r == vr::LEG_MODE_FRONT || r == vr::LEG_MODE_REAR {
             let o = self.outputs()?;
@@ -685,22 +590,20 @@ impl Model for A1JumpTrackerFmu {
     }
 
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
-        match r {
-            vr::STONE_COUNT => self.params.stone_count = v,
-            _ => return Err(format!("Integer variable {r} cannot be set")),
-        }
+        let slot = self
+            .params
+            .integer_mut(r)
+            .ok_or_else(|| format!("Integer variable {r} cannot be set"))?;
+        *slot = v;
         self.invalidate_parameters();
         Ok(())
     }
 
     fn get_boolean(&self, r: u32) -> Result<bool, String> {
+        if let Some(v) = self.params.boolean(r).or(self.inputs.boolean(r)) {
+            return Ok(*v);
+        }
         match r {
-            vr::MPC_ENABLED => Ok(self.params.mpc_enabled),
-            vr::MOTOR_PD => Ok(self.params.motor_pd),
-            vr::RETIME => Ok(self.params.retime),
-            vr::RECENTRE_STOP => Ok(self.params.recentre_stop),
-            vr::CONTACT_FRONT => Ok(self.inputs.contact[0]),
-            vr::CONTACT_REAR => Ok(self.inputs.contact[1]),
             vr::TAU_SATURATED => Ok(self.outputs()?.saturated),
             vr::GAIT_HOLD => Ok(self.schedule_only()?.hold),
             vr::DONE => Ok(self.schedule_only()?.done),
@@ -711,55 +614,21 @@ impl Model for A1JumpTrackerFmu {
     }
 
     fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
-        match r {
-            vr::MPC_ENABLED => self.params.mpc_enabled = v,
-            vr::MOTOR_PD => self.params.motor_pd = v,
-            vr::RETIME => self.params.retime = v,
-            vr::RECENTRE_STOP => self.params.recentre_stop = v,
-            vr::CONTACT_FRONT => self.inputs.contact[0] = v,
-            vr::CONTACT_REAR => self.inputs.contact[1] = v,
-            _ => return Err(format!("Boolean variable {r} cannot be set")),
-        }
-        if matches!(r, vr::CONTACT_FRONT | vr::CONTACT_REAR) {
+        if let Some(slot) = self.inputs.boolean_mut(r) {
+            *slot = v;
             self.invalidate_all();
-        } else {
+        } else if let Some(slot) = self.params.boolean_mut(r) {
+            *slot = v;
             self.invalidate_parameters();
+        } else {
+            return Err(format!("Boolean variable {r} cannot be set"));
         }
         Ok(())
     }
 
     fn serialize(&self, out: &mut Encoder) {
-        let p = &self.params;
-        out.f64(p.period);
-        out.i32(p.stone_count);
-        for s in &p.stones {
-            out.f64(s[0]);
-            out.f64(s[1]);
-        }
-        for v in [
-            p.foot_spacing,
-            p.landing_zone,
-            p.settle_time,
-            p.max_rear_wait,
-        ]
-        .iter()
-        .chain(&[p.touchdown_window, p.fall_drop])
-        .chain(&p.stance)
-        .chain(&p.swing)
-        .chain(&p.cartesian)
-        {
-            out.f64(*v);
-        }
-        out.bool(p.mpc_enabled);
-        out.bool(p.motor_pd);
-        out.bool(p.retime);
-        out.bool(p.recentre_stop);
-        let i = &self.inputs;
-        for v in i.q.iter().chain(&i.qd).chain(&i.force).chain(&i.force_ref) {
-            out.f64(*v);
-        }
-        out.bool(i.contact[0]);
-        out.bool(i.contact[1]);
+        out.put(&self.params);
+        out.put(&self.inputs);
         out.f64(self.clock.period_s());
         out.bool(self.clock.last().is_some());
         out.u64(self.clock.last().unwrap_or(0));
@@ -816,40 +685,8 @@ impl Model for A1JumpTrackerFmu {
     }
 
     fn deserialize(&mut self, d: &mut Decoder<'_>) -> Result<(), DecodeError> {
-        let mut p = self.params.clone();
-        p.period = d.f64()?;
-        p.stone_count = d.i32()?;
-        for s in &mut p.stones {
-            *s = [d.f64()?, d.f64()?];
-        }
-        p.foot_spacing = d.f64()?;
-        p.landing_zone = d.f64()?;
-        p.settle_time = d.f64()?;
-        p.max_rear_wait = d.f64()?;
-        p.touchdown_window = d.f64()?;
-        p.fall_drop = d.f64()?;
-        for v in p
-            .stance
-            .iter_mut()
-            .chain(p.swing.iter_mut())
-            .chain(p.cartesian.iter_mut())
-        {
-            *v = d.f64()?;
-        }
-        p.mpc_enabled = d.bool()?;
-        p.motor_pd = d.bool()?;
-        p.retime = d.bool()?;
-        p.recentre_stop = d.bool()?;
-        let mut i = self.inputs;
-        for v in
-            i.q.iter_mut()
-                .chain(i.qd.iter_mut())
-                .chain(i.force.iter_mut())
-                .chain(i.force_ref.iter_mut())
-        {
-            *v = d.f64()?;
-        }
-        i.contact = [d.bool()?, d.bool()?];
+        let p = Parameters::decode(d)?;
+        let i = Inputs::decode(d)?;
         let period = d.f64()?;
         let has_last = d.bool()?;
         let last = d.u64()?;
@@ -858,7 +695,7 @@ impl Model for A1JumpTrackerFmu {
         let initialized = d.bool()?;
         let landing_error = d.f64()?;
         let tracker = if initialized {
-            Some(p.tracker(&self.library).map_err(|e| d.error(e))?)
+            Some(tracker(&p, &self.library).map_err(|e| d.error(e))?)
         } else {
             None
         };
@@ -948,21 +785,39 @@ mod tests {
     use super::*;
 
     #[test]
-    fn stone_parameters_are_consecutive_value_references() {
-        for i in 0..STONE_CAPACITY {
-            let name = |f: &str| format!("stone[{i}].{f}");
-            let vr_of = |n: String| {
-                VARIABLES
-                    .iter()
-                    .find(|v| v.name == n)
-                    .map(|v| v.vr)
-                    .expect("declared")
+    fn every_parameter_and_input_is_a_field_that_round_trips() {
+        // Distinct values through the value-reference accessors, read back by reference and
+        // through an FMU-state encoding: the generated structs cover the XML exactly.
+        let (mut p, mut i) = (Parameters::default(), Inputs::default());
+        let mut n = 0;
+        for (k, v) in VARIABLES.iter().enumerate() {
+            let value = 0.5 + k as f64;
+            let slot = match v.causality {
+                fmi2::vars::Causality::Parameter => p.real_mut(v.vr),
+                fmi2::vars::Causality::Input => i.real_mut(v.vr),
+                _ => continue,
             };
-            let x = vr_of(name("x"));
-            assert_eq!(Params::stone_slot(x), Some((i, 0)));
-            assert_eq!(Params::stone_slot(vr_of(name("length"))), Some((i, 1)));
+            if v.var_type == fmi2::vars::VarType::Real {
+                *slot.unwrap_or_else(|| panic!("{} has no field", v.name)) = value;
+                n += 1;
+            }
         }
-        assert_eq!(Params::stone_slot(vr::PERIOD), None);
+        assert!(
+            n > 2 * md::array_len::STONE,
+            "{n} Real parameters and inputs"
+        );
+        assert_eq!(
+            p.stone[3].length,
+            p.real(vr::STONE_3_LENGTH).copied().unwrap_or(0.0)
+        );
+        let mut e = Encoder::new();
+        e.put(&p);
+        e.put(&i);
+        let bytes = e.into_bytes();
+        let mut d = Decoder::new(&bytes);
+        assert_eq!(Parameters::decode(&mut d), Ok(p));
+        assert_eq!(Inputs::decode(&mut d), Ok(i));
+        assert!(d.finish().is_ok());
     }
 
     #[test]
