@@ -8,6 +8,12 @@
 //!   (start/stop gaits need the periodic file of that distance in the library).
 //! * `gaitgen bench` prints iterations and time per periodic gait, cold and
 //!   warm-started from the neighbouring distance.
+//! * `gaitgen export-problem --kind periodic --distance 0.6 --out p.json [--solve]`
+//!   writes the data of that gait's problem (2) as JSON for the CasADi + IPOPT
+//!   oracle `tests/python/ipopt_oracle.py` (with `--solve`, also this SQP's
+//!   solve from the cold guess, its multipliers and wall time).
+
+mod export_problem;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -58,6 +64,21 @@ enum Command {
     },
     /// Print iterations and time per periodic gait.
     Bench,
+    /// Write one gait's problem data (not its functions) as JSON.
+    ExportProblem {
+        /// Gait kind.
+        #[arg(long, value_enum, default_value = "periodic")]
+        kind: Kind,
+        /// Jump distance (m).
+        #[arg(long)]
+        distance: f64,
+        /// Output file (`-` for stdout).
+        #[arg(long, default_value = "-")]
+        out: PathBuf,
+        /// Also solve from the cold initial guess and include the solution.
+        #[arg(long)]
+        solve: bool,
+    },
 }
 
 fn write(gait: &Gait, path: &std::path::Path) -> Result<(), String> {
@@ -146,6 +167,25 @@ fn main() -> ExitCode {
                 }
                 Err(e) => {
                     eprintln!("{e} (not written)");
+                    ExitCode::FAILURE
+                }
+            }
+        }
+        Command::ExportProblem {
+            kind,
+            distance,
+            out,
+            solve,
+        } => {
+            let kind = match kind {
+                Kind::Periodic => GaitKind::Periodic,
+                Kind::Start => GaitKind::Start,
+                Kind::Stop => GaitKind::Stop,
+            };
+            match export_problem::run(&model, kind, distance, solve, &out) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("{e}");
                     ExitCode::FAILURE
                 }
             }
