@@ -398,19 +398,22 @@ class Problem:
         vb = max(np.maximum(self.lbx - yv, 0).max(), np.maximum(yv - self.ubx, 0).max())
         return float(max(v, vb))
 
-    def solve(self, y0, lam_g0=None, lam_x0=None, warm=False, max_iter=3000, print_level=0):
+    def solve(self, y0, lam_g0=None, lam_x0=None, warm=None, max_iter=3000, print_level=0,
+              per_iteration=False, tol=1e-6):
+        # Tolerances as the SQP's: tol_opt = tol_compl = 1e-6, tol_feas = 1e-8.
         opts = {
-            "ipopt.tol": 1e-6,
+            "ipopt.tol": tol,
             "ipopt.constr_viol_tol": 1e-8,
-            "ipopt.compl_inf_tol": 1e-6,
-            "ipopt.dual_inf_tol": 1e-6,
+            "ipopt.compl_inf_tol": tol,
+            "ipopt.dual_inf_tol": tol,
             "ipopt.max_iter": max_iter,
             "ipopt.nlp_scaling_method": "none",  # the problem is the Rust one, scaled as it is
             "ipopt.print_level": print_level,
             "ipopt.linear_solver": "mumps",
+            "ipopt.sb": "yes",  # no banner on stdout, which carries the JSON report
             "print_time": False,
         }
-        if warm:
+        if warm == "multipliers":  # primal and dual start from a KKT point
             opts.update({
                 "ipopt.warm_start_init_point": "yes",
                 "ipopt.warm_start_bound_push": 1e-9,
@@ -419,6 +422,18 @@ class Problem:
                 "ipopt.warm_start_slack_bound_frac": 1e-9,
                 "ipopt.warm_start_mult_bound_push": 1e-9,
                 "ipopt.mu_init": 1e-9,
+                "ipopt.bound_relax_factor": 0.0,
+            })
+        elif warm == "primal":  # primal only: IPOPT's own multiplier estimates
+            opts.update({
+                "ipopt.bound_push": 1e-9,
+                "ipopt.bound_frac": 1e-9,
+                "ipopt.slack_bound_push": 1e-9,
+                "ipopt.slack_bound_frac": 1e-9,
+                "ipopt.mu_init": 1e-9,
+                "ipopt.bound_relax_factor": 0.0,
+                "ipopt.bound_mult_init_method": "mu-based",
+                "ipopt.constr_mult_init_max": 1e6,
             })
         t0 = time.perf_counter()
         solver = ca.nlpsol("ipopt", "ipopt", {"x": self.y, "f": self.obj, "g": self.g}, opts)
@@ -444,7 +459,9 @@ class Problem:
             "constraint_violation": self.violation(yv, g),
             "wall_time_s": t_solve,
             "build_time_s": t_build,
-            "t_wall_total_s": float(stats.get("t_wall_total", float("nan"))),
+            "per_iteration": {k: [float(v) for v in stats["iterations"][k]]
+                              for k in ("inf_pr", "inf_du", "mu", "obj")
+                              if k in stats.get("iterations", {})} if per_iteration else None,
             "y": yv,
         }
 
@@ -497,7 +514,7 @@ def identity_report(exp, p):
     return rep
 
 
-def check_kkt(path, rel_tol=1e-6, max_iters=10):
+def check_kkt(path, rel_tol=1e-6, max_iters=10, primal_only=False):
     exp, p = build(path)
     rep = {"problem": path, "kind": exp["kind"], "distance": exp["distance"],
            "load_average": os.getloadavg()}
@@ -511,8 +528,12 @@ def check_kkt(path, rel_tol=1e-6, max_iters=10):
         same = float(np.abs(np.array(exp["sqp"]["x"]) - np.array(exp["stored"]["x"])).max())
         rep["sqp_resolve_vs_stored_max_abs"] = same
         lam_g = np.array(exp["sqp"]["y"])
+    if primal_only:
+        lam_g = None
     lam_x = p.bound_multipliers(ys, lam_g) if lam_g is not None else None
-    r = p.solve(ys, lam_g0=lam_g, lam_x0=lam_x, warm=lam_g is not None)
+    rep["started_with"] = "primal and SQP multipliers" if lam_g is not None else "primal only"
+    r = p.solve(ys, lam_g0=lam_g, lam_x0=lam_x,
+                warm="multipliers" if lam_g is not None else "primal", per_iteration=True)
     yv = r.pop("y")
     r["objective_rel_change"] = abs(r["objective"] - obj0) / abs(obj0)
     r["max_abs_step_from_stored"] = float(np.abs(yv - ys).max())
@@ -530,13 +551,14 @@ def check_kkt(path, rel_tol=1e-6, max_iters=10):
     return rep
 
 
-def cold(path):
+def cold(path, tol=1e-6):
     exp, p = build(path)
     rep = {"problem": path, "kind": exp["kind"], "distance": exp["distance"]}
     rep["identity"] = identity_report(exp, p)
     y0 = p.scaled(exp["initial_guess_x"])
     la0 = os.getloadavg()
-    r = p.solve(y0)
+    r = p.solve(y0, tol=tol)
+    r["tol"] = tol
     yv = r.pop("y")
     r["load_average_before"] = la0
     rep["ipopt_cold"] = r
@@ -553,7 +575,7 @@ def cold(path):
     return rep
 
 
-def compare(gaitgen, distances):
+def compare(gaitgen, distances, tol=1e-6):
     rows = []
     for d in distances:
         with tempfile.TemporaryDirectory() as tmp:
@@ -561,7 +583,7 @@ def compare(gaitgen, distances):
             la = os.getloadavg()
             subprocess.run([gaitgen, "export-problem", "--distance", str(d), "--solve",
                             "--out", path], check=True)
-            rep = cold(path)
+            rep = cold(path, tol)
             rep["load_average_before_sqp"] = la
             rows.append(rep)
     log(f"{'D (m)':>6} | {'SQP obj':>14} {'it':>4} {'wall s':>7} | {'IPOPT obj':>14} {'it':>4} "
@@ -580,19 +602,23 @@ def main():
     sub = ap.add_subparsers(dest="cmd", required=True)
     a = sub.add_parser("check-kkt")
     a.add_argument("problem")
+    a.add_argument("--primal-only", action="store_true",
+                   help="ignore the SQP multipliers of the export: IPOPT estimates its own")
     b = sub.add_parser("cold")
     b.add_argument("problem")
+    b.add_argument("--tol", type=float, default=1e-6)
     c = sub.add_parser("compare")
     c.add_argument("--gaitgen", required=True)
     c.add_argument("distances", nargs="+", type=float)
+    c.add_argument("--tol", type=float, default=1e-6)
     args = ap.parse_args()
     try:
         if args.cmd == "check-kkt":
-            rep = check_kkt(args.problem)
+            rep = check_kkt(args.problem, primal_only=args.primal_only)
         elif args.cmd == "cold":
-            rep = cold(args.problem)
+            rep = cold(args.problem, args.tol)
         else:
-            rep = compare(args.gaitgen, args.distances)
+            rep = compare(args.gaitgen, args.distances, args.tol)
     except Exception as exc:  # noqa: BLE001 - reported as JSON
         import traceback
         traceback.print_exc()

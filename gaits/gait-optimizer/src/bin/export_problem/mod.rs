@@ -17,7 +17,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use gait_optimizer::generate::{solve, spec};
-use gait_optimizer::model::{GaitModel, BodyInertia, NJ, NQ};
+use gait_optimizer::model::{BodyInertia, GaitModel, NJ, NQ};
 use gait_optimizer::problem::Boundary;
 use gait_optimizer::sqp::{Nlp, SqpSettings};
 use gait_optimizer::transcription::Transcription;
@@ -204,9 +204,10 @@ pub fn export(
         J::O(vec![("q", J::nums(&s.q)), ("v", J::nums(&s.v))])
     };
     let boundary_j = match &sp.boundary {
-        Boundary::Periodic { distance } => {
-            J::O(vec![("kind", J::S("periodic".into())), ("distance", J::N(*distance))])
-        }
+        Boundary::Periodic { distance } => J::O(vec![
+            ("kind", J::S("periodic".into())),
+            ("distance", J::N(*distance)),
+        ]),
         Boundary::Start { end } => J::O(vec![("kind", J::S("start".into())), ("end", state(end))]),
         Boundary::Stop { start } => {
             J::O(vec![("kind", J::S("stop".into())), ("start", state(start))])
@@ -241,7 +242,11 @@ pub fn export(
             J::A(
                 l.f.iter()
                     .map(|fk| {
-                        J::A(fk.iter().map(|o| o.map_or(J::Null, |o| J::I(o as i64))).collect())
+                        J::A(
+                            fk.iter()
+                                .map(|o| o.map_or(J::Null, |o| J::I(o as i64)))
+                                .collect(),
+                        )
                     })
                     .collect(),
             ),
