@@ -459,6 +459,10 @@ class Problem:
             "constraint_violation": self.violation(yv, g),
             "wall_time_s": t_solve,
             "build_time_s": t_build,
+            # CasADi's evaluation of f, g, their derivatives and the Hessian of the
+            # Lagrangian; the rest of wall_time_s is IPOPT itself (MUMPS, line search).
+            "eval_time_s": float(sum(stats.get(f"t_wall_nlp_{k}", 0.0)
+                                     for k in ("f", "g", "grad_f", "jac_g", "hess_l"))),
             "per_iteration": {k: [float(v) for v in stats["iterations"][k]]
                               for k in ("inf_pr", "inf_du", "mu", "obj")
                               if k in stats.get("iterations", {})} if per_iteration else None,
@@ -586,13 +590,15 @@ def compare(gaitgen, distances, tol=1e-6):
             rep = cold(path, tol)
             rep["load_average_before_sqp"] = la
             rows.append(rep)
+    log(f"IPOPT tol {tol:g} (constr_viol_tol 1e-8); load average before: "
+        f"{rows[0]['load_average_before_sqp']}, after: {os.getloadavg()}")
     log(f"{'D (m)':>6} | {'SQP obj':>14} {'it':>4} {'wall s':>7} | {'IPOPT obj':>14} {'it':>4} "
-        f"{'wall s':>7} {'status':>20} | rel. diff   max|dy|")
+        f"{'wall s':>7} {'eval s':>7} {'status':>16} | rel. diff   max|dy|")
     for r in rows:
         s, i = r["sqp_cold"], r["ipopt_cold"]
         log(f"{r['distance']:>6.2f} | {s['objective']:>14.10f} {s['iterations']:>4} "
             f"{s['wall_time_s']:>7.3f} | {i['objective']:>14.10f} {i['iterations']:>4} "
-            f"{i['wall_time_s']:>7.3f} {i['status']:>20} | {r['objective_rel_diff_ipopt_vs_sqp']:+.2e} "
+            f"{i['wall_time_s']:>7.3f} {i['eval_time_s']:>7.3f} {i['status']:>16} | {r['objective_rel_diff_ipopt_vs_sqp']:+.2e} "
             f"{r['max_abs_diff_ipopt_vs_sqp_scaled']:.2e}")
     return {"rows": rows, "load_average_after": os.getloadavg()}
 
