@@ -399,11 +399,11 @@ class Problem:
         return float(max(v, vb))
 
     def solve(self, y0, lam_g0=None, lam_x0=None, warm=None, max_iter=3000, print_level=0,
-              per_iteration=False, tol=1e-6):
+              per_iteration=False, tol=1e-6, constr_viol_tol=1e-8, bound_relax=None):
         # Tolerances as the SQP's: tol_opt = tol_compl = 1e-6, tol_feas = 1e-8.
         opts = {
             "ipopt.tol": tol,
-            "ipopt.constr_viol_tol": 1e-8,
+            "ipopt.constr_viol_tol": constr_viol_tol,
             "ipopt.compl_inf_tol": tol,
             "ipopt.dual_inf_tol": tol,
             "ipopt.max_iter": max_iter,
@@ -435,6 +435,8 @@ class Problem:
                 "ipopt.bound_mult_init_method": "mu-based",
                 "ipopt.constr_mult_init_max": 1e6,
             })
+        if bound_relax is not None:
+            opts["ipopt.bound_relax_factor"] = bound_relax
         t0 = time.perf_counter()
         solver = ca.nlpsol("ipopt", "ipopt", {"x": self.y, "f": self.obj, "g": self.g}, opts)
         t_build = time.perf_counter() - t0
@@ -555,14 +557,14 @@ def check_kkt(path, rel_tol=1e-6, max_iters=10, primal_only=False):
     return rep
 
 
-def cold(path, tol=1e-6):
+def cold(path, tol=1e-6, constr_viol_tol=1e-8, bound_relax=None):
     exp, p = build(path)
     rep = {"problem": path, "kind": exp["kind"], "distance": exp["distance"]}
     rep["identity"] = identity_report(exp, p)
     y0 = p.scaled(exp["initial_guess_x"])
     la0 = os.getloadavg()
-    r = p.solve(y0, tol=tol)
-    r["tol"] = tol
+    r = p.solve(y0, tol=tol, constr_viol_tol=constr_viol_tol, bound_relax=bound_relax)
+    r["tol"], r["constr_viol_tol"], r["bound_relax_factor"] = tol, constr_viol_tol, bound_relax
     yv = r.pop("y")
     r["load_average_before"] = la0
     rep["ipopt_cold"] = r
@@ -613,6 +615,9 @@ def main():
     b = sub.add_parser("cold")
     b.add_argument("problem")
     b.add_argument("--tol", type=float, default=1e-6)
+    b.add_argument("--constr-viol-tol", type=float, default=1e-8)
+    b.add_argument("--bound-relax-factor", type=float, default=None,
+                   help="IPOPT's bound relaxation (default: IPOPT's 1e-8)")
     c = sub.add_parser("compare")
     c.add_argument("--gaitgen", required=True)
     c.add_argument("distances", nargs="+", type=float)
@@ -622,7 +627,7 @@ def main():
         if args.cmd == "check-kkt":
             rep = check_kkt(args.problem, primal_only=args.primal_only)
         elif args.cmd == "cold":
-            rep = cold(args.problem, args.tol)
+            rep = cold(args.problem, args.tol, args.constr_viol_tol, args.bound_relax_factor)
         else:
             rep = compare(args.gaitgen, args.distances, args.tol)
     except Exception as exc:  # noqa: BLE001 - reported as JSON
