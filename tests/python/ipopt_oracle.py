@@ -38,8 +38,9 @@ Usage:
     ipopt_oracle.py check-kkt PROBLEM.json        # check (a)
     ipopt_oracle.py cold PROBLEM.json             # IPOPT from the cold guess
     ipopt_oracle.py compare --gaitgen BIN 0.6 0.9 # check (b): both solvers, one run
+    ipopt_oracle.py library --gaitgen BIN         # check (a) for all 18 library gaits
 Each prints a JSON report on stdout (human-readable lines on stderr);
-check-kkt exits with status 1 if the check fails, 2 on an error.
+check-kkt and library exit with status 1 if the check fails, 2 on an error.
 """
 
 import argparse
@@ -605,6 +606,38 @@ def compare(gaitgen, distances, tol=1e-6):
     return {"rows": rows, "load_average_after": os.getloadavg()}
 
 
+def library(gaitgen, distances, kinds, primal_only):
+    """Check (a) for every library gait: one line each."""
+    rows = []
+    for d in distances:
+        for kind in kinds:
+            with tempfile.TemporaryDirectory() as tmp:
+                path = os.path.join(tmp, f"{kind}_{d}.json")
+                cmd = [gaitgen, "export-problem", "--kind", kind, "--distance", str(d),
+                       "--out", path]
+                if not primal_only:
+                    cmd.append("--solve")
+                subprocess.run(cmd, check=True)
+                rep = check_kkt(path, primal_only=primal_only)
+            r = rep["ipopt_from_stored"]
+            rows.append({"kind": kind, "distance": d, "pass": rep["pass"],
+                         "started_with": rep["started_with"],
+                         "iterations": r["iterations"], "status": r["status"],
+                         "objective_stored": rep["stored"]["objective"],
+                         "objective_ipopt": r["objective"],
+                         "objective_rel_change": r["objective_rel_change"],
+                         "constraint_violation": r["constraint_violation"],
+                         "rows_max_abs_diff": rep["identity"]["at_stored_solution"]["rows_max_abs_diff"]})
+    log(f"{'gait':>14} | {'it':>3} {'stored obj':>15} {'IPOPT obj':>15} {'rel. change':>11} "
+        f"{'violation':>9} | rows diff")
+    for r in rows:
+        log(f"{r['kind']:>8} {r['distance']:.2f} | {r['iterations']:>3} {r['objective_stored']:>15.12f} "
+            f"{r['objective_ipopt']:>15.12f} {r['objective_rel_change']:>11.2e} "
+            f"{r['constraint_violation']:>9.1e} | {r['rows_max_abs_diff']:.1e} "
+            f"{'PASS' if r['pass'] else 'FAIL'}")
+    return {"rows": rows, "pass": all(r["pass"] for r in rows), "load_average": os.getloadavg()}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -622,12 +655,19 @@ def main():
     c.add_argument("--gaitgen", required=True)
     c.add_argument("distances", nargs="+", type=float)
     c.add_argument("--tol", type=float, default=1e-6)
+    e = sub.add_parser("library")
+    e.add_argument("--gaitgen", required=True)
+    e.add_argument("--primal-only", action="store_true")
+    e.add_argument("--kinds", nargs="+", default=["periodic", "start", "stop"])
+    e.add_argument("distances", nargs="*", type=float, default=[0.5, 0.6, 0.7, 0.8, 0.9, 1.0])
     args = ap.parse_args()
     try:
         if args.cmd == "check-kkt":
             rep = check_kkt(args.problem, primal_only=args.primal_only)
         elif args.cmd == "cold":
             rep = cold(args.problem, args.tol, args.constr_viol_tol, args.bound_relax_factor)
+        elif args.cmd == "library":
+            rep = library(args.gaitgen, args.distances, args.kinds, args.primal_only)
         else:
             rep = compare(args.gaitgen, args.distances, args.tol)
     except Exception as exc:  # noqa: BLE001 - reported as JSON
@@ -637,7 +677,7 @@ def main():
         sys.exit(2)
     rep["casadi_version"] = ca.__version__
     print(json.dumps(rep, indent=1))
-    if args.cmd == "check-kkt" and not rep["pass"]:
+    if args.cmd in ("check-kkt", "library") and not rep["pass"]:
         sys.exit(1)
 
 
