@@ -658,7 +658,8 @@ def main():
     e = sub.add_parser("library")
     e.add_argument("--gaitgen", required=True)
     e.add_argument("--primal-only", action="store_true")
-    e.add_argument("--kinds", nargs="+", default=["periodic", "start", "stop"])
+    e.add_argument("--kinds", nargs="+", default=["periodic", "start", "stop"],
+                   choices=["periodic", "start", "stop"])
     e.add_argument("distances", nargs="*", type=float, default=[0.5, 0.6, 0.7, 0.8, 0.9, 1.0])
     args = ap.parse_args()
     try:
