@@ -126,6 +126,7 @@ pub mod horizon;
 pub mod pd;
 pub mod qp;
 pub mod reference;
+pub mod resources;
 pub mod schedule;
 pub mod solve;
 pub mod srb;

@@ -35,10 +35,8 @@
 //! runs its joint-PD baseline), `fallback` and `qp_status = -7`, and a logged warning.
 
 use std::cell::RefCell;
-use std::path::Path;
 use std::sync::Arc;
 
-use a1_model::A1Params;
 use a1_model::QVec;
 use fmi2::export::{
     Decode, DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
@@ -59,11 +57,7 @@ pub use md::{vr, Inputs, Outputs, Parameters, MODEL_INFO, VARIABLES};
 /// `qp_status` of a gait command the library cannot serve.
 pub const STATUS_INVALID_COMMAND: i32 = -7;
 
-/// Loads the gait library from `dir` (an FMU's `resources/`).
-pub fn load_library(dir: &Path) -> Result<Library, String> {
-    Library::load_dir(dir, &A1Params::nominal())
-        .map_err(|e| format!("cannot load the gait library from {}: {e}", dir.display()))
-}
+pub use fmu_controller::resources::load_library;
 
 /// The MPC settings from the parameters; an error names the parameter.
 fn settings(p: &Parameters) -> Result<GaitMpcSettings, String> {
@@ -503,30 +497,3 @@ impl Model for A1JumpMpcFmu {
 }
 
 fmi2::export_fmu!(A1JumpMpcFmu);
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_library_made_for_another_robot_is_refused_with_the_fix() {
-        let src = Library::default_dir();
-        let dir = tempfile::tempdir().expect("temp dir");
-        let mut tampered = false;
-        for e in std::fs::read_dir(&src).expect("library dir") {
-            let p = e.expect("entry").path();
-            let Some(name) = p.file_name() else { continue };
-            let mut text = std::fs::read_to_string(&p).expect("readable");
-            if !tampered && p.extension().is_some_and(|x| x == "json") {
-                let fp = A1Params::nominal().fingerprint_hex();
-                text = text.replacen(&fp, "0123456789abcdef", 1);
-                tampered = true;
-            }
-            std::fs::write(dir.path().join(name), text).expect("writable");
-        }
-        assert!(tampered);
-        let e = load_library(dir.path()).expect_err("refused");
-        assert!(e.contains("regenerate the library with"), "{e}");
-        assert!(load_library(&src).is_ok());
-    }
-}

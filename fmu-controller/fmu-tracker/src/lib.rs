@@ -25,7 +25,6 @@
 //!   interpolated reference is rebuilt deterministically from the library).
 
 use std::cell::RefCell;
-use std::path::Path;
 use std::sync::Arc;
 
 use a1_model::model::LEGS_PER_SAGITTAL_LEG;
@@ -49,11 +48,7 @@ pub mod md {
 }
 pub use md::{vr, Inputs, Parameters, MODEL_INFO, VARIABLES};
 
-/// Loads the gait library from `dir` (an FMU's `resources/`).
-pub fn load_library(dir: &Path) -> Result<Library, String> {
-    Library::load_dir(dir, &A1Params::nominal())
-        .map_err(|e| format!("cannot load the gait library from {}: {e}", dir.display()))
-}
+pub use fmu_controller::resources::load_library;
 
 /// The tracker for these parameters; an error names the parameter.
 fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
@@ -818,21 +813,5 @@ mod tests {
         assert_eq!(Parameters::decode(&mut d), Ok(p));
         assert_eq!(Inputs::decode(&mut d), Ok(i));
         assert!(d.finish().is_ok());
-    }
-
-    #[test]
-    fn a_library_made_for_another_robot_is_refused_with_the_fix() {
-        let dir = tempfile::tempdir().expect("temp dir");
-        let src = Library::default_dir();
-        for e in std::fs::read_dir(&src).expect("library dir") {
-            let p = e.expect("entry").path();
-            let Some(name) = p.file_name() else { continue };
-            let text = std::fs::read_to_string(&p).expect("readable");
-            let fp = A1Params::nominal().fingerprint_hex();
-            std::fs::write(dir.path().join(name), text.replace(&fp, "fedcba9876543210"))
-                .expect("writable");
-        }
-        let e = load_library(dir.path()).expect_err("refused");
-        assert!(e.contains("regenerate the library with"), "{e}");
     }
 }
