@@ -9,11 +9,15 @@
 //! estimate the orientation, which the A1's IMU already delivers, and needs the bias states to
 //! pay off; for a 15 s run on a level course the linear filter is the simpler, testable choice.
 //!
-//! State `x = [p_x, p_z, v_x, v_z, f1_x, f1_z, f2_x, f2_z]` in the world frame: the trunk
-//! origin, its velocity and the two sagittal feet (sphere centres).
+//! State `x = [p_x, p_z, v_x, v_z, f1_x, f1_z, f2_x, f2_z, b_x, b_z]` in the world frame: the
+//! trunk origin, its velocity, the two sagittal feet (sphere centres) and an accelerometer
+//! bias (a random walk; it also takes the tilt error of the reported orientation, which leaks
+//! `g sin δθ` into x; the bias states of the contact-aided invariant EKF, Hartley et al. 2018,
+//! in their simplest linear form).
 //!
-//! - **Predict** with the accelerometer: `a = R(θ) a_imu + g`, `p += v dt + a dt²/2`,
-//!   `v += a dt`; feet constant. Process noise `Q = diag(σ_p², σ_p², σ_a², σ_a², σ_f², …) dt`,
+//! - **Predict** with the accelerometer: `a = R(θ) a_imu + g − b`, `p += v dt + a dt²/2`,
+//!   `v += a dt`; feet and bias constant; `dt` is the robot's `tick` difference of
+//!   consecutive accepted states (a master step without a new state runs no filter step). Process noise `Q = diag(σ_p², σ_p², σ_a², σ_a², σ_f², …) dt`,
 //!   the feet's inflated by `(1 + (1 − w) k_swing)` where `w ∈ [0, 1]` is the foot's contact
 //!   confidence, so a swinging foot's state follows its measurement freely.
 //! - **Update**, per foot: the foot relative to the trunk from leg kinematics,
@@ -37,6 +41,28 @@
 //!   dropped for that step. Measured on the recorded hop of `tests/on_plant.rs`: a foot slipping
 //!   at lift-off (1–2.7 m/s while its sensor still reads 60 N) otherwise drags the take-off
 //!   velocity 0.4 m/s off, which the flight then integrates.
+//! - **Sliding feet** (an addition; Bledt et al. 2018 blend feet by a trust factor from the
+//!   gait phase, which the bridge does not know): a stance foot's speed over the ground is the
+//!   trunk velocity its kinematics imply against the accelerometer's prediction,
+//!   `s = |v_kin,i − v̂⁻|`, low-passed over `slide_tau_s` (10 ms: the compliant contact's anchor
+//!   makes it ring at ±0.1 m/s for a few ms without the foot going anywhere). Above
+//!   `slip_reset_m_s` (0.08 m/s) the foot is sliding and is treated as out of contact
+//!   (re-placed under the legs, no measurement) until `s` falls below half that. This needs
+//!   the accelerometer-trusting `accel_noise` (0.05): with 0.5 the prediction follows the
+//!   sliding foot and the detector only adds resets (measured with `a1-emulator replay`).
+//!
+//! Where the drift came from (measured with `a1-emulator replay` on the ground truth of
+//! Case I runs through the bridge, 2026-12-18): the take-off velocity error is the kinematic
+//! velocity's error at push-off, which with `accel_noise` = 0.5 the filter follows within
+//! 3 ms (the contact point rings at ±0.1 m/s on the tangential anchor spring of the plant's
+//! contact, 3·10⁴ N/m); and at a landing both feet can slide back 1.1-1.2 cm over 60-80 ms
+//! (true foot-centre displacement −0.40 cm against +0.72 cm of rolling, front; +1.07 against
+//! +2.28, rear), which a filter that pins the stance feet turns into +1.4 cm of trunk x
+//! error. Not the cause: the contact detector (no lag against the plant's contact at
+//! touchdown on the rear foot, 10 ms on the front one, under the `settle` window), stale
+//! states (each accepted packet is one predict over its own `tick` difference; a master step
+//! without a packet runs no filter step), nor the IMU lever arm (the emulator's accelerometer
+//! is the trunk origin's).
 //!
 //! Contact is a Schmitt trigger on the foot force sensors: on above `force_on`, off below
 //! `force_off`; the confidence `w` ramps linearly from 0 at `force_off` to 1 at `force_on`
@@ -55,9 +81,18 @@ pub type StoneMap = Vec<[f64; 3]>;
 /// Noise and contact settings (SI units).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EstimatorParams {
+    /// Random walk of the accelerometer bias state σ_b (m/s²/√s).
+    pub accel_bias_noise: f64,
+    /// Prior standard deviation of the accelerometer bias state (m/s²); 0 turns the bias
+    /// state off (it stays 0).
+    pub accel_bias_prior: f64,
     /// Position process noise σ_p (m/√s).
     pub position_process_noise: f64,
-    /// Accelerometer (velocity process) noise σ_a (m/s²·√s).
+    /// Accelerometer (velocity process) noise σ_a (m/s²·√s). Small: over the 30-50 ms it takes
+    /// the filter to average the stance feet's velocities, the accelerometer is the better
+    /// sensor (white noise 0.1 m/s² per 1 kHz sample is 0.003 m/s²·√s; a 0.05 m/s² bias moves
+    /// the velocity 2.5 mm/s in 50 ms), while a stance foot's kinematic velocity rings at
+    /// ±0.1 m/s with the compliant contact and slides at touchdown.
     pub accel_noise: f64,
     /// Foot process noise in stance σ_f (m/√s).
     pub foot_process_noise: f64,
@@ -76,6 +111,12 @@ pub struct EstimatorParams {
     /// A foot's velocity measurement is used only once it has been in contact this long (s):
     /// at touchdown the foot is still sliding and bouncing.
     pub settle_s: f64,
+    /// A stance foot whose speed over the ground (low-passed, see `slide_tau_s`) exceeds this
+    /// is sliding and is treated as out of contact until it is below half of it (m/s); 0 turns
+    /// the sliding detector off.
+    pub slip_reset_m_s: f64,
+    /// Time constant of the sliding detector's low-pass of a foot's speed (s).
+    pub slide_tau_s: f64,
     /// Contact on above this normal force per sagittal foot pair (N).
     pub force_on_n: f64,
     /// Contact off below this (N).
@@ -83,12 +124,16 @@ pub struct EstimatorParams {
 }
 
 impl Default for EstimatorParams {
-    /// The values the XML gives (tuned on a recorded Case I trajectory; see the test
-    /// `filter_tracks_a_recorded_case_i_start_within_its_bounds`).
+    /// The values tuned on recorded Case I trajectories (`a1-emulator replay`, and the test
+    /// `tests/recorded_case1.rs`). The XML gives the same except `kf_accel_noise` (0.5 there,
+    /// 0.05 here: `cargo xtask bridge` sets it) and has no variable for the sliding detector
+    /// (`slip_reset_m_s`, `slide_tau_s`), which uses these values.
     fn default() -> Self {
         Self {
+            accel_bias_noise: 0.01,
+            accel_bias_prior: 0.1,
             position_process_noise: 0.002,
-            accel_noise: 0.5,
+            accel_noise: 0.05,
             foot_process_noise: 0.002,
             kinematics_position_noise: 0.003,
             kinematics_velocity_noise: 0.05,
@@ -96,6 +141,8 @@ impl Default for EstimatorParams {
             swing_inflation: 1e4,
             velocity_gate: 3.0,
             settle_s: 0.01,
+            slip_reset_m_s: 0.08,
+            slide_tau_s: 0.01,
             force_on_n: 40.0,
             force_off_n: 15.0,
         }
@@ -151,11 +198,16 @@ pub struct Measurement {
     pub foot_force_n: [f64; 2],
 }
 
-const N: usize = 8;
+const N: usize = 10;
 /// Variance of a foot's position while it is out of contact (m²): (1 m)², far above anything
 /// the legs' reach makes plausible, so a touchdown measurement places the foot alone.
 const SWING_FOOT_VARIANCE_M2: f64 = 1.0;
 const M: usize = 10;
+/// Longest a stance foot is treated as sliding (s): the landing slides measured on Case I
+/// last 60-80 ms (0.1 s cut some of them short: x max on the Case I replays 4.1 → 6.4 cm).
+const SLIDE_MAX_S: f64 = 0.2;
+/// A sliding foot stops sliding below this fraction of `slip_reset_m_s`.
+const SLIDE_OFF_FRACTION: f64 = 0.5;
 
 /// The filter.
 #[derive(Clone, Debug)]
@@ -170,6 +222,8 @@ pub struct Estimator {
     initialized: bool,
     /// Velocity measurements refused by the slip gate.
     pub gated: u64,
+    /// Foot-steps treated as out of contact because the foot moved over the ground.
+    pub slipping_steps: u64,
     /// Foot positions relative to the trunk, world frame, of the last measurement.
     rel_feet: [[f64; 2]; 2],
     rel_feet_vel: [[f64; 2]; 2],
@@ -177,6 +231,14 @@ pub struct Estimator {
     rolling: [f64; 2],
     /// Time each foot has been in contact (s).
     in_contact_s: [f64; 2],
+    /// Each foot's speed over the ground from kinematics and the predicted trunk (m/s).
+    slip_m_s: [f64; 2],
+    /// Whether each foot is sliding.
+    sliding: [bool; 2],
+    /// For how long (s).
+    sliding_s: [f64; 2],
+    /// Taken back after SLIDE_MAX_S: not excluded again until its speed came down.
+    slide_blocked: [bool; 2],
 }
 
 /// The estimate.
@@ -213,11 +275,27 @@ impl Estimator {
             contact: ContactDetector::default(),
             initialized: false,
             gated: 0,
+            slipping_steps: 0,
             rel_feet: [[0.0; 2]; 2],
             rel_feet_vel: [[0.0; 2]; 2],
             rolling: [0.0; 2],
             in_contact_s: [0.0; 2],
+            slip_m_s: [0.0; 2],
+            sliding: [false; 2],
+            sliding_s: [0.0; 2],
+            slide_blocked: [false; 2],
         }
+    }
+
+    /// The trunk velocity each foot's kinematics says, assuming it does not slip,
+    /// `[front, rear][x, z]` (m/s), of the last measurement (for diagnostics).
+    pub fn kinematic_velocities(&self) -> [[f64; 2]; 2] {
+        [0, 1].map(|l| [self.rolling[l] - self.rel_feet_vel[l][0], -self.rel_feet_vel[l][1]])
+    }
+
+    /// Each stance foot's low-passed speed over the ground (m/s) and whether it is sliding.
+    pub fn sliding(&self) -> ([f64; 2], [bool; 2]) {
+        (self.slip_m_s, self.sliding)
     }
 
     /// Whether a measurement has initialized the filter.
@@ -272,10 +350,21 @@ impl Estimator {
             pz + self.rel_feet[0][1],
             px + self.rel_feet[1][0],
             pz + self.rel_feet[1][1],
+            0.0,
+            0.0,
         ]);
         // 5 mm on the start pose, 5 cm/s on the velocity.
         self.p = SMatrix::from_diagonal(&SVector::from([
-            2.5e-5, 2.5e-5, 2.5e-3, 2.5e-3, 2.5e-5, 2.5e-5, 2.5e-5, 2.5e-5,
+            2.5e-5,
+            2.5e-5,
+            2.5e-3,
+            2.5e-3,
+            2.5e-5,
+            2.5e-5,
+            2.5e-5,
+            2.5e-5,
+            self.params.accel_bias_prior.powi(2),
+            self.params.accel_bias_prior.powi(2),
         ]));
         self.initialized = true;
     }
@@ -294,15 +383,74 @@ impl Estimator {
         // Predict.
         let g = self.model.gravity_m_s2;
         let a_w = rotate(m.pitch_rad, m.accel_body_m_s2);
-        let a = [a_w[0], a_w[1] - g];
+        // The accelerometer's bias, and the tilt error of the reported orientation (which
+        // leaks g sin(δθ) into x), as one world-frame bias b: a = R a_imu + g − b.
+        let a = [a_w[0] - self.x[8], a_w[1] - g - self.x[9]];
         let mut f = SMatrix::<f64, N, N>::identity();
         f[(0, 2)] = dt;
         f[(1, 3)] = dt;
         for k in 0..2 {
+            f[(k, 8 + k)] = -0.5 * dt * dt;
+            f[(2 + k, 8 + k)] = -dt;
+        }
+        for k in 0..2 {
             self.x[k] += self.x[k + 2] * dt + 0.5 * a[k] * dt * dt;
             self.x[k + 2] += a[k] * dt;
         }
-        let w = self.contact.confidence;
+        // Sliding feet. A stance foot's speed over the ground is the kinematic trunk velocity
+        // it implies against the trunk velocity the accelerometer predicts; low-passed over
+        // `slide_tau_s` (the compliant contact's anchor makes the instantaneous value ring at
+        // ±0.1 m/s without the foot going anywhere) and with hysteresis, a foot faster than
+        // `slip_reset_m_s` is sliding and is treated as out of contact: re-placed under the
+        // legs, no measurement. Kept, a foot that slides 1-2 cm at a touchdown drags the trunk
+        // estimate with it (measured on Case I through the bridge: +1.4 cm and +0.06 m/s in
+        // the first 50 ms after the first landing).
+        let kv = self.kinematic_velocities();
+        let alpha = (dt / pr.slide_tau_s.max(1e-6)).min(1.0);
+        let mut w = self.contact.confidence;
+        for l in 0..2 {
+            let speed_now = (kv[l][0] - self.x[2]).hypot(kv[l][1] - self.x[3]);
+            if !self.contact.contact[l] {
+                self.slip_m_s[l] = 0.0;
+                self.sliding[l] = false;
+                self.slide_blocked[l] = false;
+                self.sliding_s[l] = 0.0;
+                continue;
+            }
+            self.slip_m_s[l] = if self.in_contact_s[l] == 0.0 {
+                speed_now
+            } else {
+                self.slip_m_s[l] + alpha * (speed_now - self.slip_m_s[l])
+            };
+            let speed = self.slip_m_s[l];
+            if pr.slip_reset_m_s > 0.0 {
+                if speed < SLIDE_OFF_FRACTION * pr.slip_reset_m_s {
+                    self.sliding[l] = false;
+                    self.slide_blocked[l] = false;
+                } else if speed > pr.slip_reset_m_s && !self.slide_blocked[l] {
+                    self.sliding[l] = true;
+                }
+            }
+            // A "slide" that outlasts SLIDE_MAX_S is rather the trunk velocity estimate being
+            // off (after a long flight on a tilted or biased accelerometer): with every stance
+            // foot excluded nothing would ever correct it (measured on the noisy hop of
+            // tests/on_plant.rs: z drifted 5 cm while both feet stood). The foot is taken
+            // back and not excluded again until its speed has come down.
+            self.sliding_s[l] = if self.sliding[l] {
+                self.sliding_s[l] + dt
+            } else {
+                0.0
+            };
+            if self.sliding_s[l] > SLIDE_MAX_S {
+                self.sliding[l] = false;
+                self.slide_blocked[l] = true;
+                self.sliding_s[l] = 0.0;
+            }
+            if self.sliding[l] {
+                w[l] = 0.0;
+                self.slipping_steps += 1;
+            }
+        }
         for l in 0..2 {
             self.in_contact_s[l] = if self.contact.contact[l] {
                 self.in_contact_s[l] + dt
@@ -320,6 +468,8 @@ impl Estimator {
         q[1] = q[0];
         q[2] = pr.accel_noise.powi(2);
         q[3] = q[2];
+        q[8] = pr.accel_bias_noise.powi(2);
+        q[9] = q[8];
         for l in 0..2 {
             let v = pr.foot_process_noise.powi(2) * infl(l);
             q[4 + 2 * l] = v;

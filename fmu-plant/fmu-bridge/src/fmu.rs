@@ -164,6 +164,7 @@ impl A1BridgeFmu {
                 settle_s: self.p(vr::KF_SETTLE),
                 force_on_n: on,
                 force_off_n: off,
+                ..EstimatorParams::default()
             },
             stones,
             start_x: (!self.init_on_first_stone).then_some(self.p(vr::INIT_X)),

@@ -4,7 +4,8 @@
 //! A real A1 reports joint encoders, an IMU and foot force sensors, never its base position;
 //! [`low_state`] writes exactly those: the planar joint of a pair on both its motors, the
 //! abduction motors at 0 (the physics is planar), the IMU as a pure-pitch quaternion, the
-//! gyroscope's y and the accelerometer's x and z (plus a constant bias), and each physical
+//! gyroscope's y and the accelerometer's x and z (plus a constant bias), the orientation with
+//! a pitch error (the emulator's seeded bias plus white noise), and each physical
 //! foot's sensor as half its sagittal pair's contact force magnitude, in newtons (plus noise).
 
 use crate::mapping::{pair_slots, pitch_quaternion};
@@ -38,6 +39,10 @@ pub struct SensorErrors {
     pub gyro_bias_rad_s: f64,
     /// Noise on each of the four foot sensors this step (N).
     pub foot_force_noise_n: [f64; 4],
+    /// Error of the orientation the IMU reports this step (rad about +y): its quaternion and
+    /// `rpy` say `pitch + this`. (The accelerometer and gyroscope are not affected: they
+    /// measure in the true trunk frame.)
+    pub pitch_error_rad: f64,
 }
 
 fn to_i16(v: f64) -> i16 {
@@ -51,8 +56,9 @@ pub fn low_state(s: &Sensed, e: &SensorErrors, tick_us: u32, echo: u32) -> LowSt
         reserve: echo,
         ..LowState::default()
     };
-    out.imu.quaternion = pitch_quaternion(s.pitch_rad);
-    out.imu.rpy_rad = [0.0, s.pitch_rad as f32, 0.0];
+    let reported_pitch = s.pitch_rad + e.pitch_error_rad;
+    out.imu.quaternion = pitch_quaternion(reported_pitch);
+    out.imu.rpy_rad = [0.0, reported_pitch as f32, 0.0];
     out.imu.gyroscope_rad_s = [0.0, (s.pitch_rate_rad_s + e.gyro_bias_rad_s) as f32, 0.0];
     out.imu.accelerometer_m_s2 = [
         (s.accel_body_m_s2[0] + e.accel_bias_m_s2[0]) as f32,
@@ -104,6 +110,7 @@ mod tests {
             accel_bias_m_s2: [0.1, -0.2],
             gyro_bias_rad_s: 0.01,
             foot_force_noise_n: [0.0; 4],
+            pitch_error_rad: 0.0,
         };
         let st = LowState::decode(&low_state(&s, &e, 1234, 9).encode()).unwrap();
         assert_eq!((st.tick, st.reserve), (1234, 9));
@@ -118,5 +125,24 @@ mod tests {
         assert_eq!(j.asymmetry_rad, 0.0);
         // |(30, 40)| = 50 N per pair, 25 N per foot; 100 N rear.
         assert_eq!(foot_forces(&st, 1.0, 0.0), [50.0, 100.0]);
+    }
+
+    #[test]
+    fn the_orientation_carries_its_pitch_error_and_nothing_else_does() {
+        let s = Sensed {
+            pitch_rad: 0.2,
+            pitch_rate_rad_s: 0.5,
+            accel_body_m_s2: [0.3, 9.7],
+            ..Sensed::default()
+        };
+        let e = SensorErrors {
+            pitch_error_rad: 0.01,
+            ..SensorErrors::default()
+        };
+        let st = LowState::decode(&low_state(&s, &e, 1, 0).encode()).unwrap();
+        assert!((quaternion_pitch(st.imu.quaternion) - 0.21).abs() < 1e-6);
+        assert!((f64::from(st.imu.rpy_rad[1]) - 0.21).abs() < 1e-6);
+        assert!((f64::from(st.imu.gyroscope_rad_s[1]) - 0.5).abs() < 1e-6);
+        assert!((f64::from(st.imu.accelerometer_m_s2[0]) - 0.3).abs() < 1e-6);
     }
 }

@@ -20,6 +20,8 @@ use model_description::{Causality, VarType};
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+mod replay;
+
 #[derive(Parser)]
 #[command(about = "A Unitree A1 on loopback for the A1Bridge FMU")]
 struct Cli {
@@ -33,6 +35,8 @@ enum Command {
     Run(RunArgs),
     /// Evaluate a bridge run on the emulator's ground truth.
     Evaluate(EvalArgs),
+    /// Replay the bridge's estimator offline on a ground-truth log.
+    Replay(replay::ReplayArgs),
 }
 
 #[derive(Parser)]
@@ -91,6 +95,15 @@ struct RunArgs {
     /// Largest accelerometer bias per axis (m/s²; drawn uniformly from ±this, seeded).
     #[arg(long, default_value_t = 0.05)]
     acc_bias: f64,
+    /// Bound of the IMU orientation's pitch bias (rad; drawn uniformly from ±this, seeded).
+    /// A1's IMU fuses gyro and accelerometer; a few tenths of a degree of tilt error is what
+    /// such a filter leaves (default 0.005 rad = 0.29°).
+    #[arg(long, default_value_t = 0.005)]
+    pitch_bias: f64,
+    /// White noise of the IMU orientation's pitch (rad, standard deviation; default 0.002 rad
+    /// = 0.11°).
+    #[arg(long, default_value_t = 0.002)]
+    pitch_noise: f64,
     /// Foot force sensor noise (N, uniform ±).
     #[arg(long, default_value_t = 2.0)]
     force_noise: f64,
@@ -124,6 +137,7 @@ fn main() -> std::process::ExitCode {
     let r = match cli.command {
         Command::Run(a) => run(&a),
         Command::Evaluate(a) => evaluate(&a),
+        Command::Replay(a) => replay::replay(&a),
     };
     match r {
         Ok(true) => std::process::ExitCode::SUCCESS,
@@ -357,7 +371,11 @@ fn run(a: &RunArgs) -> Result<bool> {
         ],
         gyro_bias_rad_s: 0.0,
         foot_force_noise_n: [0.0; 4],
+        pitch_error_rad: 0.0,
     };
+    // Drawn after the accelerometer bias, so a seed's accelerometer bias is what it was
+    // before the pitch error existed.
+    let pitch_bias = (2.0 * unit() - 1.0) * a.pitch_bias;
 
     let socket = UdpSocket::bind(&a.listen).with_context(|| format!("binding {}", a.listen))?;
     socket.set_nonblocking(true)?;
@@ -498,6 +516,7 @@ fn run(a: &RunArgs) -> Result<bool> {
         for k in 0..4 {
             errors.foot_force_noise_n[k] = (2.0 * unit() - 1.0) * a.force_noise;
         }
+        errors.pitch_error_rad = pitch_bias + a.pitch_noise * normal(&mut unit);
         let mut s = plant.sensed()?;
         // The accelerometer as an IMU with internal oversampling reports it: the mean specific
         // force over the millisecond, from the change of the trunk velocity, plus noise. (The
