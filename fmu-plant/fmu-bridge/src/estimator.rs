@@ -290,7 +290,12 @@ impl Estimator {
     /// The trunk velocity each foot's kinematics says, assuming it does not slip,
     /// `[front, rear][x, z]` (m/s), of the last measurement (for diagnostics).
     pub fn kinematic_velocities(&self) -> [[f64; 2]; 2] {
-        [0, 1].map(|l| [self.rolling[l] - self.rel_feet_vel[l][0], -self.rel_feet_vel[l][1]])
+        [0, 1].map(|l| {
+            [
+                self.rolling[l] - self.rel_feet_vel[l][0],
+                -self.rel_feet_vel[l][1],
+            ]
+        })
     }
 
     /// Each stance foot's low-passed speed over the ground (m/s) and whether it is sliding.

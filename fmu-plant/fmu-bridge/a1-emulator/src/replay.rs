@@ -72,7 +72,9 @@ pub(crate) struct ReplayArgs {
 
 /// Applies `name=value` to the estimator parameters.
 pub(crate) fn apply_override(p: &mut EstimatorParams, kv: &str) -> Result<()> {
-    let (k, v) = kv.split_once('=').with_context(|| format!("{kv}: not NAME=VALUE"))?;
+    let (k, v) = kv
+        .split_once('=')
+        .with_context(|| format!("{kv}: not NAME=VALUE"))?;
     let v: f64 = v.parse().with_context(|| format!("{kv}: not a number"))?;
     match k {
         "position_noise" => p.position_process_noise = v,
@@ -143,9 +145,9 @@ struct Stats {
 impl Stats {
     fn add(&mut self, d: [f64; 5]) {
         self.n += 1;
-        for k in 0..5 {
-            self.sq[k] += d[k] * d[k];
-            self.max[k] = self.max[k].max(d[k].abs());
+        for ((sq, max), d) in self.sq.iter_mut().zip(&mut self.max).zip(d) {
+            *sq += d * d;
+            *max = max.max(d.abs());
         }
     }
     fn line(&self, what: &str) -> String {
@@ -244,7 +246,12 @@ pub(crate) fn replay(a: &ReplayArgs) -> Result<bool> {
     let mut lag_off: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
     let mut flight: Option<(f64, [f64; 4])> = None;
     let mut flights: Vec<String> = Vec::new();
+    let width = t.cols.len();
     for (i, r) in t.rows.iter().enumerate() {
+        // A short (truncated) last row of a log cut off mid-write.
+        if r.len() < width {
+            continue;
+        }
         let time = r[ct];
         if a.until.is_some_and(|u| time > u) {
             break;
@@ -258,7 +265,10 @@ pub(crate) fn replay(a: &ReplayArgs) -> Result<bool> {
         let f = if i == 0 {
             [0.0, g]
         } else {
-            [(v_now[0] - v_prev[0]) / 1e-3, (v_now[1] - v_prev[1]) / 1e-3 + g]
+            [
+                (v_now[0] - v_prev[0]) / 1e-3,
+                (v_now[1] - v_prev[1]) / 1e-3 + g,
+            ]
         };
         v_prev = v_now;
         let (s, co) = th_imu.sin_cos();
@@ -271,11 +281,14 @@ pub(crate) fn replay(a: &ReplayArgs) -> Result<bool> {
             let per_foot = 0.5 * r[cf[l][0]].hypot(r[cf[l][1]]);
             for _ in 0..2 {
                 // The wire carries whole newtons (int16).
-                force[l] +=
-                    (per_foot + (2.0 * unit() - 1.0) * a.force_noise).round().max(-32768.0);
+                force[l] += (per_foot + (2.0 * unit() - 1.0) * a.force_noise)
+                    .round()
+                    .max(-32768.0);
             }
         }
-        let pitch = quaternion_pitch(pitch_quaternion(th_imu + pitch_bias + a.pitch_noise * normal(&mut unit)));
+        let pitch = quaternion_pitch(pitch_quaternion(
+            th_imu + pitch_bias + a.pitch_noise * normal(&mut unit),
+        ));
         let m = Measurement {
             dt_s: 1e-3,
             pitch_rad: pitch,
@@ -383,7 +396,9 @@ pub(crate) fn replay(a: &ReplayArgs) -> Result<bool> {
     if failed_at.is_finite() {
         println!(
             "{}",
-            before.line(&format!("replay before the first collision, t < {failed_at:.3} s"))
+            before.line(&format!(
+                "replay before the first collision, t < {failed_at:.3} s"
+            ))
         );
     }
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
