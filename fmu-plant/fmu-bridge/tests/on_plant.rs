@@ -101,17 +101,44 @@ fn run(seconds: f64, noise: bool, velocity_gate: f64) -> Run {
         accel_bias_m_s2: if noise { [0.05, -0.05] } else { [0.0; 2] },
         gyro_bias_rad_s: 0.0,
         foot_force_noise_n: [0.0; 4],
+        // A constant tilt error of the reported orientation, as the emulator's default bound.
+        pitch_error_rad: if noise { 0.005 } else { 0.0 },
     };
     let mut applied = MotorCommand::default();
     let mut echo = 0;
     let mut buf = [0u8; 2048];
-    let send_state = |robot_end: &mut MemoryTransport, o: &PlantOutputs, echo: u32| {
-        let tick = (o.time_s * 1e6).round() as u32;
-        robot_end
-            .send(&low_state(&sensed(o), &errors, tick, echo).encode())
-            .unwrap();
-    };
-    send_state(&mut robot_end, &plant.outputs(), 0);
+    // The accelerometer as a1-emulator builds it: the mean specific force over the
+    // millisecond, from the trunk's velocity change (the plant's own imu_acc is its last
+    // 0.1 ms substep's, which at a touchdown samples the contact spike), plus the plant's
+    // accelerometer noise when there is noise.
+    let g = a1_model::A1Params::nominal().gravity_m_s2;
+    let acc_std = if noise { 0.2 } else { 0.0 };
+    let send_state =
+        |robot_end: &mut MemoryTransport, o: &PlantOutputs, v_prev: Option<[f64; 2]>, echo: u32| {
+            let tick = (o.time_s * 1e6).round() as u32;
+            let mut s = sensed(o);
+            if let Some(vp) = v_prev {
+                let v = o.base_velocity_m_s;
+                let f = [(v[0] - vp[0]) / 1e-3, (v[1] - vp[1]) / 1e-3 + g];
+                let (sn, c) = s.pitch_rad.sin_cos();
+                // White, uniform with standard deviation acc_std (Knuth's multiplicative hash of
+                // the tick and the axis).
+                let white = |axis: u32| {
+                    let h = (tick / 1000)
+                        .wrapping_mul(2 * axis + 1)
+                        .wrapping_mul(2_654_435_761);
+                    (f64::from(h) / f64::from(u32::MAX) * 2.0 - 1.0) * 3f64.sqrt() * acc_std
+                };
+                s.accel_body_m_s2 = [
+                    c * f[0] - sn * f[1] + white(0),
+                    sn * f[0] + c * f[1] + white(1),
+                ];
+            }
+            robot_end
+                .send(&low_state(&s, &errors, tick, echo).encode())
+                .unwrap();
+        };
+    send_state(&mut robot_end, &plant.outputs(), None, 0);
     bridge.connect().unwrap();
     let mut out = Run {
         truth: Vec::new(),
@@ -135,9 +162,10 @@ fn run(seconds: f64, noise: bool, velocity_gate: f64) -> Run {
                 kd_n_m_s_per_rad: p.kd_n_m_s_per_rad,
             };
         }
+        let v_prev = plant.outputs().base_velocity_m_s;
         plant.do_step_command(1e-3, &applied).unwrap();
         let o = plant.outputs();
-        send_state(&mut robot_end, &o, echo);
+        send_state(&mut robot_end, &o, Some(v_prev), echo);
         let b = bridge.outputs();
         // The bridge's outputs are of the state before this physics step.
         if i > 0 {
@@ -215,34 +243,35 @@ fn filter_tracks_a_recorded_hop_with_known_truth() {
             .filter(|(o, c)| o.foot_contact != **c)
             .count();
         eprintln!("contact disagreement: {disagree} ms");
-        // Bounds: about 1.5x what was measured (no noise, 2026-12-18: RMS x 9.8 cm, max 15.1
-        // cm; z RMS 0.6 / 1.2 mm with noise, max 2.7 / 6.5 mm; contact 12 ms off the truth, at
-        // the transitions). The x error is this crude hop's: its push-off spins the
-        // calves while the plant keeps the foot centres in place (the contact slides), against
-        // the filter's rolling-foot model, and the flight integrates the take-off velocity
-        // error. On Case I's take-off through the bridge the rolling term took the take-off
-        // velocity error from -0.33 to +0.04 m/s (README, the hardware bridge).
+        // Bounds: about 1.5-2x what was measured (2026-12-18, with the accelerometer-trusting
+        // filter, the sliding-foot detector and the bias state: RMS x 0.22 / 0.30 cm without /
+        // with noise, max 0.69 / 0.87 cm; z RMS 0.01 / 0.06 cm, max 0.02 / 0.20 cm; contact
+        // 12 ms off the truth, at the transitions). Before them (the filter that failed Case I
+        // through the bridge) the same hop gave x RMS 9.8 cm, max 15.1 cm: its push-off
+        // spins the calves while the contact slides, and the filter followed the feet.
         assert!(
-            e.rms[0] < 0.15 && e.max[0] < 0.22,
+            e.rms[0] < 0.006 && e.max[0] < 0.015,
             "x: RMS {} max {}",
             e.rms[0],
             e.max[0]
         );
         assert!(
-            e.rms[1] < 0.003 && e.max[1] < 0.015,
+            e.rms[1] < 0.002 && e.max[1] < 0.005,
             "z: RMS {} max {}",
             e.rms[1],
             e.max[1]
         );
         // Pitch is the IMU's, through an f32 quaternion.
-        assert!(e.max[2] < 1e-5, "pitch {}", e.max[2]);
-        assert!(e.rms[3] < 0.25 && e.rms[4] < 0.02, "v: {:?}", &e.rms[3..]);
+        // With noise, the reported orientation carries a 0.005 rad tilt error.
+        let tilt = if noise { 0.005 } else { 0.0 };
+        assert!((e.max[2] - tilt).abs() < 1e-5, "pitch {}", e.max[2]);
+        assert!(e.rms[3] < 0.02 && e.rms[4] < 0.01, "v: {:?}", &e.rms[3..]);
         assert!(disagree < 30, "{disagree} ms of wrong contact");
         // Standing again, z is exact again; x keeps the flight's drift (position is not
-        // observable from the legs), measured 8.0 / 7.5 cm.
+        // observable from the legs), measured −0.3 / −0.1 cm (8.0 / 7.5 cm before).
         let (o, est) = (r.truth.last().unwrap(), r.est.last().unwrap());
         eprintln!("final x error {:.3} m", est[0] - o.base_position_m[0]);
-        assert!((est[0] - o.base_position_m[0]).abs() < 0.15);
+        assert!((est[0] - o.base_position_m[0]).abs() < 0.01);
         assert!((est[1] - o.base_position_m[1]).abs() < 0.003);
     }
 }
@@ -255,6 +284,6 @@ fn without_the_slip_gate_the_take_off_velocity_is_dragged_off() {
         "max x error: gated {:.3} m, ungated {:.3} m",
         gated.max[0], ungated.max[0]
     );
-    // Measured 28.7 against 14.9 cm.
+    // Measured 1.3 against 0.3 cm (28.7 against 14.9 cm before the sliding-foot detector).
     assert!(ungated.max[0] > 1.5 * gated.max[0]);
 }

@@ -233,3 +233,55 @@ fn a_joint_beyond_its_range_stops_the_robot() {
     let err = b.step(&PlanarCommand::default(), false).unwrap_err();
     assert!(err.contains("joint limit"), "{err}");
 }
+
+/// The hip abduction motors get the configured joint PD (the FMU's `abduction_kp`,
+/// `abduction_kd`) around 0 rad, with no feed-forward, on all four legs, whatever the planar
+/// command does; the A1's motor controller then applies `Kp (0 − q) + Kd (0 − dq)`.
+#[test]
+fn abduction_pd_gains_reach_all_four_abduction_motors() {
+    let (a, mut robot) = MemoryTransport::pair();
+    let mut cfg = config();
+    cfg.abduction_kp = 55.0;
+    cfg.abduction_kd = 1.5;
+    let mut b = Bridge::new(cfg, PlanarModel::nominal(), Box::new(a));
+    robot.send(&state(1000).encode()).unwrap();
+    b.connect().unwrap();
+    commands(&mut robot);
+    let cmd = PlanarCommand {
+        tau_n_m: [5.0, -5.0, 5.0, -5.0],
+        q_des_rad: [0.9, -1.8, 0.9, -1.8],
+        kp_n_m_per_rad: [80.0; 4],
+        kd_n_m_s_per_rad: [3.0; 4],
+        ..PlanarCommand::default()
+    };
+    robot.send(&state(2000).encode()).unwrap();
+    b.step(&cmd, false).unwrap();
+    let sent = commands(&mut robot);
+    let last = sent.last().expect("a command was sent");
+    for slot in fmu_bridge::mapping::ABDUCTION_SLOTS {
+        let m = &last.motor[slot];
+        assert_eq!(m.mode, fmu_bridge::wire::MODE_SERVO, "slot {slot}");
+        assert_eq!(
+            (m.q_rad, m.dq_rad_s, m.tau_n_m),
+            (0.0, 0.0, 0.0),
+            "slot {slot}"
+        );
+        assert_eq!(
+            (m.kp_n_m_per_rad, m.kd_n_m_s_per_rad),
+            (55.0, 1.5),
+            "slot {slot}"
+        );
+        // What the motor applies at 0.05 rad, 0.2 rad/s of abduction: a restoring torque.
+        let (q, dq) = (0.05f32, 0.2f32);
+        let tau =
+            m.tau_n_m + m.kp_n_m_per_rad * (m.q_rad - q) + m.kd_n_m_s_per_rad * (m.dq_rad_s - dq);
+        assert!(
+            (tau - (-55.0 * 0.05 - 1.5 * 0.2)).abs() < 1e-5,
+            "slot {slot}: {tau}"
+        );
+    }
+    // The planar joints still get their own gains.
+    let (r, l) = pair_slots(0);
+    assert_eq!(last.motor[r].kp_n_m_per_rad, 80.0);
+    assert_eq!(last.motor[l].kp_n_m_per_rad, 80.0);
+}
