@@ -17,7 +17,8 @@
 //!
 //! - **Predict** with the accelerometer: `a = R(θ) a_imu + g − b`, `p += v dt + a dt²/2`,
 //!   `v += a dt`; feet and bias constant; `dt` is the robot's `tick` difference of
-//!   consecutive accepted states (a master step without a new state runs no filter step). Process noise `Q = diag(σ_p², σ_p², σ_a², σ_a², σ_f², …) dt`,
+//!   consecutive accepted states (a master step without a new state runs no filter step).
+//!   Process noise `Q = diag(σ_p², σ_p², σ_a², σ_a², σ_f², …, σ_b², σ_b²) dt`,
 //!   the feet's inflated by `(1 + (1 − w) k_swing)` where `w ∈ [0, 1]` is the foot's contact
 //!   confidence, so a swinging foot's state follows its measurement freely.
 //! - **Update**, per foot: the foot relative to the trunk from leg kinematics,
@@ -58,11 +59,14 @@
 //! contact, 3·10⁴ N/m); and at a landing both feet can slide back 1.1-1.2 cm over 60-80 ms
 //! (true foot-centre displacement −0.40 cm against +0.72 cm of rolling, front; +1.07 against
 //! +2.28, rear), which a filter that pins the stance feet turns into +1.4 cm of trunk x
-//! error. Not the cause: the contact detector (no lag against the plant's contact at
-//! touchdown on the rear foot, 10 ms on the front one, under the `settle` window), stale
-//! states (each accepted packet is one predict over its own `tick` difference; a master step
-//! without a packet runs no filter step), nor the IMU lever arm (the emulator's accelerometer
-//! is the trunk origin's).
+//! error. Left (not fixed): the rolling term overpredicts the rear foot centre's travel on
+//! each push-off stance (+2.0-2.3 cm against +0.8-1.3 cm true: the contact creeps back under
+//! the tangential force, at ~0.04 m/s, below the sliding threshold), so the take-off
+//! velocity comes out +0.03-0.05 m/s high and the estimate ends ahead. Not the cause: the
+//! contact detector (on within 1 ms of the plant's contact and off within 0 ms on the
+//! closed-loop run), stale states (each accepted packet is one predict over its own `tick`
+//! difference; a master step without a packet runs no filter step), nor the IMU lever arm
+//! (the emulator's accelerometer is the trunk origin's).
 //!
 //! Contact is a Schmitt trigger on the foot force sensors: on above `force_on`, off below
 //! `force_off`; the confidence `w` ramps linearly from 0 at `force_off` to 1 at `force_on`
