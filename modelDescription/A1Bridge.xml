@@ -964,8 +964,8 @@
     </ScalarVariable>
     <!-- 182 -->
     <ScalarVariable name="kf_accel_noise" valueReference="1015" causality="parameter" variability="fixed"
-                    description="Kalman filter: accelerometer noise on the velocity process (m/s2 per sqrt(Hz))">
-      <Real start="0.5" min="0.0"/>
+                    description="Kalman filter: accelerometer noise on the velocity process (m/s2 per sqrt(Hz)); 0.05 trusts the accelerometer over the push-off foot's kinematic velocity">
+      <Real start="0.05" min="0.0"/>
     </ScalarVariable>
     <!-- 183 -->
     <ScalarVariable name="kf_foot_noise" valueReference="1016" causality="parameter" variability="fixed"
@@ -1126,6 +1126,26 @@
     <ScalarVariable name="stopped" valueReference="1003" causality="local" variability="discrete"
                     description="The robot is in damping mode (watchdog, limit or emergency stop; latched)">
       <Boolean/>
+    </ScalarVariable>
+    <!-- 215 -->
+    <ScalarVariable name="kf_accel_bias_noise" valueReference="1100" causality="parameter" variability="fixed"
+                    description="Kalman filter: random walk of the accelerometer bias state (m/s2 per sqrt(s))">
+      <Real start="0.01" min="0.0"/>
+    </ScalarVariable>
+    <!-- 216 -->
+    <ScalarVariable name="kf_accel_bias_prior" valueReference="1101" causality="parameter" variability="fixed"
+                    description="Kalman filter: prior standard deviation of the accelerometer bias state (m/s2); 0 turns the bias state off">
+      <Real start="0.1" min="0.0"/>
+    </ScalarVariable>
+    <!-- 217 -->
+    <ScalarVariable name="kf_slip_reset" valueReference="1102" causality="parameter" variability="fixed"
+                    description="Sliding-foot detector: a stance foot faster than this over the ground (low-passed) is treated as out of contact until below half of it (m/s); 0 turns the detector off">
+      <Real unit="m/s" start="0.08" min="0.0"/>
+    </ScalarVariable>
+    <!-- 218 -->
+    <ScalarVariable name="kf_slide_tau" valueReference="1103" causality="parameter" variability="fixed"
+                    description="Sliding-foot detector: time constant of the low-pass of a foot's speed (s)">
+      <Real unit="s" start="0.01" min="0.0"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -24,10 +24,7 @@ use crate::{cargo, run_cmd};
 /// Runs the bridge job.
 pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
     let mut emulator_args: Vec<String> = Vec::new();
-    // The accelerometer-trusting filter the sliding-foot detector needs (see the README's
-    // bridge section): A1Bridge.xml still says kf_accel_noise = 0.5; a later --set wins.
-    let mut orchestrator_args: Vec<String> =
-        vec!["--set".into(), "Plant.kf_accel_noise=0.05".into()];
+    let mut orchestrator_args: Vec<String> = Vec::new();
     let mut scenario = root.join("scenarios/case1.toml");
     let mut name = String::from("case1");
     let mut it = args.iter();

@@ -129,9 +129,7 @@ pub struct EstimatorParams {
 
 impl Default for EstimatorParams {
     /// The values tuned on recorded Case I trajectories (`a1-emulator replay`, and the test
-    /// `tests/recorded_case1.rs`). The XML gives the same except `kf_accel_noise` (0.5 there,
-    /// 0.05 here: `cargo xtask bridge` sets it) and has no variable for the sliding detector
-    /// (`slip_reset_m_s`, `slide_tau_s`), which uses these values.
+    /// `tests/recorded_case1.rs`). The XML's start values are the same (`kf_*`).
     fn default() -> Self {
         Self {
             accel_bias_noise: 0.01,

@@ -162,6 +162,10 @@ impl A1BridgeFmu {
                 swing_inflation: self.p(vr::KF_SWING_INFLATION),
                 velocity_gate: self.p(vr::KF_VELOCITY_GATE),
                 settle_s: self.p(vr::KF_SETTLE),
+                accel_bias_noise: self.p(vr::KF_ACCEL_BIAS_NOISE),
+                accel_bias_prior: self.p(vr::KF_ACCEL_BIAS_PRIOR),
+                slip_reset_m_s: self.p(vr::KF_SLIP_RESET),
+                slide_tau_s: self.p(vr::KF_SLIDE_TAU),
                 force_on_n: on,
                 force_off_n: off,
                 ..EstimatorParams::default()
