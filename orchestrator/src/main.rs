@@ -50,6 +50,11 @@ enum Command {
         /// Give a parameter (or an unconnected input) a value; for a single FMU, VAR=VALUE.
         #[arg(long, value_name = "COMPONENT.VAR=VALUE")]
         set: Vec<String>,
+        /// Drive unconnected inputs from a CSV file (FMPy's input file: a header `time,VAR,...`,
+        /// one row per sample; continuous Reals interpolated linearly, others held). In a
+        /// system the columns are COMPONENT.VAR.
+        #[arg(long, value_name = "FILE.csv")]
+        input: Option<PathBuf>,
         /// Pass loggingOn=true to the FMUs (their messages go to stderr).
         #[arg(long)]
         fmu_logging: bool,
@@ -156,6 +161,7 @@ fn main() -> ExitCode {
             replace,
             real_time,
             set,
+            input,
             fmu_logging,
             report,
             figures,
@@ -169,6 +175,7 @@ fn main() -> ExitCode {
             replace,
             real_time,
             set,
+            input,
             fmu_logging,
             report: report.then_some(cli::ReportOptions {
                 figures,

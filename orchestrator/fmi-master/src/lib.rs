@@ -22,6 +22,7 @@
 mod bind;
 mod import;
 mod info;
+mod input;
 mod interface;
 mod interrupt;
 mod master;
@@ -45,6 +46,7 @@ pub use import::{
     VariableNames, LIBRARY_SUFFIX, LOG_CAPACITY, PLATFORM,
 };
 pub use info::{describe as describe_fmu, BinaryCheck};
+pub use input::{InputError, InputFile, InputSignal};
 pub use interface::{declared_ports, differences as port_differences, ports, Port};
 pub use interrupt::{catch_termination_signals, pending as pending_signal};
 pub use master::{

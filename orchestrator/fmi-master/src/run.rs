@@ -12,6 +12,7 @@ use std::time::Instant;
 
 use crate::bind::{self, Bound, VarInfo};
 use crate::import::{Fmu, ImportError, OpenOptions, UnpackedFmu};
+use crate::input::{InputError, InputFile};
 use crate::interface;
 use crate::master::{Master, MasterConfig, RunError, SlotRef};
 use crate::observe::csv::CsvWriter;
@@ -30,6 +31,10 @@ pub struct Loaded {
     pub scenario: Option<Scenario>,
     /// System, scenario and command line combined.
     pub spec: SystemSpec,
+    /// `--input`: time series for unconnected inputs, bound when the run opens the FMUs.
+    pub inputs: Option<InputFile>,
+    /// The target was a single FMU: input columns name its variables whole.
+    pub single_fmu: bool,
 }
 
 /// Why a system cannot be run (before any FMU is instantiated).
@@ -47,6 +52,9 @@ pub enum PrepareError {
     /// An FMU cannot be opened.
     #[error(transparent)]
     Import(#[from] ImportError),
+    /// The `--input` file does not fit the system.
+    #[error(transparent)]
+    Input(#[from] InputError),
     /// Binding found these problems (each names its file and line).
     #[error("{}", problems.join("\n"))]
     Problems {
@@ -92,6 +100,8 @@ pub fn load(target: &Path, overrides: &Overrides, tasks: &[Task]) -> Result<Load
         system,
         scenario,
         spec,
+        inputs: None,
+        single_fmu: false,
     })
 }
 
@@ -129,6 +139,8 @@ pub fn load_fmu(
         system,
         scenario: None,
         spec,
+        inputs: None,
+        single_fmu: true,
     })
 }
 
@@ -437,6 +449,26 @@ pub fn execute(
     if let Some(e) = &spec.evaluator {
         check_roles(&*(e.make)(), bound, loaded.scenario.as_ref())?;
     }
+    let inputs = match &loaded.inputs {
+        Some(file) => file
+            .bind(bound, loaded.single_fmu)
+            .map_err(PrepareError::from)?,
+        None => Vec::new(),
+    };
+    // Binding warned that these inputs keep their start value; the input file drives them.
+    let driven: Vec<String> = inputs
+        .iter()
+        .map(|s| {
+            format!(
+                "input {}.{} is not connected",
+                bound.components[s.component].name, s.var.name
+            )
+        })
+        .collect();
+    let warnings: Vec<String> = warnings
+        .into_iter()
+        .filter(|w| !driven.iter().any(|d| w.contains(d.as_str())))
+        .collect();
 
     fs::create_dir_all(&options.output).map_err(|error| ExecuteError::Output {
         path: options.output.clone(),
@@ -532,6 +564,25 @@ pub fn execute(
             .map(|(c, v)| format!("{}.{}", bound.components[*c].name, v.name))
             .collect(),
         pacing: None,
+        input: match &loaded.inputs {
+            Some(file) => Some(record::InputRecord {
+                file: file.path.display().to_string(),
+                sha256: record::sha256_file(&file.path).map_err(|error| ExecuteError::Output {
+                    path: file.path.clone(),
+                    error,
+                })?,
+                columns: inputs
+                    .iter()
+                    .map(|s| {
+                        (
+                            format!("{}.{}", bound.components[s.component].name, s.var.name),
+                            if s.continuous { "linear" } else { "hold" },
+                        )
+                    })
+                    .collect(),
+            }),
+            None => None,
+        },
         outcome: record::Outcome {
             status: "failed",
             error: None,
@@ -599,6 +650,7 @@ pub fn execute(
         Ok(m) => m,
         Err(e) => return Err(stopped(e, &mut record, spec.start.to_f64(), 0)),
     };
+    master.set_inputs(inputs);
     record.timebase_ticks_per_second = master.timebase().ticks_per_second();
     let columns: Vec<SlotRef> = (0..ncols).map(|i| master.observed(i)).collect();
     let mut csv =

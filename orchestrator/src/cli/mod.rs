@@ -15,8 +15,8 @@ use anyhow::{anyhow, bail, Context, Result};
 use a1_jump::sweep::{self, Shard, SweepOptions, SweepSpec};
 use fmi_master::{
     catch_termination_signals, describe_fmu, execute, is_fmu, is_scenario, load, load_fmu,
-    split_assignment, split_variable, validate_fmu, validate_system, BinaryCheck, Fmu, OpenOptions,
-    Origin, Overrides, Rational, RunOptions, UnpackedFmu, VarRef,
+    split_assignment, split_variable, validate_fmu, validate_system, BinaryCheck, Fmu, InputFile,
+    OpenOptions, Origin, Overrides, Rational, RunOptions, UnpackedFmu, VarRef,
 };
 use orchestrator::TASKS;
 
@@ -47,6 +47,7 @@ pub struct RunArgs {
     pub replace: Vec<String>,
     pub real_time: Option<f64>,
     pub set: Vec<String>,
+    pub input: Option<PathBuf>,
     pub fmu_logging: bool,
     /// Write report.html (and figures) after the run, also when it failed.
     pub report: Option<ReportOptions>,
@@ -145,6 +146,10 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
         }
         load(&args.target, &overrides, TASKS)?
     };
+    let mut loaded = loaded;
+    if let Some(path) = &args.input {
+        loaded.inputs = Some(InputFile::load(path)?);
+    }
     let options = RunOptions {
         output: args.output.unwrap_or_else(|| default_output(&args.target)),
         real_time: args.real_time,

@@ -90,6 +90,7 @@ pub use timing::Timing;
 
 use crate::bind::{Bound, BoundParameter, VarInfo};
 use crate::import::{CallError, Fmu, Instance, Status, StatusKind};
+use crate::input::InputSignal;
 use crate::time::{Rational, Timebase};
 use crate::value::Value;
 use graph::{GetBatch, Graph, Input, Mode, Op, Plan, SetBatch, Source};
@@ -171,6 +172,8 @@ pub struct Master {
     evaluated: Option<Due>,
     /// Set when an FMU ended the simulation; no tick runs after it.
     ended: Option<Termination>,
+    /// Time series for unconnected inputs (`--input`), set before each tick's evaluation.
+    inputs: Vec<InputSignal>,
 }
 
 impl std::fmt::Debug for Master {
@@ -272,6 +275,7 @@ impl Master {
             terminated: false,
             evaluated: None,
             ended: None,
+            inputs: Vec::new(),
         })
     }
 
@@ -351,6 +355,42 @@ impl Master {
         &mut self.comps[c].instance
     }
 
+    /// Time series for unconnected inputs, bound with [`crate::InputFile::bind`]: each is set
+    /// in Initialization Mode (its value at the start time, before any step in the signal
+    /// there) and then at every tick its component is due, before that tick's outputs are
+    /// read, so outputs at `t` are computed from the inputs at `t`. Call before
+    /// [`Master::initialize`].
+    pub fn set_inputs(&mut self, inputs: Vec<InputSignal>) {
+        self.inputs = inputs;
+    }
+
+    /// Sets the input time series of the components in `due` (all when `None`) at `time`.
+    fn apply_inputs(
+        &mut self,
+        due: Option<Due>,
+        time: f64,
+        after_event: bool,
+        at: Option<f64>,
+    ) -> Result<(), RunError> {
+        for k in 0..self.inputs.len() {
+            let s = &self.inputs[k];
+            let c = s.component;
+            if due.is_some_and(|d| !d.is_due(c)) {
+                continue;
+            }
+            let vr = [s.var.vr];
+            let inst = &mut self.comps[c].instance;
+            let r = match s.value(time, after_event) {
+                Value::Real(x) => inst.set_real(&vr, &[x]),
+                Value::Integer(i) => inst.set_integer(&vr, &[i]),
+                Value::Boolean(b) => inst.set_boolean(&vr, &[b]),
+                Value::String(_) => Ok(()), // refused when bound
+            };
+            self.check_call(c, at, r)?;
+        }
+        Ok(())
+    }
+
     /// Sets up, parameterizes and initializes every component (see the module docs).
     pub fn initialize(&mut self, parameters: &[BoundParameter]) -> Result<(), RunError> {
         let start = self.start_time();
@@ -377,6 +417,8 @@ impl Master {
         {
             self.apply_parameter(p)?;
         }
+        // As FMPy does: the value at the start time, before a step in the signal there.
+        self.apply_inputs(None, start, false, None)?;
         let plan = std::mem::take(&mut self.init_plan);
         let result = self.execute(&plan, 0, None);
         self.init_plan = plan;
@@ -439,6 +481,7 @@ impl Master {
         };
         let t = self.time(due.n);
         if due.components != 0 {
+            self.apply_inputs(Some(due), t, true, Some(t))?;
             let index = match self.plans.iter().position(|(m, _)| *m == due.components) {
                 Some(i) => i,
                 None => {

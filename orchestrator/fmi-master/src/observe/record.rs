@@ -37,7 +37,19 @@ pub struct RunRecord {
     pub wall_clock_columns: Vec<String>,
     /// With `--real-time`: deadline overruns and release jitter.
     pub pacing: Option<crate::pacing::PacingReport>,
+    /// `--input`: the file and its SHA-256, so a rerun can check it has the same inputs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub input: Option<InputRecord>,
     pub outcome: Outcome,
+}
+
+/// The input file of a run.
+#[derive(Clone, Debug, Serialize)]
+pub struct InputRecord {
+    pub file: String,
+    pub sha256: String,
+    /// The inputs applied, `COMPONENT.VARIABLE`: how, "linear" or "hold".
+    pub columns: BTreeMap<String, &'static str>,
 }
 
 #[derive(Clone, Debug, Serialize)]
