@@ -6,6 +6,15 @@
 //! are matched by local name (tools disagree on prefixes); the namespace and the name as
 //! written are kept for checks and messages. Text, comments, CDATA and processing instructions
 //! carry nothing either format defines and are skipped.
+//!
+//! quick-xml is a fast, permissive reader: it does not enforce every well-formedness
+//! constraint of XML 1.0. The ones that let a document that other tools refuse pass here
+//! are checked on top ([`read_tree`]): `--` inside a comment (and a comment ending in `-`),
+//! characters outside XML's `Char` production (raw or as character references), text or a
+//! DOCTYPE outside the root element, an XML declaration that is not at the very start,
+//! `<` in an attribute value, `]]>` in text, references to undeclared entities, and names
+//! that do not start as XML names must. Unclosed comments and CDATA sections, duplicate
+//! attributes and mismatched end tags quick-xml refuses itself.
 
 use std::fmt;
 
@@ -108,9 +117,41 @@ fn error(line: usize, element: &str, attribute: Option<&str>, message: String) -
     }
 }
 
+/// XML 1.0 `Char`: `#x9 | #xA | #xD | [#x20-#xD7FF] | [#xE000-#xFFFD] | [#x10000-#x10FFFF]`
+/// (a Rust `char` is never a surrogate).
+fn is_xml_char(c: char) -> bool {
+    matches!(c, '\t' | '\n' | '\r') || (c >= ' ' && c != '\u{fffe}' && c != '\u{ffff}')
+}
+
+/// The first character of an XML name (`NameStartChar`, ASCII part exact; beyond ASCII every
+/// letter-like character passes, as the production's ranges mostly are).
+fn is_name_start(c: char) -> bool {
+    c.is_ascii_alphabetic() || c == '_' || c == ':' || (!c.is_ascii() && c.is_alphabetic())
+}
+
+fn plain(line: usize, element: Option<&str>, message: String) -> XmlError {
+    XmlError {
+        line: Some(line),
+        element: element.map(str::to_string),
+        attribute: None,
+        message,
+    }
+}
+
 /// Reads a whole document into its root element.
 pub fn read_tree(xml: &str) -> Result<Element, XmlError> {
     let xml = xml.strip_prefix('\u{feff}').unwrap_or(xml);
+    if let Some((i, c)) = xml.char_indices().find(|&(_, c)| !is_xml_char(c)) {
+        let line = 1 + xml[..i].bytes().filter(|&b| b == b'\n').count();
+        return Err(plain(
+            line,
+            None,
+            format!(
+                "not well-formed XML: character U+{:04X} is not allowed in XML",
+                c as u32
+            ),
+        ));
+    }
     let mut reader = NsReader::from_str(xml);
     reader.config_mut().check_end_names = true;
     let mut lines = LineCounter {
@@ -135,7 +176,103 @@ pub fn read_tree(xml: &str) -> Result<Element, XmlError> {
                 });
             }
         };
+        let first = start == 0;
         match event {
+            Event::Comment(ref c) => {
+                // XML 1.0 section 2.5: "the string '--' MUST NOT occur within comments", and
+                // a comment may not end in '-' ("--->").
+                let text: &str = c;
+                let bad = text
+                    .find("--")
+                    .or_else(|| text.ends_with('-').then(|| text.len() - 1));
+                if let Some(i) = bad {
+                    // `start` is the offset of "<!--".
+                    let line = lines.line_at(start + 4 + i);
+                    return Err(plain(
+                        line,
+                        stack.last().map(|e| e.qname.as_str()),
+                        "not well-formed XML: \"--\" inside a comment (XML 1.0 forbids it; \
+                         a comment may not hold \"--\" nor end in \"-\")"
+                            .into(),
+                    ));
+                }
+            }
+            Event::Text(ref t) => {
+                let text: &str = t;
+                if stack.is_empty() && !text.trim_matches([' ', '\t', '\r', '\n']).is_empty() {
+                    let offset = start + text.find(|c: char| !c.is_ascii_whitespace()).unwrap_or(0);
+                    return Err(plain(
+                        lines.line_at(offset),
+                        None,
+                        format!(
+                            "not well-formed XML: text {} the root element",
+                            if root.is_some() { "after" } else { "before" }
+                        ),
+                    ));
+                }
+                if let Some(i) = text.find("]]>") {
+                    return Err(plain(
+                        lines.line_at(start + i),
+                        stack.last().map(|e| e.qname.as_str()),
+                        "not well-formed XML: \"]]>\" in text".into(),
+                    ));
+                }
+            }
+            Event::GeneralRef(ref r) => {
+                let at = lines.line_at(start);
+                let element = stack.last().map(|e| e.qname.as_str());
+                if stack.is_empty() {
+                    return Err(plain(
+                        at,
+                        None,
+                        "not well-formed XML: a reference outside the root element".into(),
+                    ));
+                }
+                match r.resolve_char_ref() {
+                    Ok(Some(c)) if is_xml_char(c) => {}
+                    Ok(Some(c)) => {
+                        return Err(plain(
+                            at,
+                            element,
+                            format!(
+                                "not well-formed XML: &{}; is U+{:04X}, not allowed in XML",
+                                &**r, c as u32
+                            ),
+                        ))
+                    }
+                    Ok(None) if matches!(&**r, "lt" | "gt" | "amp" | "apos" | "quot") => {}
+                    Ok(None) => {
+                        return Err(plain(
+                            at,
+                            element,
+                            format!("not well-formed XML: undeclared entity &{};", &**r),
+                        ))
+                    }
+                    Err(e) => {
+                        return Err(plain(
+                            at,
+                            element,
+                            format!("not well-formed XML: bad reference &{};: {e}", &**r),
+                        ))
+                    }
+                }
+            }
+            Event::Decl(_) if !first => {
+                return Err(plain(
+                    lines.line_at(start),
+                    None,
+                    "not well-formed XML: the XML declaration must be at the very start of \
+                     the document"
+                        .into(),
+                ));
+            }
+            Event::DocType(_) if root.is_some() || !stack.is_empty() => {
+                return Err(plain(
+                    lines.line_at(start),
+                    None,
+                    "not well-formed XML: a DOCTYPE after the root element's start".into(),
+                ));
+            }
             Event::Start(ref e) | Event::Empty(ref e) => {
                 let line = lines.line_at(start);
                 let el = element_from(e, namespace, line)?;
@@ -200,10 +337,34 @@ fn element_from(
 ) -> Result<Element, XmlError> {
     let qname = e.name().as_ref().to_string();
     let name = e.local_name().as_ref().to_string();
+    if !qname.chars().next().is_some_and(is_name_start) {
+        return Err(error(
+            line,
+            &qname,
+            None,
+            "not well-formed XML: not an element name".into(),
+        ));
+    }
     let mut attrs = Vec::new();
     for attr in e.attributes().with_checks(true) {
         let attr = attr.map_err(|x| error(line, &qname, None, format!("bad attribute: {x}")))?;
         let key = attr.key.as_ref().to_string();
+        if !key.chars().next().is_some_and(is_name_start) {
+            return Err(error(
+                line,
+                &qname,
+                Some(&key),
+                "not well-formed XML: not an attribute name".into(),
+            ));
+        }
+        if attr.value.contains('<') {
+            return Err(error(
+                line,
+                &qname,
+                Some(&key),
+                "not well-formed XML: '<' in an attribute value (write &lt;)".into(),
+            ));
+        }
         if key == "xmlns" || key.starts_with("xmlns:") {
             continue;
         }
@@ -211,6 +372,17 @@ fn element_from(
             .normalized_value(quick_xml::XmlVersion::Implicit1_0)
             .map_err(|x| error(line, &qname, Some(&key), format!("bad value: {x}")))?
             .into_owned();
+        if let Some(c) = value.chars().find(|&c| !is_xml_char(c)) {
+            return Err(error(
+                line,
+                &qname,
+                Some(&key),
+                format!(
+                    "not well-formed XML: a reference to U+{:04X}, not allowed in XML",
+                    c as u32
+                ),
+            ));
+        }
         attrs.push((key, value));
     }
     Ok(Element {
