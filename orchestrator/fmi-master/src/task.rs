@@ -96,10 +96,22 @@ impl ScenarioSource<'_> {
     pub fn parse<T: DeserializeOwned>(&self) -> Result<T, ScenarioError> {
         toml::from_str(self.text).map_err(|e| {
             let span = e.span();
+            // A missing field's span is the table that lacks it (see `missing_table`).
+            let (line, field) = match span {
+                Some(s) if e.message().starts_with("missing field") => {
+                    let (line, table) = crate::scenario::missing_table(self.text, s.start);
+                    (Some(line), table)
+                }
+                Some(s) => (
+                    Some(line_of(self.text, s.start)),
+                    field_at(self.text, s.start),
+                ),
+                None => (None, None),
+            };
             ScenarioError {
                 file: self.file.to_path_buf(),
-                line: span.as_ref().map(|s| line_of(self.text, s.start)),
-                field: span.as_ref().and_then(|s| field_at(self.text, s.start)),
+                line,
+                field,
                 message: e.message().to_string(),
             }
         })

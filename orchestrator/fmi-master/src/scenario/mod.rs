@@ -293,6 +293,17 @@ pub(crate) fn field_at(text: &str, offset: usize) -> Option<String> {
     })
 }
 
+/// For a "missing field" error whose span starts at `offset`: the line of the table that
+/// lacks the field and the table's dotted name (`None` for the top level, which starts at
+/// line 1). A table header `[a.b]` / `[[a]]` names itself; an inline table names its key.
+pub(crate) fn missing_table(text: &str, offset: usize) -> (usize, Option<String>) {
+    let offset = offset.min(text.len());
+    if offset == 0 && !text.trim_start().starts_with('[') {
+        return (1, None);
+    }
+    (line_of(text, offset), field_at(text, offset))
+}
+
 /// `"Comp.var"` split at the first dot (variable names may hold dots, component names not).
 pub fn split_variable(s: &str) -> Option<(String, String)> {
     let (c, v) = s.split_once('.')?;
@@ -376,14 +387,23 @@ impl Scenario {
         };
         let present = check_keys(path, &text, tasks)?;
         let file: File = toml::from_str(&text).map_err(|e| {
-            // A missing key has no place in the file: toml points at the table that lacks
-            // it, which named an unrelated first key (`stop_time`) as the culprit.
+            // A missing key has no place in the file: toml's span is then the table that
+            // lacks it (its `[header]`, an inline `{ ... }`, or 0..0 for the top level),
+            // which is where to add it; the field named is that table, not the key that
+            // happens to start there (which named an unrelated first key, `stop_time`).
             let missing = e.message().starts_with("missing field");
-            let span = e.span().filter(|_| !missing);
-            let field = span.as_ref().and_then(|s| field_at(&text, s.start));
+            let span = e.span();
+            let (line, field) = match span {
+                Some(s) if missing => {
+                    let (line, table) = missing_table(&text, s.start);
+                    (Some(line), table)
+                }
+                Some(s) => (Some(line_of(&text, s.start)), field_at(&text, s.start)),
+                None => (None, None),
+            };
             ScenarioError {
                 file: path.to_path_buf(),
-                line: span.map(|s| line_of(&text, s.start)),
+                line,
                 field,
                 message: if e.message() == "missing field `system`" {
                     "missing field `system`: name the SSP system to run (a folder, .ssd or \
@@ -594,6 +614,37 @@ mod tests {
         let text = e.to_string();
         assert!(text.contains("missing field `system`"), "{text}");
         assert!(!text.contains("stop_time"), "{text}");
+    }
+
+    #[test]
+    fn a_missing_field_names_the_line_of_the_table_that_lacks_it() {
+        let cases: &[(&str, &str)] = &[
+            // The top level starts at line 1, whatever its first key is.
+            (
+                "# note\nstop_time = 10\n",
+                "/x/s.toml:1: missing field `system`",
+            ),
+            (
+                "system = \"s\"\n\n[[connections]]\nfrom = \"A.y\"\n",
+                "/x/s.toml:3: field `connections`: missing field `to`",
+            ),
+            (
+                "system = \"s\"\nstop_time = 1\nconnections = [{ from = \"A.y\" }]\n",
+                "/x/s.toml:3: field `connections`: missing field `to`",
+            ),
+            // A task's section, read by the task through ScenarioSource::parse.
+            (
+                "system = \"s\"\nstop_time = 1\n\n[gain]\n",
+                "/x/s.toml:4: field `gain`: missing field `k`",
+            ),
+        ];
+        for (text, expected) in cases {
+            let e = parse(text).expect_err(text).to_string();
+            assert!(
+                e.starts_with(expected),
+                "{text:?}:\n got  {e}\n want {expected}"
+            );
+        }
     }
 
     #[test]
