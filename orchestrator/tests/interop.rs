@@ -550,3 +550,43 @@ fn sigint_sigterm_and_sighup_stop_the_run_with_a_record_and_no_leftovers() {
         );
     }
 }
+
+#[test]
+fn a_failed_real_time_run_keeps_its_pacing_report_in_run_json() {
+    let dir = tempfile::tempdir().unwrap();
+    // k·u overflows once the input steps to 1e300 at t = 0.05 s: FirstOrder's fmi2DoStep
+    // then returns fmi2Error, after five paced ticks.
+    let input = dir.path().join("input.csv");
+    fs::write(&input, "time,u\n0,0\n0.05,0\n0.05,1e300\n").unwrap();
+    let out = dir.path().join("o");
+    let o = orchestrator(&[
+        "run",
+        common::fmu("FirstOrder").to_str().unwrap(),
+        "--stop-time",
+        "0.1",
+        "--set",
+        "k=1e300",
+        "--input",
+        input.to_str().unwrap(),
+        "--real-time",
+        "20",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("non-finite"),
+        "{}",
+        text(&o.stderr)
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(v["outcome"]["status"], "failed", "{v}");
+    assert_eq!(v["outcome"]["failed_at_s"], 0.05, "{v}");
+    assert_eq!(v["pacing"]["factor"], 20.0, "{v}");
+    // The ticks at 0, 0.01, ..., 0.05 were paced before the step from 0.05 failed.
+    assert_eq!(v["pacing"]["ticks"], 6, "{v}");
+    assert!(v["pacing"]["overruns"].is_u64(), "{v}");
+    assert!(v["pacing"]["jitter_p99_us"].is_number(), "{v}");
+    assert_eq!(v["input"]["columns"]["FirstOrder.u"], "linear", "{v}");
+}

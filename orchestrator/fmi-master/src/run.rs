@@ -616,7 +616,14 @@ pub fn execute(
 
     // `rows`: rows in results.csv. With none the run never produced a result, and a
     // header-only file would only pass for one: it is removed, and the message says so.
-    let stopped = |error: RunError, record: &mut RunRecord, simulated: f64, rows: u64| {
+    // `pacing`: a failed or interrupted real-time run keeps its pacing report (overruns,
+    // jitter): how the clock was kept up to the failure may be why it failed.
+    let stopped = |error: RunError,
+                   record: &mut RunRecord,
+                   simulated: f64,
+                   rows: u64,
+                   pacing: Option<PacingReport>| {
+        record.pacing = pacing;
         if rows == 0 {
             let _ = fs::remove_file(&results);
             let _ = fs::remove_file(&strings_path);
@@ -648,7 +655,7 @@ pub fn execute(
         fmu_logging: options.fmu_logging,
     }) {
         Ok(m) => m,
-        Err(e) => return Err(stopped(e, &mut record, spec.start.to_f64(), 0)),
+        Err(e) => return Err(stopped(e, &mut record, spec.start.to_f64(), 0, None)),
     };
     master.set_inputs(inputs);
     record.timebase_ticks_per_second = master.timebase().ticks_per_second();
@@ -762,7 +769,8 @@ pub fn execute(
     let flushed = csv.flush().map_err(|e| kept_note(e, csv.kept()));
     if let Err(e) = result {
         drop(master);
-        return Err(stopped(e, &mut record, simulated, csv.kept().0));
+        let pacing = pacer.as_ref().map(|p| p.report());
+        return Err(stopped(e, &mut record, simulated, csv.kept().0, pacing));
     }
     flushed.map_err(|error| ExecuteError::Output {
         path: results.clone(),
