@@ -48,12 +48,12 @@ pub use import::{
 pub use info::{describe as describe_fmu, BinaryCheck};
 pub use input::{InputError, InputFile, InputSignal};
 pub use interface::{declared_ports, differences as port_differences, ports, Port};
-pub use interrupt::{catch_termination_signals, pending as pending_signal};
+pub use interrupt::{catch_termination_signals, name as signal_name, pending as pending_signal};
 pub use master::{
     evaluation_order, Due, Master, MasterConfig, RunError, SlotRef, Termination, Timing, ValueRef,
 };
 pub use observe::csv::read as read_csv;
-pub use observe::record::{sha256_file, TerminationRecord};
+pub use observe::record::{sha256_file, write_atomic, TerminationRecord};
 pub use origin::Origin;
 pub use pacing::PacingReport;
 pub use run::{

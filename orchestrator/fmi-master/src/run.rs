@@ -259,6 +259,13 @@ pub enum ExecuteError {
         /// Why run.json could not be written, if it could not.
         record_error: Option<String>,
     },
+    /// SIGINT, SIGTERM or SIGHUP had arrived before the run started (a sweep's later
+    /// courses): nothing was opened or written.
+    #[error("interrupted by {} before the run started; nothing was written", crate::interrupt::name(*signal))]
+    NotStarted {
+        /// The signal's number.
+        signal: i32,
+    },
     /// An output file could not be written.
     #[error("cannot write {}: {error}", path.display())]
     Output {
@@ -442,6 +449,11 @@ pub fn execute(
     options: &RunOptions,
     progress: &mut dyn FnMut(f64, f64),
 ) -> Result<Outcome, ExecuteError> {
+    // Once a termination signal has arrived no run starts: a sweep's remaining courses end
+    // here at once instead of each unpacking and initializing its FMUs to stop at tick 0.
+    if let Some(signal) = crate::interrupt::pending() {
+        return Err(ExecuteError::NotStarted { signal });
+    }
     let spec = &loaded.spec;
     let opened = open(spec)?;
     let bound = &opened.bound;

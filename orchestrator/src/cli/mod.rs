@@ -3,6 +3,7 @@
 
 mod progress;
 mod report;
+mod sweep_interrupt;
 
 pub use report::{write_run_report, write_sweep_report, ReportOptions};
 
@@ -162,7 +163,12 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
     let outcome = execute(&loaded, &options, &mut |t, stop| bar.update(t, stop));
     bar.finish();
     if let Err(e) = &outcome {
-        if let Some(fmi_master::RunError::Interrupted { signal, .. }) = e.run_error() {
+        let signal = match (e, e.run_error()) {
+            (_, Some(fmi_master::RunError::Interrupted { signal, .. }))
+            | (fmi_master::ExecuteError::NotStarted { signal }, _) => Some(*signal),
+            _ => None,
+        };
+        if let Some(signal) = signal {
             eprintln!("{e}");
             return Ok(ExitCode::from(
                 u8::try_from(128 + signal).unwrap_or(u8::MAX),
@@ -302,9 +308,32 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
         threads: args.jobs,
         replace,
     };
+    // Ctrl-C, SIGTERM or SIGHUP: the courses stop after their current tick and what
+    // finished is kept (see sweep_interrupt).
+    catch_termination_signals().map_err(|e| anyhow!(e))?;
     let bar = progress::Courses::new(std::io::stderr().is_terminal());
     let outcome = sweep::run(&spec, &options, &|done, total| bar.update(done, total));
     bar.finish();
+    if let Some(signal) = fmi_master::pending_signal() {
+        let indices: Vec<usize> = (0..spec.courses)
+            .filter(|i| options.shard.is_none_or(|s| i % s.n == s.k))
+            .collect();
+        let name = fmi_master::signal_name(signal);
+        // A sweep that could not write its files at all has nothing to rewrite.
+        outcome?;
+        let kept = sweep_interrupt::finish(&options.output, &name, &indices)?;
+        eprintln!(
+            "interrupted by {name}: {} of {} courses finished; {} and {} hold them (marked \
+             incomplete)",
+            kept.finished,
+            kept.total,
+            options.output.join("sweep.csv").display(),
+            options.output.join("sweep.json").display()
+        );
+        return Ok(ExitCode::from(
+            u8::try_from(128 + signal).unwrap_or(u8::MAX),
+        ));
+    }
     say!("{}", outcome?.describe());
     if args.report {
         write_sweep_report(&options.output)?;
@@ -313,6 +342,9 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
 }
 
 pub fn sweep_merge(shards: &[PathBuf], output: &Path) -> Result<ExitCode> {
+    for shard in shards {
+        sweep_interrupt::check_complete(shard)?;
+    }
     let outcome = sweep::merge(shards, output)?;
     say!("{}", outcome.describe());
     Ok(ExitCode::SUCCESS)
