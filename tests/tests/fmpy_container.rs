@@ -1,0 +1,123 @@
+//! The shipped system as an FMPy container FMU (`fmpy.container_fmu`, FMPy 0.3.32), built by
+//! `tests/python/fmpy_container.py` from the .ssd: Plant, Tracker and MPC from `target/fmu`,
+//! Case I's parameters (our run.json's `parameters_set`) as the container's parameters, run
+//! by `fmpy.simulate_fmu` at 1 ms.
+//!
+//! The container has one fixed step for every FMU, so the MPC is stepped every 1 ms and keeps
+//! its own 30 Hz clock (1/30 s is not a multiple of 1 ms). At each step it copies every
+//! connection's source output to its destination, then steps all FMUs: a path through an
+//! output with direct feedthrough (the controllers') is one step late, a path from a state
+//! output (the plant's) is not. That is closer to our master's Gauss–Seidel tick than to
+//! `scenarios/latency/case1_jacobi.toml`, which delays every connection by a step; the
+//! comparison below is with the default run for that reason.
+
+use std::process::Command;
+
+use fmi_master::{execute, load, read_csv, Overrides, RunOptions};
+use serde_json::Value;
+use tests::{fmu_dir, jumping_fmus, python, workspace_root};
+
+fn column(header: &[String], rows: &[Vec<String>], name: &str) -> Vec<(f64, f64)> {
+    let j = header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+    rows.iter()
+        .map(|r| {
+            let num = |s: &str| s.parse::<f64>().unwrap_or_else(|e| panic!("{s}: {e}"));
+            (num(&r[0]), num(&r[j]))
+        })
+        .collect()
+}
+
+#[test]
+fn case_i_lands_all_ten_jumps_as_an_fmpy_container_fmu() {
+    let root = workspace_root();
+    let overrides = Overrides {
+        replace: jumping_fmus(),
+        ..Overrides::default()
+    };
+    let loaded = load(
+        &root.join("scenarios/case1.toml"),
+        &overrides,
+        orchestrator::TASKS,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let out = tempfile::tempdir().expect("temp dir");
+    execute(
+        &loaded,
+        &RunOptions {
+            output: out.path().to_path_buf(),
+            real_time: None,
+            fmu_logging: false,
+        },
+        &mut |_, _| {},
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+
+    let csv = out.path().join("container.csv");
+    let script = root.join("tests/python/fmpy_container.py");
+    let o = Command::new(python())
+        .arg(&script)
+        .arg(root.join("scenarios/a1_jumping/SystemStructure.ssd"))
+        .arg(out.path().join("run.json"))
+        .arg(fmu_dir())
+        .args(["15", "0.001"])
+        .arg(&csv)
+        .args([
+            "Tracker.jumps",
+            "Tracker.done",
+            "Tracker.failed",
+            "Plant.fallen",
+            "Plant.collision",
+            "MPC.solve_count",
+            "Plant.base_x",
+            "Plant.base_z",
+        ])
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {}: {e}", script.display()));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "the container failed ({}):\n{stdout}\n{}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let line = stdout
+        .lines()
+        .rev()
+        .find_map(|l| l.strip_prefix("RESULT "))
+        .unwrap_or_else(|| panic!("no RESULT line in:\n{stdout}"));
+    let r: Value = serde_json::from_str(line).expect("JSON");
+    assert_eq!(r["time_s"], 15.0, "{r}");
+    assert_eq!(r["rows"], 15001, "{r}");
+    let v = &r["values"];
+    assert_eq!(v["Tracker.jumps"], 10, "{r}");
+    assert_eq!(v["Tracker.done"], true, "{r}");
+    assert_eq!(v["Tracker.failed"], false, "{r}");
+    assert_eq!(v["Plant.fallen"], false, "{r}");
+    assert_eq!(v["Plant.collision"], false, "{r}");
+    // Stepped every 1 ms, the MPC still solves at 30 Hz: at 0, 1/30, ..., 15 s.
+    assert_eq!(v["MPC.solve_count"], 451, "{r}");
+
+    // The trunk's path against our master's at the rows both have (every 10 ms): the
+    // one-step lag on the controllers' outputs moves it by about a centimetre (measured
+    // 1.1 cm in x, 0.6 cm in z on 2026-12-18); 5 cm would be a different gait.
+    let (ours_h, ours_rows) = read_csv(&out.path().join("results.csv")).expect("results.csv");
+    let (theirs_h, theirs_rows) = read_csv(&csv).expect("container.csv");
+    for name in ["Plant.base_x", "Plant.base_z"] {
+        let theirs = column(&theirs_h, &theirs_rows, name);
+        let mut worst: f64 = 0.0;
+        let mut shared = 0;
+        for (t, x) in column(&ours_h, &ours_rows, name) {
+            let k = (t * 1000.0).round() as usize;
+            let (tc, xc) = theirs[k];
+            assert!((tc - t).abs() < 1e-9, "row {k}: {tc} against {t}");
+            worst = worst.max((x - xc).abs());
+            shared += 1;
+        }
+        assert_eq!(shared, 1501, "{name}");
+        eprintln!("{name}: max |ours - container| = {worst:.4} m over {shared} rows");
+        assert!(worst < 0.05, "{name}: {worst} m from our master's run");
+    }
+}
