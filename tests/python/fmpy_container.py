@@ -7,10 +7,11 @@ last line of stdout, after `RESULT `:
 
     {"time_s": 15.0, "rows": 1501, "values": {"Tracker.jumps": 10, ...}, "csv": OUT.csv}
 
-FMPy's container has one fixed internal step for every component (`fixedStepSize`); in each
-of its steps it copies every connection's source value to its destination, then steps every
-component: Jacobi exchange. 1/30 s is not a multiple of a 1 ms step, so the MPC is stepped
-every 1 ms like the others and keeps its own 30 Hz clock (as under libcosim).
+FMPy's container has one fixed internal step for every component (`fixedStepSize`); at each
+of its steps it copies the connections' source values to their destinations and steps every
+component (a state output reaches its destination before that destination steps from the
+same time). 1/30 s is not a multiple of a 1 ms step, so the MPC is stepped every 1 ms like
+the others and keeps its own 30 Hz clock (as under libcosim).
 
 Usage: python fmpy_container.py SYSTEM.ssd RUN.json FMU_DIR STOP_TIME STEP OUT.csv VAR...
 """

@@ -4,12 +4,11 @@
 //! by `fmpy.simulate_fmu` at 1 ms.
 //!
 //! The container has one fixed step for every FMU, so the MPC is stepped every 1 ms and keeps
-//! its own 30 Hz clock (1/30 s is not a multiple of 1 ms). At each step it copies every
-//! connection's source output to its destination, then steps all FMUs: a path through an
-//! output with direct feedthrough (the controllers') is one step late, a path from a state
-//! output (the plant's) is not. That is closer to our master's Gauss–Seidel tick than to
-//! `scenarios/latency/case1_jacobi.toml`, which delays every connection by a step; the
-//! comparison below is with the default run for that reason.
+//! its own 30 Hz clock (1/30 s is not a multiple of 1 ms). A state output reaches its
+//! destination before the destination steps from the same time (checked by hand with two
+//! FirstOrder FMUs in a container), so this is not the every-connection-a-step-late exchange
+//! of `scenarios/latency/case1_jacobi.toml`, and the comparison below is with our default
+//! run, which it stays close to (case1_jacobi's trunk path is up to 18 cm away from it).
 
 use std::process::Command;
 
