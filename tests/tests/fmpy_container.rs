@@ -5,7 +5,7 @@
 //!
 //! The container has one fixed step for every FMU, so the MPC is stepped every 1 ms and keeps
 //! its own 30 Hz clock (1/30 s is not a multiple of 1 ms). A state output reaches its
-//! destination before the destination steps from the same time (checked by hand with two
+//! destination before the destination steps from the same time (checked below with two
 //! FirstOrder FMUs in a container), so this is not the every-connection-a-step-late exchange
 //! of `scenarios/latency/case1_jacobi.toml`, and the comparison below is with our default
 //! run, which it stays close to (case1_jacobi's trunk path is up to 18 cm away from it).
@@ -119,4 +119,33 @@ fn case_i_lands_all_ten_jumps_as_an_fmpy_container_fmu() {
         eprintln!("{name}: max |ours - container| = {worst:.4} m over {shared} rows");
         assert!(worst < 0.05, "{name}: {worst} m from our master's run");
     }
+}
+
+/// The exchange the note above describes: in a container of two FirstOrder FMUs with
+/// A.x -> B.u, B's input at t is A's x(t), not x(t - h). Python recomputes B.x for both
+/// cases with FirstOrder's own formula; the container's B.x must be the first (to rounding:
+/// Python's and the FMU's `exp` may differ in the last bit) and differ from the second.
+#[test]
+fn the_container_hands_a_state_output_over_without_a_step_of_delay() {
+    let script = workspace_root().join("tests/python/fmpy_container_exchange.py");
+    let o = Command::new(python())
+        .arg(&script)
+        .arg(tests::fmu("FirstOrder"))
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {}: {e}", script.display()));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r: Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    let floats = |k: &str| -> Vec<f64> {
+        r[k].as_array()
+            .unwrap_or_else(|| panic!("{k}: {r}"))
+            .iter()
+            .map(|x| x.as_f64().expect("number"))
+            .collect()
+    };
+    let (bx, fresh, late) = (floats("Bx"), floats("fresh"), floats("late"));
+    assert_eq!(bx.len(), 6, "{r}");
+    for k in 0..bx.len() {
+        assert!((bx[k] - fresh[k]).abs() <= 1e-15, "row {k}: {r}");
+    }
+    assert!((bx[3] - late[3]).abs() > 1e-3, "{r}");
 }
