@@ -590,3 +590,44 @@ fn a_failed_real_time_run_keeps_its_pacing_report_in_run_json() {
     assert!(v["pacing"]["jitter_p99_us"].is_number(), "{v}");
     assert_eq!(v["input"]["columns"]["FirstOrder.u"], "linear", "{v}");
 }
+
+#[test]
+fn an_input_file_on_a_system_names_component_variables_and_refuses_connected_ones() {
+    let dir = tempfile::tempdir().unwrap();
+    let system = common::workspace_root().join("scenarios/a1_jumping");
+    let cases = [
+        // Driven by the Tracker: the connection is named.
+        (
+            "time,Plant.tau_front_hip\n0,1\n",
+            ":1:6: column \"Plant.tau_front_hip\": Plant.tau_front_hip is driven by the \
+             connection Tracker.tau_front_hip -> Plant.tau_front_hip",
+        ),
+        (
+            "time,Nope.u\n0,1\n",
+            ":1:6: column \"Nope.u\": the system has no component \"Nope\"",
+        ),
+        (
+            "time,tau_front_hip\n0,1\n",
+            ":1:6: column \"tau_front_hip\": expected COMPONENT.VARIABLE",
+        ),
+    ];
+    for (k, (csv, expected)) in cases.iter().enumerate() {
+        let input = dir.path().join(format!("in{k}.csv"));
+        fs::write(&input, csv).unwrap();
+        let o = orchestrator(&[
+            "run",
+            system.to_str().unwrap(),
+            "--stop-time",
+            "0.01",
+            "--input",
+            input.to_str().unwrap(),
+            "--output",
+            dir.path().join(format!("o{k}")).to_str().unwrap(),
+        ]);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        let want = format!("{}{expected}", input.display());
+        assert!(err.contains(&want), "got  {err}\nwant {want}");
+        assert!(!dir.path().join(format!("o{k}/results.csv")).exists());
+    }
+}

@@ -299,7 +299,7 @@ impl InputFile {
             })?;
             if var.causality != Causality::Input {
                 return Err(here(format!(
-                    "{}.{} is not an input (causality {:?})",
+                    "{}.{} is not an input (causality \"{}\")",
                     comp.name, var.name, var.causality
                 )));
             }
