@@ -12,6 +12,7 @@ use std::time::Instant;
 
 use crate::bind::{self, Bound, VarInfo};
 use crate::import::{Fmu, ImportError, OpenOptions, UnpackedFmu};
+use crate::input::{InputError, InputFile};
 use crate::interface;
 use crate::master::{Master, MasterConfig, RunError, SlotRef};
 use crate::observe::csv::CsvWriter;
@@ -30,6 +31,10 @@ pub struct Loaded {
     pub scenario: Option<Scenario>,
     /// System, scenario and command line combined.
     pub spec: SystemSpec,
+    /// `--input`: time series for unconnected inputs, bound when the run opens the FMUs.
+    pub inputs: Option<InputFile>,
+    /// The target was a single FMU: input columns name its variables whole.
+    pub single_fmu: bool,
 }
 
 /// Why a system cannot be run (before any FMU is instantiated).
@@ -47,6 +52,9 @@ pub enum PrepareError {
     /// An FMU cannot be opened.
     #[error(transparent)]
     Import(#[from] ImportError),
+    /// The `--input` file does not fit the system.
+    #[error(transparent)]
+    Input(#[from] InputError),
     /// Binding found these problems (each names its file and line).
     #[error("{}", problems.join("\n"))]
     Problems {
@@ -92,6 +100,8 @@ pub fn load(target: &Path, overrides: &Overrides, tasks: &[Task]) -> Result<Load
         system,
         scenario,
         spec,
+        inputs: None,
+        single_fmu: false,
     })
 }
 
@@ -129,6 +139,8 @@ pub fn load_fmu(
         system,
         scenario: None,
         spec,
+        inputs: None,
+        single_fmu: true,
     })
 }
 
@@ -246,6 +258,13 @@ pub enum ExecuteError {
         record: PathBuf,
         /// Why run.json could not be written, if it could not.
         record_error: Option<String>,
+    },
+    /// SIGINT, SIGTERM or SIGHUP had arrived before the run started (a sweep's later
+    /// courses): nothing was opened or written.
+    #[error("interrupted by {} before the run started; nothing was written", crate::interrupt::name(*signal))]
+    NotStarted {
+        /// The signal's number.
+        signal: i32,
     },
     /// An output file could not be written.
     #[error("cannot write {}: {error}", path.display())]
@@ -430,6 +449,11 @@ pub fn execute(
     options: &RunOptions,
     progress: &mut dyn FnMut(f64, f64),
 ) -> Result<Outcome, ExecuteError> {
+    // Once a termination signal has arrived no run starts: a sweep's remaining courses end
+    // here at once instead of each unpacking and initializing its FMUs to stop at tick 0.
+    if let Some(signal) = crate::interrupt::pending() {
+        return Err(ExecuteError::NotStarted { signal });
+    }
     let spec = &loaded.spec;
     let opened = open(spec)?;
     let bound = &opened.bound;
@@ -437,6 +461,26 @@ pub fn execute(
     if let Some(e) = &spec.evaluator {
         check_roles(&*(e.make)(), bound, loaded.scenario.as_ref())?;
     }
+    let inputs = match &loaded.inputs {
+        Some(file) => file
+            .bind(bound, loaded.single_fmu)
+            .map_err(PrepareError::from)?,
+        None => Vec::new(),
+    };
+    // Binding warned that these inputs keep their start value; the input file drives them.
+    let driven: Vec<String> = inputs
+        .iter()
+        .map(|s| {
+            format!(
+                "input {}.{} is not connected",
+                bound.components[s.component].name, s.var.name
+            )
+        })
+        .collect();
+    let warnings: Vec<String> = warnings
+        .into_iter()
+        .filter(|w| !driven.iter().any(|d| w.contains(d.as_str())))
+        .collect();
 
     fs::create_dir_all(&options.output).map_err(|error| ExecuteError::Output {
         path: options.output.clone(),
@@ -532,6 +576,25 @@ pub fn execute(
             .map(|(c, v)| format!("{}.{}", bound.components[*c].name, v.name))
             .collect(),
         pacing: None,
+        input: match &loaded.inputs {
+            Some(file) => Some(record::InputRecord {
+                file: file.path.display().to_string(),
+                sha256: record::sha256_file(&file.path).map_err(|error| ExecuteError::Output {
+                    path: file.path.clone(),
+                    error,
+                })?,
+                columns: inputs
+                    .iter()
+                    .map(|s| {
+                        (
+                            format!("{}.{}", bound.components[s.component].name, s.var.name),
+                            if s.continuous { "linear" } else { "hold" },
+                        )
+                    })
+                    .collect(),
+            }),
+            None => None,
+        },
         outcome: record::Outcome {
             status: "failed",
             error: None,
@@ -565,7 +628,14 @@ pub fn execute(
 
     // `rows`: rows in results.csv. With none the run never produced a result, and a
     // header-only file would only pass for one: it is removed, and the message says so.
-    let stopped = |error: RunError, record: &mut RunRecord, simulated: f64, rows: u64| {
+    // `pacing`: a failed or interrupted real-time run keeps its pacing report (overruns,
+    // jitter): how the clock was kept up to the failure may be why it failed.
+    let stopped = |error: RunError,
+                   record: &mut RunRecord,
+                   simulated: f64,
+                   rows: u64,
+                   pacing: Option<PacingReport>| {
+        record.pacing = pacing;
         if rows == 0 {
             let _ = fs::remove_file(&results);
             let _ = fs::remove_file(&strings_path);
@@ -597,8 +667,9 @@ pub fn execute(
         fmu_logging: options.fmu_logging,
     }) {
         Ok(m) => m,
-        Err(e) => return Err(stopped(e, &mut record, spec.start.to_f64(), 0)),
+        Err(e) => return Err(stopped(e, &mut record, spec.start.to_f64(), 0, None)),
     };
+    master.set_inputs(inputs);
     record.timebase_ticks_per_second = master.timebase().ticks_per_second();
     let columns: Vec<SlotRef> = (0..ncols).map(|i| master.observed(i)).collect();
     let mut csv =
@@ -710,7 +781,8 @@ pub fn execute(
     let flushed = csv.flush().map_err(|e| kept_note(e, csv.kept()));
     if let Err(e) = result {
         drop(master);
-        return Err(stopped(e, &mut record, simulated, csv.kept().0));
+        let pacing = pacer.as_ref().map(|p| p.report());
+        return Err(stopped(e, &mut record, simulated, csv.kept().0, pacing));
     }
     flushed.map_err(|error| ExecuteError::Output {
         path: results.clone(),

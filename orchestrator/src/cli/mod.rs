@@ -3,6 +3,7 @@
 
 mod progress;
 mod report;
+mod sweep_interrupt;
 
 pub use report::{write_run_report, write_sweep_report, ReportOptions};
 
@@ -15,8 +16,8 @@ use anyhow::{anyhow, bail, Context, Result};
 use a1_jump::sweep::{self, Shard, SweepOptions, SweepSpec};
 use fmi_master::{
     catch_termination_signals, describe_fmu, execute, is_fmu, is_scenario, load, load_fmu,
-    split_assignment, split_variable, validate_fmu, validate_system, BinaryCheck, Fmu, OpenOptions,
-    Origin, Overrides, Rational, RunOptions, UnpackedFmu, VarRef,
+    split_assignment, split_variable, validate_fmu, validate_system, BinaryCheck, Fmu, InputFile,
+    OpenOptions, Origin, Overrides, Rational, RunOptions, UnpackedFmu, VarRef,
 };
 use orchestrator::TASKS;
 
@@ -47,6 +48,7 @@ pub struct RunArgs {
     pub replace: Vec<String>,
     pub real_time: Option<f64>,
     pub set: Vec<String>,
+    pub input: Option<PathBuf>,
     pub fmu_logging: bool,
     /// Write report.html (and figures) after the run, also when it failed.
     pub report: Option<ReportOptions>,
@@ -145,6 +147,10 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
         }
         load(&args.target, &overrides, TASKS)?
     };
+    let mut loaded = loaded;
+    if let Some(path) = &args.input {
+        loaded.inputs = Some(InputFile::load(path)?);
+    }
     let options = RunOptions {
         output: args.output.unwrap_or_else(|| default_output(&args.target)),
         real_time: args.real_time,
@@ -157,7 +163,12 @@ pub fn run(args: RunArgs) -> Result<ExitCode> {
     let outcome = execute(&loaded, &options, &mut |t, stop| bar.update(t, stop));
     bar.finish();
     if let Err(e) = &outcome {
-        if let Some(fmi_master::RunError::Interrupted { signal, .. }) = e.run_error() {
+        let signal = match (e, e.run_error()) {
+            (_, Some(fmi_master::RunError::Interrupted { signal, .. }))
+            | (fmi_master::ExecuteError::NotStarted { signal }, _) => Some(*signal),
+            _ => None,
+        };
+        if let Some(signal) = signal {
             eprintln!("{e}");
             return Ok(ExitCode::from(
                 u8::try_from(128 + signal).unwrap_or(u8::MAX),
@@ -297,9 +308,32 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
         threads: args.jobs,
         replace,
     };
+    // Ctrl-C, SIGTERM or SIGHUP: the courses stop after their current tick and what
+    // finished is kept (see sweep_interrupt).
+    catch_termination_signals().map_err(|e| anyhow!(e))?;
     let bar = progress::Courses::new(std::io::stderr().is_terminal());
     let outcome = sweep::run(&spec, &options, &|done, total| bar.update(done, total));
     bar.finish();
+    if let Some(signal) = fmi_master::pending_signal() {
+        let indices: Vec<usize> = (0..spec.courses)
+            .filter(|i| options.shard.is_none_or(|s| i % s.n == s.k))
+            .collect();
+        let name = fmi_master::signal_name(signal);
+        // A sweep that could not write its files at all has nothing to rewrite.
+        outcome?;
+        let kept = sweep_interrupt::finish(&options.output, &name, &indices)?;
+        eprintln!(
+            "interrupted by {name}: {} of {} courses finished; {} and {} hold them (marked \
+             incomplete)",
+            kept.finished,
+            kept.total,
+            options.output.join("sweep.csv").display(),
+            options.output.join("sweep.json").display()
+        );
+        return Ok(ExitCode::from(
+            u8::try_from(128 + signal).unwrap_or(u8::MAX),
+        ));
+    }
     say!("{}", outcome?.describe());
     if args.report {
         write_sweep_report(&options.output)?;
@@ -308,6 +342,9 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
 }
 
 pub fn sweep_merge(shards: &[PathBuf], output: &Path) -> Result<ExitCode> {
+    for shard in shards {
+        sweep_interrupt::check_complete(shard)?;
+    }
     let outcome = sweep::merge(shards, output)?;
     say!("{}", outcome.describe());
     Ok(ExitCode::SUCCESS)
