@@ -15,7 +15,7 @@ use nalgebra::{Cholesky, SMatrix, SVector, Vector2};
 use thiserror::Error;
 
 use crate::kinematics::{FootState, Poses, Twists};
-use crate::model::{Leg, PlanarModel, QMat, QVec, NQ};
+use crate::model::{Joint, Leg, PlanarModel, QMat, QVec, A1_JOINTS, A1_PARENTS, NQ};
 use crate::planar::{Force, Inertia, Motion, Xform};
 
 /// Numerical failure of a dynamics solve.
@@ -78,9 +78,18 @@ impl PlanarModel {
     /// [`Self::mass_matrix_and_bias_from`] reuse it.
     #[inline]
     pub fn joint_xforms(&self, q: &QVec) -> [Xform; NQ] {
+        if self.is_a1_tree() {
+            self.joint_xforms_on(q, &A1_JOINTS)
+        } else {
+            self.joint_xforms_on(q, &self.joints())
+        }
+    }
+
+    #[inline(always)]
+    fn joint_xforms_on(&self, q: &QVec, joints: &[Joint; NQ]) -> [Xform; NQ] {
         let mut x = [Xform::IDENTITY; NQ];
         for (i, b) in self.bodies.iter().enumerate() {
-            x[i] = b.joint.xform(q[i], b.placement);
+            x[i] = joints[i].xform(q[i], b.placement);
         }
         x
     }
@@ -92,22 +101,38 @@ impl PlanarModel {
     }
 
     fn crba(&self, x: &[Xform; NQ]) -> QMat {
+        if self.is_a1_tree() {
+            self.crba_on(x, &A1_JOINTS, &A1_PARENTS)
+        } else {
+            self.crba_on(x, &self.joints(), &self.parents())
+        }
+    }
+
+    /// CRBA on the topology `joints`/`parents` (the bodies' own, or the same as compile-time
+    /// constants so that it unrolls; see [`PlanarModel::is_a1_tree`]).
+    #[inline(always)]
+    fn crba_on(
+        &self,
+        x: &[Xform; NQ],
+        joints: &[Joint; NQ],
+        parents: &[Option<usize>; NQ],
+    ) -> QMat {
         let mut ic: [Inertia; NQ] = core::array::from_fn(|i| self.bodies[i].inertia);
         for i in (0..NQ).rev() {
-            if let Some(p) = self.bodies[i].parent {
+            if let Some(p) = parents[i] {
                 let child = ic[i].to_parent(&x[i]);
                 ic[p] += child;
             }
         }
         let mut m = QMat::zeros();
         for i in 0..NQ {
-            let mut f = ic[i].mul(self.bodies[i].joint.subspace());
-            m[(i, i)] = self.bodies[i].joint.project(f) + self.armature[i];
+            let mut f = ic[i].mul(joints[i].subspace());
+            m[(i, i)] = joints[i].project(f) + self.armature[i];
             let mut j = i;
-            while let Some(p) = self.bodies[j].parent {
+            while let Some(p) = parents[j] {
                 f = x[j].apply_transpose(f);
                 j = p;
-                let v = self.bodies[j].joint.project(f);
+                let v = joints[j].project(f);
                 m[(i, j)] = v;
                 m[(j, i)] = v;
             }
@@ -133,6 +158,24 @@ impl PlanarModel {
     }
 
     fn rnea(&self, x: &[Xform; NQ], qd: &QVec, qdd: &QVec, gravity: f64) -> QVec {
+        if self.is_a1_tree() {
+            self.rnea_on(x, qd, qdd, gravity, &A1_JOINTS, &A1_PARENTS)
+        } else {
+            self.rnea_on(x, qd, qdd, gravity, &self.joints(), &self.parents())
+        }
+    }
+
+    /// RNEA on the topology `joints`/`parents` (see [`Self::crba_on`]).
+    #[inline(always)]
+    fn rnea_on(
+        &self,
+        x: &[Xform; NQ],
+        qd: &QVec,
+        qdd: &QVec,
+        gravity: f64,
+        joints: &[Joint; NQ],
+        parents: &[Option<usize>; NQ],
+    ) -> QVec {
         // Gravity enters as an upward acceleration of the world (Featherstone's
         // a₀ = −a_g), so no body needs a separate weight term.
         let world_acc = Motion::new(0.0, 0.0, gravity);
@@ -140,23 +183,21 @@ impl PlanarModel {
         let mut a = [Motion::ZERO; NQ];
         let mut f = [Force::ZERO; NQ];
         for i in 0..NQ {
-            let b = &self.bodies[i];
-            let s = b.joint.subspace();
-            let (vp, ap) = match b.parent {
+            let s = joints[i].subspace();
+            let (vp, ap) = match parents[i] {
                 Some(p) => (v[p], a[p]),
                 None => (Motion::ZERO, world_acc),
             };
             let vj = s.scale(qd[i]);
             v[i] = x[i].apply(vp) + vj;
             a[i] = x[i].apply(ap) + s.scale(qdd[i]) + v[i].cross_motion(vj);
-            let inertia = &b.inertia;
+            let inertia = &self.bodies[i].inertia;
             f[i] = inertia.mul(a[i]) + v[i].cross_force(inertia.mul(v[i]));
         }
         let mut tau = QVec::zeros();
         for i in (0..NQ).rev() {
-            let b = &self.bodies[i];
-            tau[i] = b.joint.project(f[i]) + self.armature[i] * qdd[i];
-            if let Some(p) = b.parent {
+            tau[i] = joints[i].project(f[i]) + self.armature[i] * qdd[i];
+            if let Some(p) = parents[i] {
                 let fp = x[i].apply_transpose(f[i]);
                 f[p] += fp;
             }
@@ -250,6 +291,74 @@ mod tests {
             QVec::from([0.05, 0.3, 0.1, 0.8, -1.6, 1.0, -1.9]),
             QVec::from([0.3, -0.2, 0.5, 1.0, -2.0, -0.5, 1.5]),
         )
+    }
+
+    /// The compile-time topology (unrolled) and the one read from the bodies at run time give
+    /// the same bits: same operations in the same order, only the branches differ.
+    #[test]
+    fn compile_time_topology_is_bit_identical_to_run_time_topology() {
+        use core::hint::black_box;
+        let m = PlanarModel::nominal();
+        assert!(m.is_a1_tree());
+        let (joints, parents) = (black_box(m.joints()), black_box(m.parents()));
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut r = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
+        };
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for _ in 0..200 {
+            let q = QVec::from_fn(|_, _| r());
+            let qd = QVec::from_fn(|_, _| 4.0 * r());
+            let qdd = QVec::from_fn(|_, _| 10.0 * r());
+            let x = m.joint_xforms(&q);
+            let xr = m.joint_xforms_on(&q, &joints);
+            assert_eq!(x, xr);
+            let a = m.crba(&x);
+            let b = m.crba_on(&x, &joints, &parents);
+            assert_eq!(bits(a.as_slice()), bits(b.as_slice()));
+            let a = m.rnea(&x, &qd, &qdd, m.gravity_m_s2);
+            let b = m.rnea_on(&x, &qd, &qdd, m.gravity_m_s2, &joints, &parents);
+            assert_eq!(bits(a.as_slice()), bits(b.as_slice()));
+            let a = m.rnea(&x, &qd, &QVec::zeros(), m.gravity_m_s2);
+            let b = m.rnea_on(&x, &qd, &QVec::zeros(), m.gravity_m_s2, &joints, &parents);
+            assert_eq!(bits(a.as_slice()), bits(b.as_slice()));
+            let (pa, pb) = (
+                Poses::from_xforms(&m, &q, &x),
+                Poses::from_xforms_on(&q, &x, &joints, &parents),
+            );
+            let flat = |p: &Poses| {
+                let mut v = p.angle.to_vec();
+                for i in 0..NQ {
+                    v.extend([p.cos_sin[i].0, p.cos_sin[i].1, p.origin[i].x, p.origin[i].y]);
+                }
+                v
+            };
+            assert_eq!(bits(&flat(&pa)), bits(&flat(&pb)));
+            let (ta, tb) = (
+                Twists::new(&m, &pa, &qd),
+                Twists::new_on(&pa, &qd, &joints, &parents),
+            );
+            for i in 0..NQ {
+                assert_eq!(ta.omega[i].to_bits(), tb.omega[i].to_bits());
+                assert_eq!(
+                    bits(ta.origin_vel[i].as_slice()),
+                    bits(tb.origin_vel[i].as_slice())
+                );
+                assert_eq!(
+                    bits(ta.origin_bias_acc[i].as_slice()),
+                    bits(tb.origin_bias_acc[i].as_slice())
+                );
+            }
+            let p = Vector2::new(r(), r());
+            for b in 0..NQ {
+                let ja = pa.point_jacobian(&m, b, p);
+                let jb = pa.point_jacobian_on(b, p, &joints, &parents);
+                assert_eq!(bits(ja.as_slice()), bits(jb.as_slice()));
+            }
+        }
     }
 
     #[test]

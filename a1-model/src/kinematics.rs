@@ -9,7 +9,7 @@
 
 use nalgebra::{SMatrix, Vector2};
 
-use crate::model::{body, Joint, Leg, PlanarModel, QVec, NQ};
+use crate::model::{body, Joint, Leg, PlanarModel, QVec, A1_JOINTS, A1_PARENTS, NQ};
 use crate::planar::{rotate, y_cross, Xform};
 
 /// 2×7 Jacobian of a world point's x–z velocity.
@@ -36,11 +36,27 @@ impl Poses {
     /// (no trigonometry: absolute orientations are composed from the joint
     /// rotations, `R(a)R(b) = R(a + b)`).
     pub fn from_xforms(model: &PlanarModel, q: &QVec, x: &[Xform; NQ]) -> Self {
+        if model.is_a1_tree() {
+            Self::from_xforms_on(q, x, &A1_JOINTS, &A1_PARENTS)
+        } else {
+            Self::from_xforms_on(q, x, &model.joints(), &model.parents())
+        }
+    }
+
+    /// [`Self::from_xforms`] on the topology `joints`/`parents` (the model's own or the
+    /// same as constants, see `PlanarModel::is_a1_tree`).
+    #[inline(always)]
+    pub(crate) fn from_xforms_on(
+        q: &QVec,
+        x: &[Xform; NQ],
+        joints: &[Joint; NQ],
+        parents: &[Option<usize>; NQ],
+    ) -> Self {
         let mut angle = [0.0; NQ];
         let mut cos_sin = [(1.0, 0.0); NQ];
         let mut origin = [Vector2::zeros(); NQ];
-        for (i, b) in model.bodies.iter().enumerate() {
-            let (pa, (pc, ps), po) = match b.parent {
+        for i in 0..NQ {
+            let (pa, (pc, ps), po) = match parents[i] {
                 Some(p) => (angle[p], cos_sin[p], origin[p]),
                 None => (0.0, (1.0, 0.0), Vector2::zeros()),
             };
@@ -49,7 +65,7 @@ impl Poses {
             origin[i] = po + rotate(pc, ps, Vector2::new(x[i].px, x[i].pz));
             let (jc, js) = (x[i].c, x[i].s);
             cos_sin[i] = (pc * jc - ps * js, ps * jc + pc * js);
-            angle[i] = match b.joint {
+            angle[i] = match joints[i] {
                 Joint::Ry => pa + q[i],
                 _ => pa,
             };
@@ -70,15 +86,29 @@ impl Poses {
 
     /// Jacobian of the world point `p` rigidly attached to body `b`.
     pub fn point_jacobian(&self, model: &PlanarModel, b: usize, p: Vector2<f64>) -> PointJacobian {
+        if model.is_a1_tree() {
+            self.point_jacobian_on(b, p, &A1_JOINTS, &A1_PARENTS)
+        } else {
+            self.point_jacobian_on(b, p, &model.joints(), &model.parents())
+        }
+    }
+
+    #[inline(always)]
+    pub(crate) fn point_jacobian_on(
+        &self,
+        b: usize,
+        p: Vector2<f64>,
+        joints: &[Joint; NQ],
+        parents: &[Option<usize>; NQ],
+    ) -> PointJacobian {
         let mut j = PointJacobian::zeros();
         let mut k = Some(b);
         while let Some(i) = k {
-            let body = &model.bodies[i];
-            let col = match body.joint {
+            let col = match joints[i] {
                 Joint::Ry => y_cross(p - self.origin[i]),
                 Joint::Px | Joint::Pz => {
-                    let (c, s) = body.parent.map_or((1.0, 0.0), |pa| self.cos_sin[pa]);
-                    let axis = if body.joint == Joint::Px {
+                    let (c, s) = parents[i].map_or((1.0, 0.0), |pa| self.cos_sin[pa]);
+                    let axis = if joints[i] == Joint::Px {
                         Vector2::new(1.0, 0.0)
                     } else {
                         Vector2::new(0.0, 1.0)
@@ -88,7 +118,7 @@ impl Poses {
             };
             j[(0, i)] = col.x;
             j[(1, i)] = col.y;
-            k = body.parent;
+            k = parents[i];
         }
         j
     }
@@ -134,11 +164,26 @@ pub struct Twists {
 impl Twists {
     /// Velocity kinematics on top of `poses`.
     pub fn new(model: &PlanarModel, poses: &Poses, qd: &QVec) -> Self {
+        if model.is_a1_tree() {
+            Self::new_on(poses, qd, &A1_JOINTS, &A1_PARENTS)
+        } else {
+            Self::new_on(poses, qd, &model.joints(), &model.parents())
+        }
+    }
+
+    /// [`Self::new`] on the topology `joints`/`parents`.
+    #[inline(always)]
+    pub(crate) fn new_on(
+        poses: &Poses,
+        qd: &QVec,
+        joints: &[Joint; NQ],
+        parents: &[Option<usize>; NQ],
+    ) -> Self {
         let mut omega = [0.0; NQ];
         let mut origin_vel = [Vector2::zeros(); NQ];
         let mut origin_bias_acc = [Vector2::zeros(); NQ];
-        for (i, b) in model.bodies.iter().enumerate() {
-            let (pw, (pc, ps), po, pv, pa) = match b.parent {
+        for i in 0..NQ {
+            let (pw, (pc, ps), po, pv, pa) = match parents[i] {
                 Some(p) => (
                     omega[p],
                     poses.cos_sin[p],
@@ -156,7 +201,7 @@ impl Twists {
             };
             let r = poses.origin[i] - po;
             let transport = pw * y_cross(r);
-            match b.joint {
+            match joints[i] {
                 Joint::Ry => {
                     omega[i] = pw + qd[i];
                     origin_vel[i] = pv + transport;
@@ -164,7 +209,7 @@ impl Twists {
                     origin_bias_acc[i] = pa + pw * y_cross(origin_vel[i] - pv);
                 }
                 Joint::Px | Joint::Pz => {
-                    let axis = if b.joint == Joint::Px {
+                    let axis = if joints[i] == Joint::Px {
                         Vector2::new(1.0, 0.0)
                     } else {
                         Vector2::new(0.0, 1.0)

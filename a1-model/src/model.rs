@@ -196,6 +196,29 @@ pub struct Geometry {
     pub trunk_half_extents_m: Vector2<f64>,
 }
 
+/// Joint types of the tree [`PlanarModel`]'s constructors build (`PX → PZ → RY` base, two
+/// `RY → RY` legs on the trunk).
+pub(crate) const A1_JOINTS: [Joint; NQ] = [
+    Joint::Px,
+    Joint::Pz,
+    Joint::Ry,
+    Joint::Ry,
+    Joint::Ry,
+    Joint::Ry,
+    Joint::Ry,
+];
+
+/// Parents of the bodies of that tree.
+pub(crate) const A1_PARENTS: [Option<usize>; NQ] = [
+    None,
+    Some(body::BASE_X),
+    Some(body::BASE_Z),
+    Some(body::TRUNK),
+    Some(body::FRONT_THIGH),
+    Some(body::TRUNK),
+    Some(body::REAR_THIGH),
+];
+
 /// The planar rigid-body model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlanarModel {
@@ -283,6 +306,31 @@ impl PlanarModel {
                 ),
             },
         }
+    }
+
+    /// Whether the tree's topology (joint types and parents) is the one the constructors
+    /// build. The recursive algorithms then run on the compile-time topology
+    /// [`A1_JOINTS`]/[`A1_PARENTS`] (unrolled, no branches on joint types): the same
+    /// floating-point operations in the same order as on a topology read at run time, so
+    /// bit-identical results, only faster. A hand-edited tree takes the run-time path.
+    #[inline]
+    pub(crate) fn is_a1_tree(&self) -> bool {
+        self.bodies
+            .iter()
+            .zip(A1_JOINTS.iter().zip(A1_PARENTS.iter()))
+            .all(|(b, (j, p))| b.joint == *j && b.parent == *p)
+    }
+
+    /// Joint types read from [`Self::bodies`].
+    #[inline]
+    pub(crate) fn joints(&self) -> [Joint; NQ] {
+        core::array::from_fn(|i| self.bodies[i].joint)
+    }
+
+    /// Parents read from [`Self::bodies`].
+    #[inline]
+    pub(crate) fn parents(&self) -> [Option<usize>; NQ] {
+        core::array::from_fn(|i| self.bodies[i].parent)
     }
 
     /// Total mass of the model (kg).

@@ -1,6 +1,7 @@
 //! The plant's output signals, as the FMU will publish them.
 
-use a1_model::{idx, FootState, Leg, Poses, Twists, NJ};
+use a1_model::{idx, Leg, PlanarModel, Poses, Twists, NJ};
+use nalgebra::Vector2;
 
 use crate::noise::{Channel, SensorNoise};
 use crate::plant::Plant;
@@ -76,15 +77,15 @@ impl Plant {
         let last = self.last_substep();
         let poses = Poses::new(model, &st.q);
         let twists = Twists::new(model, &poses, &st.qd);
-        let c = a1_model::Centroidal::new(model, &poses, &twists, &st.qd);
+        let (com, com_vel) = com_and_velocity(model, &poses, &twists);
         let mut o = PlantOutputs {
             time_s: self.time_s(),
             base_position_m: [st.q[idx::X], st.q[idx::Z]],
             base_pitch_rad: st.q[idx::PITCH],
             base_velocity_m_s: [st.qd[idx::X], st.qd[idx::Z]],
             base_pitch_rate_rad_s: st.qd[idx::PITCH],
-            com_m: [c.com_m.x, c.com_m.y],
-            com_velocity_m_s: [c.com_vel_m_s.x, c.com_vel_m_s.y],
+            com_m: [com.x, com.y],
+            com_velocity_m_s: [com_vel.x, com_vel.y],
             collision: self.collision_in_last_step(),
             fallen: st.fallen,
             max_penetration_m: self.max_penetration_in_last_step_m(),
@@ -97,9 +98,11 @@ impl Plant {
         }
         for leg in Leg::ALL {
             let l = leg.index();
-            let f = FootState::new(model, &poses, &twists, leg);
-            o.foot_positions_m[l] = [f.position.x, f.position.y];
-            o.foot_velocities_m_s[l] = [f.velocity.x, f.velocity.y];
+            // Position and velocity as `FootState` computes them, without its Jacobian.
+            let p = poses.foot(model, leg);
+            let v = twists.point_velocity(&poses, leg.calf_body(), p);
+            o.foot_positions_m[l] = [p.x, p.y];
+            o.foot_velocities_m_s[l] = [v.x, v.y];
             o.foot_contact[l] = last.foot_contact[l];
             o.foot_forces_n[l] = [last.foot_force_n[l].x, last.foot_force_n[l].y];
             o.foot_stone_index[l] = last.foot_stone[l].map_or(-1, i32::from);
@@ -122,6 +125,30 @@ impl Plant {
     }
 }
 
+/// Whole-body CoM and its velocity: the same operations, in the same order, as
+/// [`a1_model::Centroidal::new`] (so the same bits) without its energies and angular momentum.
+fn com_and_velocity(
+    model: &PlanarModel,
+    poses: &Poses,
+    twists: &Twists,
+) -> (Vector2<f64>, Vector2<f64>) {
+    let mut mass = 0.0;
+    let mut first_moment = Vector2::zeros();
+    let mut momentum = Vector2::zeros();
+    for (b, body) in model.bodies.iter().enumerate() {
+        let m = body.inertia.m;
+        if m <= 0.0 {
+            continue;
+        }
+        let c = poses.body_com(model, b);
+        let v = twists.point_velocity(poses, b, c);
+        mass += m;
+        first_moment += m * c;
+        momentum += m * v;
+    }
+    (first_moment / mass, momentum / mass)
+}
+
 /// The sensor noise of internal step `step` on the outputs a robot's encoders and IMU report;
 /// the base pose and the contact signals stay exact (a test bench's truth).
 fn add_noise(o: &mut PlantOutputs, noise: &SensorNoise, step: u64) {
@@ -136,5 +163,24 @@ fn add_noise(o: &mut PlantOutputs, noise: &SensorNoise, step: u64) {
     for a in 0..2 {
         o.imu.accel_body_m_s2[a] +=
             noise.accel_std_m_s2 * noise.normal(step, Channel::Accel(a as u8));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use a1_model::QVec;
+
+    #[test]
+    fn com_outputs_are_the_bits_of_centroidal() {
+        let model = PlanarModel::nominal();
+        let q = QVec::from([0.1, 0.32, 0.2, 0.7, -1.5, 1.1, -2.0]);
+        let qd = QVec::from([0.4, -0.3, 1.2, -2.0, 3.5, 1.5, -0.7]);
+        let poses = Poses::new(&model, &q);
+        let twists = Twists::new(&model, &poses, &qd);
+        let c = a1_model::Centroidal::new(&model, &poses, &twists, &qd);
+        let (com, vel) = com_and_velocity(&model, &poses, &twists);
+        assert_eq!(com, c.com_m);
+        assert_eq!(vel, c.com_vel_m_s);
     }
 }

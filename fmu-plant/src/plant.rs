@@ -563,6 +563,13 @@ impl Plant {
         let poses = Poses::from_xforms(model, &st.q, &xforms);
         let twists = Twists::new(model, &poses, &st.qd);
         let (mass, bias) = model.mass_matrix_and_bias_from(&xforms, &st.qd);
+        // Factorised first: the factorisation is a chain of dependent square roots and
+        // divisions, and the force evaluation below does not depend on it, so the processor
+        // overlaps the two (same operations, same results, less waiting).
+        let factor = cholesky_factor(&mass).ok_or(PlantError::Dynamics {
+            time_s,
+            source: DynamicsError::MassMatrixNotPositiveDefinite,
+        })?;
         let mut rep = SubstepReport::default();
         let mut gf = QVec::zeros();
 
@@ -685,10 +692,6 @@ impl Plant {
         }
 
         // Dynamics and symplectic Euler.
-        let factor = cholesky_factor(&mass).ok_or(PlantError::Dynamics {
-            time_s,
-            source: DynamicsError::MassMatrixNotPositiveDefinite,
-        })?;
         let mut qdd = solve_factored(&factor, &(gf - bias));
         let tc = planar_torque_from_motor(cfg.params.drivetrain.coulomb_friction_n_m);
         if tc > 0.0 {
