@@ -15,14 +15,24 @@ pub struct Imu {
     pub pitch_rate_rad_s: f64,
     /// Specific force at the trunk origin in trunk coordinates `(x, z)`, as an
     /// accelerometer reads it: `Rᵀ (a − g)`; `(0, +9.81)` at rest and level (m/s²).
+    ///
+    /// It is the **mean over the last 1 ms** ([`crate::plant::IMU_WINDOW_S`], the 10
+    /// internal steps before the communication point at the default 0.1 ms step), each
+    /// internal step's specific force taken in the trunk frame of that step: what an IMU
+    /// whose accelerometer oversamples and averages (its anti-aliasing filter) reports at
+    /// 1 kHz. The last internal step's value alone would alias the contact spikes of a
+    /// touchdown (a 0.1 ms sample of a force that lasts a few ms), which a 1 kHz estimator
+    /// then integrates into a velocity jump. The window is counted in internal steps, so the
+    /// output does not depend on the communication step; before the first step it is the
+    /// initial state's instantaneous value.
     pub accel_body_m_s2: [f64; 2],
 }
 
 /// All outputs at the current communication point.
 ///
 /// Positions and velocities are of the current state; contact forces, contact
-/// flags, the stone index, the accelerometer and the applied torques are those
-/// of the last internal step (what the plant actually did to reach this state),
+/// flags, the stone index and the applied torques are those of the last internal
+/// step, the accelerometer the mean over the last 1 ms ([`Imu::accel_body_m_s2`]) (what the plant actually did to reach this state),
 /// so they are not a feed-through of the inputs.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlantOutputs {
@@ -107,15 +117,17 @@ impl Plant {
             o.foot_forces_n[l] = [last.foot_force_n[l].x, last.foot_force_n[l].y];
             o.foot_stone_index[l] = last.foot_stone[l].map_or(-1, i32::from);
         }
-        let (c_th, s_th) = poses.cos_sin[a1_model::body::TRUNK];
-        let g = model.gravity_m_s2;
-        // Specific force a − g with g = (0, −g): (a_x, a_z + g), rotated into
-        // the trunk frame by Rᵀ = [[c, −s], [s, c]].
-        let (fx, fz) = (last.qdd[idx::X], last.qdd[idx::Z] + g);
+        let accel_body_m_s2 = self.imu_mean_specific_force().unwrap_or_else(|| {
+            // Before the first step: the initial probe's specific force a − g with
+            // g = (0, −g), (a_x, a_z + g), rotated into the trunk frame by Rᵀ = [[c, −s], [s, c]].
+            let (c_th, s_th) = poses.cos_sin[a1_model::body::TRUNK];
+            let (fx, fz) = (last.qdd[idx::X], last.qdd[idx::Z] + model.gravity_m_s2);
+            [c_th * fx - s_th * fz, s_th * fx + c_th * fz]
+        });
         o.imu = Imu {
             pitch_rad: st.q[idx::PITCH],
             pitch_rate_rad_s: st.qd[idx::PITCH],
-            accel_body_m_s2: [c_th * fx - s_th * fz, s_th * fx + c_th * fz],
+            accel_body_m_s2,
         };
         let noise = &self.config().sensor_noise;
         if noise.is_on() {
@@ -182,5 +194,41 @@ mod tests {
         let (com, vel) = com_and_velocity(&model, &poses, &twists);
         assert_eq!(com, c.com_m);
         assert_eq!(vel, c.com_vel_m_s);
+    }
+
+    /// The accelerometer is the mean of the last 10 internal steps' specific forces, each in
+    /// the trunk frame of its step, also across a touchdown (where the last step's value
+    /// alone is the contact spike's sample).
+    #[test]
+    fn accelerometer_is_the_mean_over_the_last_millisecond() {
+        use crate::{InitialPose, PlantConfig};
+        let mut cfg = PlantConfig::default();
+        cfg.initial = InitialPose {
+            foot_clearance_m: 0.02,
+            ..InitialPose::default()
+        };
+        let mut p = Plant::new(cfg).expect("valid");
+        assert_eq!(p.imu_window(), 10);
+        let g = p.model().gravity_m_s2;
+        let mut samples = Vec::new();
+        let mut touched = false;
+        for _ in 0..1500 {
+            let pitch = p.state().q[idx::PITCH];
+            p.do_step(1e-4, &[0.0; 4]).expect("stable");
+            let a = p.last_substep().qdd;
+            let (s, c) = pitch.sin_cos();
+            let (fx, fz) = (a[idx::X], a[idx::Z] + g);
+            samples.push([c * fx - s * fz, s * fx + c * fz]);
+            touched |= p.outputs().foot_contact.iter().any(|&c| c);
+            if touched && samples.len() % 10 == 3 {
+                let window = &samples[samples.len() - 10..];
+                let mean = [0, 1].map(|k| window.iter().map(|v| v[k]).sum::<f64>() / 10.0);
+                let got = p.outputs().imu.accel_body_m_s2;
+                for k in 0..2 {
+                    assert!((got[k] - mean[k]).abs() < 1e-9 * (1.0 + mean[k].abs()));
+                }
+            }
+        }
+        assert!(touched);
     }
 }

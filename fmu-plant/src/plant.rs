@@ -372,7 +372,21 @@ pub struct PlantState {
     /// Latched: the robot has fallen (see [`crate::outputs::PlantOutputs::fallen`]).
     pub fallen: bool,
     pub(crate) anchors: [[Anchor; MAX_SPHERE_CONTACTS]; N_POINTS],
+    /// The accelerometer's oversampling: the trunk-frame specific force of each of the last
+    /// [`Plant::imu_window`] internal steps, step `substeps` in slot `substeps % window`.
+    pub(crate) accel_window: [[f64; 2]; IMU_WINDOW_CAPACITY],
+    /// How many slots of [`Self::accel_window`] hold a step (saturates at the window).
+    pub(crate) accel_count: u32,
+    /// The slot of the next step, `substeps % window` (kept as a counter: no division).
+    pub(crate) accel_slot: u32,
 }
+
+/// Most internal steps the accelerometer output averages (its window is 1 ms, so this is
+/// reached only with an internal step below 1/32 ms).
+pub const IMU_WINDOW_CAPACITY: usize = 32;
+
+/// The accelerometer output's averaging window (s): an IMU's anti-aliasing filter.
+pub const IMU_WINDOW_S: f64 = 1.0e-3;
 
 /// What happened during one internal step (evaluated at its start state).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -410,6 +424,8 @@ pub struct Plant {
     pub(crate) last: SubstepReport,
     pub(crate) step_collision: bool,
     pub(crate) step_max_penetration_m: f64,
+    /// [`Plant::imu_window`], fixed by the configuration.
+    imu_window: usize,
 }
 
 impl Plant {
@@ -424,6 +440,9 @@ impl Plant {
             substeps: 0,
             fallen: false,
             anchors: [[Anchor::default(); MAX_SPHERE_CONTACTS]; N_POINTS],
+            accel_window: [[0.0; 2]; IMU_WINDOW_CAPACITY],
+            accel_count: 0,
+            accel_slot: 0,
         };
         let mut plant = Self {
             config,
@@ -434,6 +453,7 @@ impl Plant {
             last: SubstepReport::default(),
             step_collision: false,
             step_max_penetration_m: 0.0,
+            imu_window: imu_window(config.internal_step_s),
         };
         plant.probe()?;
         Ok(plant)
@@ -470,6 +490,8 @@ impl Plant {
         self.state.qd = *qd;
         self.state.fallen = false;
         self.state.anchors = [[Anchor::default(); MAX_SPHERE_CONTACTS]; N_POINTS];
+        self.state.accel_window = [[0.0; 2]; IMU_WINDOW_CAPACITY];
+        self.state.accel_count = 0;
         if let Err(e) = self.probe() {
             self.state = previous;
             return Err(e);
@@ -701,6 +723,20 @@ impl Plant {
         let qd_new = st.qd + qdd * dt;
         let q_new = st.q + qd_new * dt;
 
+        // The accelerometer's sample of this step: specific force a − g with g = (0, −g),
+        // (a_x, a_z + g), in the trunk frame of the step's start, Rᵀ = [[c, −s], [s, c]].
+        // Bookkeeping only: nothing integrated reads it.
+        let window = self.imu_window as u32;
+        let (c_th, s_th) = poses.cos_sin[body::TRUNK];
+        let (fx, fz) = (qdd[idx::X], qdd[idx::Z] + model.gravity_m_s2);
+        st.accel_window[st.accel_slot as usize] = [c_th * fx - s_th * fz, s_th * fx + c_th * fz];
+        st.accel_slot = if st.accel_slot + 1 >= window {
+            0
+        } else {
+            st.accel_slot + 1
+        };
+        st.accel_count = (st.accel_count + 1).min(window);
+
         st.q = q_new;
         st.qd = qd_new;
         st.substeps += 1;
@@ -710,6 +746,31 @@ impl Plant {
             || st.q[idx::Z] < cfg.terrain.lowest_top_z_m()
             || pitch.abs() > core::f64::consts::FRAC_PI_2;
         Ok(rep)
+    }
+
+    /// Internal steps the accelerometer output averages: [`IMU_WINDOW_S`] of them (10 at the
+    /// default 0.1 ms), at least 1, at most [`IMU_WINDOW_CAPACITY`].
+    pub fn imu_window(&self) -> usize {
+        self.imu_window
+    }
+
+    /// The accelerometer: the mean trunk-frame specific force over the last
+    /// [`Self::imu_window`] internal steps (fewer right after the start, a reset or
+    /// [`Self::set_state`]), or, before any step, the one the initial probe evaluated.
+    pub(crate) fn imu_mean_specific_force(&self) -> Option<[f64; 2]> {
+        let st = &self.state;
+        if st.accel_count == 0 {
+            return None;
+        }
+        // Summed over the slots in index order: the slots' contents at a given time do not
+        // depend on the communication step, so neither do the bits of the mean.
+        let mut sum = [0.0; 2];
+        for a in &st.accel_window[..self.imu_window()] {
+            sum[0] += a[0];
+            sum[1] += a[1];
+        }
+        let n = f64::from(st.accel_count);
+        Some([sum[0] / n, sum[1] / n])
     }
 
     /// Configuration in use.
@@ -844,6 +905,18 @@ impl EnergyBreakdown {
             + self.contact_elastic_j
             + self.anchor_elastic_j
             + self.joint_stop_elastic_j
+    }
+}
+
+/// [`IMU_WINDOW_S`] in internal steps of `dt_s`, within `1..=IMU_WINDOW_CAPACITY`.
+fn imu_window(dt_s: f64) -> usize {
+    let n = (IMU_WINDOW_S / dt_s).round();
+    if n >= IMU_WINDOW_CAPACITY as f64 {
+        IMU_WINDOW_CAPACITY
+    } else if n >= 1.0 {
+        n as usize
+    } else {
+        1
     }
 }
 

@@ -7,7 +7,7 @@ use fmi2::export::{DecodeError, Decoder, Encoder};
 use nalgebra::Vector2;
 
 use crate::collide::{Feature, MAX_SPHERE_CONTACTS};
-use crate::plant::{Anchor, N_POINTS};
+use crate::plant::{Anchor, IMU_WINDOW_CAPACITY, N_POINTS};
 use crate::Plant;
 
 fn put_feature(out: &mut Encoder, f: Option<Feature>) {
@@ -84,6 +84,10 @@ pub fn serialize(plant: &Plant, out: &mut Encoder) {
     out.bool(last.floor_contact);
     out.bool(plant.step_collision);
     out.f64(plant.step_max_penetration_m);
+    out.u64(u64::from(st.accel_count));
+    for a in &st.accel_window {
+        put_slice(out, a);
+    }
 }
 
 /// Reads what [`serialize`] wrote into `plant` (built from the same parameters).
@@ -122,12 +126,20 @@ pub fn deserialize(plant: &mut Plant, input: &mut Decoder<'_>) -> Result<(), Dec
     last.floor_contact = input.bool()?;
     let step_collision = input.bool()?;
     let step_max_penetration_m = input.f64()?;
+    let accel_count = u32::try_from(input.u64()?).unwrap_or(u32::MAX);
+    let mut accel_window = [[0.0; 2]; IMU_WINDOW_CAPACITY];
+    for a in &mut accel_window {
+        get_slice(input, a)?;
+    }
     // Commit only once everything decoded: a truncated state leaves the plant untouched.
     plant.state.q = q;
     plant.state.qd = qd;
     plant.state.substeps = substeps;
     plant.state.fallen = fallen;
     plant.state.anchors = anchors;
+    plant.state.accel_count = accel_count.min(plant.imu_window() as u32);
+    plant.state.accel_slot = (substeps % plant.imu_window() as u64) as u32;
+    plant.state.accel_window = accel_window;
     plant.last = last;
     plant.step_collision = step_collision;
     plant.step_max_penetration_m = step_max_penetration_m;
