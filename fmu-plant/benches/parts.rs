@@ -1,6 +1,6 @@
 //! The plant's internal step taken apart: each stage of `Plant::substep` timed
 //! alone on the state of a standing robot, the output assembly, and a whole
-//! communication step in thread CPU time. This is the per-part profile behind
+//! communication step, all in thread CPU time. This is the per-part profile behind
 //! the "Speed and cost curves" section of the README.
 //!
 //! Run with `cargo bench -p fmu-plant --bench parts`.
@@ -44,37 +44,37 @@ fn bench(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("substep parts");
     g.bench_function("joint_xforms (sin_cos)", |b| {
-        b.iter(|| model.joint_xforms(black_box(&q)))
+        b.iter_custom(|n| cpu::cpu_iter(n, || model.joint_xforms(black_box(&q))))
     });
     let x = model.joint_xforms(&q);
     g.bench_function("Poses::from_xforms", |b| {
-        b.iter(|| Poses::from_xforms(&model, black_box(&q), black_box(&x)))
+        b.iter_custom(|n| cpu::cpu_iter(n, || Poses::from_xforms(&model, black_box(&q), black_box(&x))))
     });
     let poses = Poses::from_xforms(&model, &q, &x);
     g.bench_function("Twists::new", |b| {
-        b.iter(|| Twists::new(&model, black_box(&poses), black_box(&qd)))
+        b.iter_custom(|n| cpu::cpu_iter(n, || Twists::new(&model, black_box(&poses), black_box(&qd))))
     });
     g.bench_function("mass matrix (CRBA) + bias (RNEA)", |b| {
-        b.iter(|| model.mass_matrix_and_bias_from(black_box(&x), black_box(&qd)))
+        b.iter_custom(|n| cpu::cpu_iter(n, || model.mass_matrix_and_bias_from(black_box(&x), black_box(&qd))))
     });
     let (m, h) = model.mass_matrix_and_bias_from(&x, &qd);
     g.bench_function("Cholesky factor + solve", |b| {
-        b.iter(|| {
+        b.iter_custom(|n| cpu::cpu_iter(n, || {
             let l = cholesky_factor(black_box(&m)).expect("spd");
             solve_factored(&l, black_box(&h))
-        })
+        }))
     });
     g.bench_function("sphere_contacts, all 10 points", |b| {
-        b.iter(|| {
-            let mut n = 0;
+        b.iter_custom(|n| cpu::cpu_iter(n, || {
+            let mut count = 0;
             for cp in &points {
                 let center = poses.point(cp.body, cp.local_m);
-                n += sphere_contacts(black_box(&terrain), center, cp.radius_m)
+                count += sphere_contacts(black_box(&terrain), center, cp.radius_m)
                     .iter()
                     .count();
             }
-            n
-        })
+            count
+        }))
     });
     let foot = &points[0];
     let center = poses.point(foot.body, foot.local_m);
@@ -84,13 +84,13 @@ fn bench(c: &mut Criterion) {
         .copied()
         .expect("standing foot touches");
     g.bench_function("point_jacobian (one contact)", |b| {
-        b.iter(|| {
+        b.iter_custom(|n| cpu::cpu_iter(n, || {
             let f = nalgebra::Vector2::new(1.0, 100.0);
             let j = poses.point_jacobian(&model, foot.body, black_box(contact.point));
             QVec::zeros() + j.transpose() * f
-        })
+        }))
     });
-    g.bench_function("outputs()", |b| b.iter(|| black_box(&plant).outputs()));
+    g.bench_function("outputs()", |b| b.iter_custom(|n| cpu::cpu_iter(n, || black_box(&plant).outputs())));
     g.finish();
 
     // A whole communication step, each from a clone of the standing state (a
