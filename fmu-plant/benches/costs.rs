@@ -56,8 +56,7 @@ fn bench(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("plant do_step 1 ms vs feet on the ground (8 stones)");
     let terrain = stones(8);
-    // 0: 5 cm above the stone, falling; 2: pitched nose down so only the
-    // front feet touch; 4: standing.
+    // 0: 5 cm above the stone, falling; 2: only the front feet touch; 4: standing.
     let flight = {
         let mut cfg = PlantConfig::on(terrain);
         cfg.initial = InitialPose {
@@ -66,17 +65,17 @@ fn bench(c: &mut Criterion) {
         };
         Plant::new(cfg).expect("valid")
     };
+    let standing = settled(PlantConfig::on(terrain));
+    // The settled stance with the rear knee folded by 0.6 rad: rear feet lifted,
+    // front feet still compressed on the stone.
     let front_only = {
-        let mut cfg = PlantConfig::on(terrain);
-        cfg.initial = InitialPose {
-            pitch_rad: 0.15,
-            ..InitialPose::default()
-        };
-        let mut p = Plant::new(cfg).expect("valid");
-        p.do_step(1e-3, &tau).expect("valid");
+        let mut p = standing.clone();
+        let (q, qd) = (p.state().q, p.state().qd);
+        let mut q = q;
+        q[a1_model::idx::REAR_KNEE] -= 0.6;
+        p.set_state(&q, &qd).expect("finite");
         p
     };
-    let standing = settled(PlantConfig::on(terrain));
     for (feet, p) in [(0, &flight), (2, &front_only), (4, &standing)] {
         let contact = p.outputs().foot_contact;
         let n = 2 * contact.iter().filter(|&&c| c).count();
