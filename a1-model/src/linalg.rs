@@ -37,7 +37,10 @@ pub fn cholesky_factor(m: &QMat) -> Option<[[f64; NQ]; NQ]> {
     Some(l)
 }
 
-const _: () = assert!(NQ == 7, "cholesky_factor and solve_factored are unrolled for NQ = 7");
+const _: () = assert!(
+    NQ == 7,
+    "cholesky_factor and solve_factored are unrolled for NQ = 7"
+);
 
 #[inline(always)]
 fn factor_column<const J: usize>(m: &QMat, l: &mut [[f64; NQ]; NQ]) -> Option<()> {

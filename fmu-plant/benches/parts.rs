@@ -36,7 +36,7 @@ fn standing() -> Plant {
 
 fn bench(c: &mut Criterion) {
     let plant = standing();
-    let model = plant.model().clone();
+    let model = *plant.model();
     let st = *plant.state();
     let (q, qd) = (st.q, st.qd);
     let terrain = plant.config().terrain;
@@ -48,33 +48,47 @@ fn bench(c: &mut Criterion) {
     });
     let x = model.joint_xforms(&q);
     g.bench_function("Poses::from_xforms", |b| {
-        b.iter_custom(|n| cpu::cpu_iter(n, || Poses::from_xforms(&model, black_box(&q), black_box(&x))))
+        b.iter_custom(|n| {
+            cpu::cpu_iter(n, || {
+                Poses::from_xforms(&model, black_box(&q), black_box(&x))
+            })
+        })
     });
     let poses = Poses::from_xforms(&model, &q, &x);
     g.bench_function("Twists::new", |b| {
-        b.iter_custom(|n| cpu::cpu_iter(n, || Twists::new(&model, black_box(&poses), black_box(&qd))))
+        b.iter_custom(|n| {
+            cpu::cpu_iter(n, || Twists::new(&model, black_box(&poses), black_box(&qd)))
+        })
     });
     g.bench_function("mass matrix (CRBA) + bias (RNEA)", |b| {
-        b.iter_custom(|n| cpu::cpu_iter(n, || model.mass_matrix_and_bias_from(black_box(&x), black_box(&qd))))
+        b.iter_custom(|n| {
+            cpu::cpu_iter(n, || {
+                model.mass_matrix_and_bias_from(black_box(&x), black_box(&qd))
+            })
+        })
     });
     let (m, h) = model.mass_matrix_and_bias_from(&x, &qd);
     g.bench_function("Cholesky factor + solve", |b| {
-        b.iter_custom(|n| cpu::cpu_iter(n, || {
-            let l = cholesky_factor(black_box(&m)).expect("spd");
-            solve_factored(&l, black_box(&h))
-        }))
+        b.iter_custom(|n| {
+            cpu::cpu_iter(n, || {
+                let l = cholesky_factor(black_box(&m)).expect("spd");
+                solve_factored(&l, black_box(&h))
+            })
+        })
     });
     g.bench_function("sphere_contacts, all 10 points", |b| {
-        b.iter_custom(|n| cpu::cpu_iter(n, || {
-            let mut count = 0;
-            for cp in &points {
-                let center = poses.point(cp.body, cp.local_m);
-                count += sphere_contacts(black_box(&terrain), center, cp.radius_m)
-                    .iter()
-                    .count();
-            }
-            count
-        }))
+        b.iter_custom(|n| {
+            cpu::cpu_iter(n, || {
+                let mut count = 0;
+                for cp in &points {
+                    let center = poses.point(cp.body, cp.local_m);
+                    count += sphere_contacts(black_box(&terrain), center, cp.radius_m)
+                        .iter()
+                        .count();
+                }
+                count
+            })
+        })
     });
     let foot = &points[0];
     let center = poses.point(foot.body, foot.local_m);
@@ -84,13 +98,17 @@ fn bench(c: &mut Criterion) {
         .copied()
         .expect("standing foot touches");
     g.bench_function("point_jacobian (one contact)", |b| {
-        b.iter_custom(|n| cpu::cpu_iter(n, || {
-            let f = nalgebra::Vector2::new(1.0, 100.0);
-            let j = poses.point_jacobian(&model, foot.body, black_box(contact.point));
-            QVec::zeros() + j.transpose() * f
-        }))
+        b.iter_custom(|n| {
+            cpu::cpu_iter(n, || {
+                let f = nalgebra::Vector2::new(1.0, 100.0);
+                let j = poses.point_jacobian(&model, foot.body, black_box(contact.point));
+                QVec::zeros() + j.transpose() * f
+            })
+        })
     });
-    g.bench_function("outputs()", |b| b.iter_custom(|n| cpu::cpu_iter(n, || black_box(&plant).outputs())));
+    g.bench_function("outputs()", |b| {
+        b.iter_custom(|n| cpu::cpu_iter(n, || black_box(&plant).outputs()))
+    });
     g.finish();
 
     // A whole communication step, each from a clone of the standing state (a

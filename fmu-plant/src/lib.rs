@@ -77,7 +77,7 @@ pub use noise::SensorNoise;
 pub use outputs::{Imu, PlantOutputs};
 pub use plant::{
     initial_configuration, EnergyBreakdown, InitialPose, MotorCommand, Plant, PlantConfig,
-    PlantError, PlantState, SubstepReport, DEFAULT_INTERNAL_STEP_S, IMU_WINDOW_CAPACITY, IMU_WINDOW_S,
-    N_POINTS,
+    PlantError, PlantState, SubstepReport, DEFAULT_INTERNAL_STEP_S, IMU_WINDOW_CAPACITY,
+    IMU_WINDOW_S, N_POINTS,
 };
 pub use terrain::{Stone, Terrain, TerrainError, MAX_STONES};

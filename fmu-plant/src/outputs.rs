@@ -202,10 +202,12 @@ mod tests {
     #[test]
     fn accelerometer_is_the_mean_over_the_last_millisecond() {
         use crate::{InitialPose, PlantConfig};
-        let mut cfg = PlantConfig::default();
-        cfg.initial = InitialPose {
-            foot_clearance_m: 0.02,
-            ..InitialPose::default()
+        let cfg = PlantConfig {
+            initial: InitialPose {
+                foot_clearance_m: 0.02,
+                ..InitialPose::default()
+            },
+            ..PlantConfig::default()
         };
         let mut p = Plant::new(cfg).expect("valid");
         assert_eq!(p.imu_window(), 10);

@@ -38,7 +38,8 @@ pub fn cpu_batched<T: Clone, R>(
     input: &T,
     mut routine: impl FnMut(&mut T) -> R,
 ) -> Duration {
-    const CHUNK: u64 = 256;
+    // Small enough that the clones stay in L1/L2 (a cold clone per step measures the cache).
+    const CHUNK: u64 = 16;
     let mut total = Duration::ZERO;
     let mut left = iters;
     while left > 0 {
