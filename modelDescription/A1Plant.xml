@@ -832,12 +832,12 @@
     </ScalarVariable>
     <!-- 156 -->
     <ScalarVariable name="imu_acc_x" valueReference="149" causality="output" variability="continuous"
-                    description="Accelerometer, trunk frame x (specific force)">
+                    description="Accelerometer, trunk frame x (specific force, mean over the last 1 ms as an oversampling IMU reports it)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 157 -->
     <ScalarVariable name="imu_acc_z" valueReference="150" causality="output" variability="continuous"
-                    description="Accelerometer, trunk frame z (specific force; +9.81 at rest)">
+                    description="Accelerometer, trunk frame z (specific force, mean over the last 1 ms; +9.81 at rest)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 158 -->

@@ -520,8 +520,10 @@ fn run(a: &RunArgs) -> Result<bool> {
         let mut s = plant.sensed()?;
         // The accelerometer as an IMU with internal oversampling reports it: the mean specific
         // force over the millisecond, from the change of the trunk velocity, plus noise. (The
-        // plant's imu_acc_* is the last 0.1 ms substep's value: at a touchdown it samples the
-        // contact spike, which a 1 kHz integration then turns into a velocity jump.)
+        // plant's imu_acc_* is now also a 1 ms mean, of each internal step's value in its own
+        // trunk frame; the emulator keeps this form, with which the bridge was measured. A
+        // single 0.1 ms sample would catch a touchdown's contact spike, which a 1 kHz
+        // integration turns into a velocity jump.)
         let v_now = [plant.real("base_vx")?, plant.real("base_vz")?];
         if physics_from_tick.is_some() {
             let g = a1_model::A1Params::nominal().gravity_m_s2;
