@@ -13,7 +13,7 @@
 mod params;
 mod snapshot;
 
-use fmi2::export::{DecodeError, Decoder, Encoder, InstantiateContext, Model, StepError};
+use fmi2::export::{Decode, DecodeError, Decoder, Encoder, InstantiateContext, Model, StepError};
 
 use crate::{MotorCommand, Plant, PlantOutputs};
 use params::FmuParams;
@@ -108,7 +108,7 @@ impl A1PlantFmu {
     fn rebuild(&mut self) {
         self.plant = self
             .params
-            .to_config()
+            .plant_config()
             .and_then(|c| Plant::new(c).map_err(|e| params::plant_error(&e)));
         if let Ok(p) = &self.plant {
             self.out = p.outputs();
@@ -167,7 +167,7 @@ impl Model for A1PlantFmu {
             return Ok(command_rows(&self.cmd)[field][j]);
         }
         if let Some(v) = self.params.real(r) {
-            return Ok(v);
+            return Ok(*v);
         }
         self.plant()?;
         let o = &self.out;
@@ -229,11 +229,8 @@ impl Model for A1PlantFmu {
     }
 
     fn get_integer(&self, r: u32) -> Result<i32, String> {
-        if r == vr::STONE_COUNT {
-            return Ok(self.params.stone_count);
-        }
-        if r == vr::NOISE_SEED {
-            return Ok(self.params.noise_seed);
+        if let Some(v) = self.params.integer(r) {
+            return Ok(*v);
         }
         self.plant()?;
         match r {
@@ -244,17 +241,17 @@ impl Model for A1PlantFmu {
     }
 
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
-        match r {
-            vr::STONE_COUNT => self.params.stone_count = v,
-            vr::NOISE_SEED => self.params.noise_seed = v,
-            _ => return Err(format!("Integer variable {r} cannot be set")),
-        }
+        let slot = self
+            .params
+            .integer_mut(r)
+            .ok_or_else(|| format!("Integer variable {r} cannot be set"))?;
+        *slot = v;
         self.param_changed()
     }
 
     fn get_boolean(&self, r: u32) -> Result<bool, String> {
-        if r == vr::INIT_ON_FIRST_STONE {
-            return Ok(self.params.init_on_first_stone);
+        if let Some(v) = self.params.boolean(r) {
+            return Ok(*v);
         }
         self.plant()?;
         let o = &self.out;
@@ -268,26 +265,16 @@ impl Model for A1PlantFmu {
     }
 
     fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
-        match r {
-            vr::INIT_ON_FIRST_STONE => self.params.init_on_first_stone = v,
-            _ => return Err(format!("Boolean variable {r} cannot be set")),
-        }
+        let slot = self
+            .params
+            .boolean_mut(r)
+            .ok_or_else(|| format!("Boolean variable {r} cannot be set"))?;
+        *slot = v;
         self.param_changed()
     }
 
     fn serialize(&self, out: &mut Encoder) {
-        let p = &self.params;
-        out.i32(p.stone_count);
-        for s in &p.stones {
-            for x in s {
-                out.f64(*x);
-            }
-        }
-        for r in real_parameter_vrs() {
-            out.f64(p.real(r).unwrap_or(f64::NAN));
-        }
-        out.bool(p.init_on_first_stone);
-        out.i32(p.noise_seed);
+        out.put(&self.params);
         for row in command_rows(&self.cmd) {
             for v in row {
                 out.f64(*v);
@@ -304,23 +291,7 @@ impl Model for A1PlantFmu {
     }
 
     fn deserialize(&mut self, input: &mut Decoder<'_>) -> Result<(), DecodeError> {
-        let mut params = FmuParams {
-            stone_count: input.i32()?,
-            ..self.params.clone()
-        };
-        for s in &mut params.stones {
-            for x in s {
-                *x = input.f64()?;
-            }
-        }
-        for r in real_parameter_vrs() {
-            let v = input.f64()?;
-            if let Some(slot) = params.real_mut(r) {
-                *slot = v;
-            }
-        }
-        params.init_on_first_stone = input.bool()?;
-        params.noise_seed = input.i32()?;
+        let params = FmuParams::decode(input)?;
         let mut cmd = MotorCommand::default();
         for row in [
             &mut cmd.torque_n_m,
@@ -358,18 +329,6 @@ impl Model for A1PlantFmu {
         *self = next;
         Ok(())
     }
-}
-
-/// The Real parameters other than the stones, in table order (the serialized layout).
-fn real_parameter_vrs() -> impl Iterator<Item = u32> {
-    VARIABLES
-        .iter()
-        .filter(|v| {
-            v.causality == fmi2::vars::Causality::Parameter
-                && v.var_type == fmi2::vars::VarType::Real
-                && !v.name.starts_with("stone[")
-        })
-        .map(|v| v.vr)
 }
 
 fmi2::export_fmu!(A1PlantFmu);

@@ -4,7 +4,6 @@
 
 use a1_model::{Drivetrain, Payload, PlantParams};
 
-use super::md::vr;
 use crate::{
     ContactParams, InitialPose, PlantConfig, PlantError, SensorNoise, Stone, Terrain, TerrainError,
 };
@@ -12,148 +11,14 @@ use crate::{
 /// Stone capacity of the FMU interface: the length of the `stone[i]` array in `A1Plant.xml`.
 pub const STONE_CAPACITY: usize = super::md::array_len::STONE;
 
-/// `stone[i].x`, `.length`, `.height` are consecutive Real value references, stone after
-/// stone (checked against the generated table by a test).
-pub const STONE_FIELDS: u32 = 3;
-
-/// Every parameter, as set through fmi2SetXXX.
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) struct FmuParams {
-    pub(crate) stone_count: i32,
-    /// `[x, length, height]` per stone (m).
-    pub(crate) stones: [[f64; 3]; STONE_CAPACITY],
-    pub(crate) floor_z: f64,
-    pub(crate) payload_mass: f64,
-    pub(crate) payload_x: f64,
-    pub(crate) payload_z: f64,
-    pub(crate) friction_mu: f64,
-    pub(crate) contact_stiffness: f64,
-    pub(crate) contact_exponent: f64,
-    pub(crate) contact_dissipation: f64,
-    pub(crate) contact_tangential_stiffness: f64,
-    pub(crate) contact_tangential_damping: f64,
-    pub(crate) joint_damping: f64,
-    pub(crate) joint_armature: f64,
-    pub(crate) joint_friction: f64,
-    /// `[front hip, front knee, rear hip, rear knee]` (rad).
-    pub(crate) init_q: [f64; 4],
-    pub(crate) init_pitch: f64,
-    pub(crate) init_on_first_stone: bool,
-    pub(crate) init_x: f64,
-    pub(crate) init_foot_clearance: f64,
-    pub(crate) internal_step: f64,
-    pub(crate) noise_seed: i32,
-    pub(crate) joint_noise_std: f64,
-    pub(crate) joint_rate_noise_std: f64,
-    pub(crate) imu_gyro_noise_std: f64,
-    pub(crate) imu_acc_noise_std: f64,
-}
-
-impl Default for FmuParams {
-    /// Placeholders only: the export glue applies the XML's start values right after
-    /// instantiation, so these are never simulated.
-    fn default() -> Self {
-        Self {
-            stone_count: 0,
-            stones: [[0.0; 3]; STONE_CAPACITY],
-            floor_z: 0.0,
-            payload_mass: 0.0,
-            payload_x: 0.0,
-            payload_z: 0.0,
-            friction_mu: 0.0,
-            contact_stiffness: 0.0,
-            contact_exponent: 0.0,
-            contact_dissipation: 0.0,
-            contact_tangential_stiffness: 0.0,
-            contact_tangential_damping: 0.0,
-            joint_damping: 0.0,
-            joint_armature: 0.0,
-            joint_friction: 0.0,
-            init_q: [0.0; 4],
-            init_pitch: 0.0,
-            init_on_first_stone: true,
-            init_x: 0.0,
-            init_foot_clearance: 0.0,
-            internal_step: 0.0,
-            noise_seed: 0,
-            joint_noise_std: 0.0,
-            joint_rate_noise_std: 0.0,
-            imu_gyro_noise_std: 0.0,
-            imu_acc_noise_std: 0.0,
-        }
-    }
-}
-
-/// The stone and field of a stone parameter's value reference.
-fn stone_slot(r: u32) -> Option<(usize, usize)> {
-    let first = vr::STONE_0_X;
-    let last = first + STONE_CAPACITY as u32 * STONE_FIELDS;
-    (first..last).contains(&r).then(|| {
-        (
-            ((r - first) / STONE_FIELDS) as usize,
-            ((r - first) % STONE_FIELDS) as usize,
-        )
-    })
-}
-
-const INIT_Q: [u32; 4] = [
-    vr::INIT_Q_FRONT_HIP,
-    vr::INIT_Q_FRONT_KNEE,
-    vr::INIT_Q_REAR_HIP,
-    vr::INIT_Q_REAR_KNEE,
-];
-
-/// One match for both the shared and the mutable accessor: `real_slot!(p, r)` or
-/// `real_slot!(p, r, mut)`.
-macro_rules! real_slot {
-    ($p:expr, $r:expr $(, $m:tt)?) => {{
-        let r = $r;
-        if let Some((i, f)) = stone_slot(r) {
-            Some(&$($m)? $p.stones[i][f])
-        } else if let Some(j) = INIT_Q.iter().position(|&v| v == r) {
-            Some(&$($m)? $p.init_q[j])
-        } else {
-            match r {
-                vr::FLOOR_Z => Some(&$($m)? $p.floor_z),
-                vr::PAYLOAD_MASS => Some(&$($m)? $p.payload_mass),
-                vr::PAYLOAD_X => Some(&$($m)? $p.payload_x),
-                vr::PAYLOAD_Z => Some(&$($m)? $p.payload_z),
-                vr::FRICTION_MU => Some(&$($m)? $p.friction_mu),
-                vr::CONTACT_STIFFNESS => Some(&$($m)? $p.contact_stiffness),
-                vr::CONTACT_EXPONENT => Some(&$($m)? $p.contact_exponent),
-                vr::CONTACT_DISSIPATION => Some(&$($m)? $p.contact_dissipation),
-                vr::CONTACT_TANGENTIAL_STIFFNESS => Some(&$($m)? $p.contact_tangential_stiffness),
-                vr::CONTACT_TANGENTIAL_DAMPING => Some(&$($m)? $p.contact_tangential_damping),
-                vr::JOINT_DAMPING => Some(&$($m)? $p.joint_damping),
-                vr::JOINT_ARMATURE => Some(&$($m)? $p.joint_armature),
-                vr::JOINT_FRICTION => Some(&$($m)? $p.joint_friction),
-                vr::INIT_PITCH => Some(&$($m)? $p.init_pitch),
-                vr::INIT_X => Some(&$($m)? $p.init_x),
-                vr::INIT_FOOT_CLEARANCE => Some(&$($m)? $p.init_foot_clearance),
-                vr::JOINT_NOISE_STD => Some(&$($m)? $p.joint_noise_std),
-                vr::JOINT_RATE_NOISE_STD => Some(&$($m)? $p.joint_rate_noise_std),
-                vr::IMU_GYRO_NOISE_STD => Some(&$($m)? $p.imu_gyro_noise_std),
-                vr::IMU_ACC_NOISE_STD => Some(&$($m)? $p.imu_acc_noise_std),
-                vr::INTERNAL_STEP => Some(&$($m)? $p.internal_step),
-                _ => None,
-            }
-        }
-    }};
-}
+/// Every parameter, as set through fmi2SetXXX: the struct generated from `A1Plant.xml`
+/// (`model_description::codegen`), so a new parameter is an XML edit and a use in
+/// [`FmuParams::plant_config`].
+pub(crate) use super::md::Parameters as FmuParams;
 
 impl FmuParams {
-    /// The Real parameter `r`, or `None` if `r` is not a Real parameter.
-    pub fn real_mut(&mut self, r: u32) -> Option<&mut f64> {
-        real_slot!(self, r, mut)
-    }
-
-    /// Reads a Real parameter.
-    pub fn real(&self, r: u32) -> Option<f64> {
-        real_slot!(self, r).copied()
-    }
-
     /// The plant configuration these parameters describe; errors name the FMU variable.
-    pub fn to_config(&self) -> Result<PlantConfig, String> {
+    pub(crate) fn plant_config(&self) -> Result<PlantConfig, String> {
         let count = usize::try_from(self.stone_count)
             .ok()
             .filter(|&n| (1..=STONE_CAPACITY).contains(&n))
@@ -163,9 +28,9 @@ impl FmuParams {
                     self.stone_count
                 )
             })?;
-        let stones: Vec<Stone> = self.stones[..count]
+        let stones: Vec<Stone> = self.stone[..count]
             .iter()
-            .map(|s| Stone::new(s[0], s[1], s[2]))
+            .map(|s| Stone::new(s.x, s.length, s.height))
             .collect();
         let terrain = Terrain::with_floor(&stones, self.floor_z).map_err(terrain_error)?;
         let params = PlantParams {
@@ -195,7 +60,12 @@ impl FmuParams {
             contact,
             internal_step_s: self.internal_step,
             initial: InitialPose {
-                joint_angles_rad: self.init_q,
+                joint_angles_rad: [
+                    self.init_q_front_hip,
+                    self.init_q_front_knee,
+                    self.init_q_rear_hip,
+                    self.init_q_rear_knee,
+                ],
                 pitch_rad: self.init_pitch,
                 x_m: (!self.init_on_first_stone).then_some(self.init_x),
                 foot_clearance_m: self.init_foot_clearance,
@@ -271,19 +141,41 @@ mod tests {
     use super::*;
 
     #[test]
-    fn stone_value_references_follow_the_documented_layout() {
-        for i in 0..STONE_CAPACITY {
-            for (f, field) in ["x", "length", "height"].iter().enumerate() {
-                let name = format!("stone[{i}].{field}");
-                let v = VARIABLES
-                    .iter()
-                    .find(|v| v.name == name)
-                    .unwrap_or_else(|| panic!("{name} is not in A1Plant.xml"));
-                assert_eq!(stone_slot(v.vr), Some((i, f)), "{name}");
+    fn every_parameter_is_a_field_and_the_state_encoding_round_trips() {
+        use fmi2::export::{Decode, Decoder, Encoder};
+        let mut p = FmuParams::default();
+        for (k, v) in VARIABLES.iter().enumerate() {
+            if v.causality != fmi2::vars::Causality::Parameter {
+                continue;
+            }
+            match v.var_type {
+                fmi2::vars::VarType::Real => {
+                    let slot = p.real_mut(v.vr);
+                    *slot.unwrap_or_else(|| panic!("{} has no field", v.name)) = 0.25 + k as f64;
+                }
+                fmi2::vars::VarType::Integer => {
+                    let slot = p.integer_mut(v.vr);
+                    *slot.unwrap_or_else(|| panic!("{} has no field", v.name)) = k as i32;
+                }
+                fmi2::vars::VarType::Boolean => {
+                    let slot = p.boolean_mut(v.vr);
+                    *slot.unwrap_or_else(|| panic!("{} has no field", v.name)) = k % 2 == 0;
+                }
+                _ => panic!("{}: a parameter type the plant does not have", v.name),
             }
         }
-        assert_eq!(vr::STONE_0_X.checked_sub(1).and_then(stone_slot), None);
-        assert_eq!(stone_slot(vr::STONE_0_X + 96), None);
+        let height = VARIABLES
+            .iter()
+            .find(|v| v.name == "stone[31].height")
+            .map(|v| v.vr)
+            .expect("stone[31].height");
+        assert_eq!(p.real(height), Some(&p.stone[31].height));
+        let mut e = Encoder::new();
+        e.put(&p);
+        let bytes = e.into_bytes();
+        let mut d = Decoder::new(&bytes);
+        assert_eq!(FmuParams::decode(&mut d), Ok(p));
+        assert!(d.finish().is_ok());
     }
 
     #[test]
