@@ -168,7 +168,6 @@ impl A1BridgeFmu {
                 slide_tau_s: self.p(vr::KF_SLIDE_TAU),
                 force_on_n: on,
                 force_off_n: off,
-                ..EstimatorParams::default()
             },
             stones,
             start_x: (!self.init_on_first_stone).then_some(self.p(vr::INIT_X)),
