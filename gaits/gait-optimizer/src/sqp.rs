@@ -396,6 +396,8 @@ struct HessianChoice {
     /// `σ` on active bounds and their targets `d_i` (exact mode).
     bound_weight: Vec<f64>,
     bound_target: Vec<f64>,
+    /// Per variable, the bound candidate whose augmented term it carries.
+    bound_cand: Vec<Option<usize>>,
 }
 
 /// Everything a solve carries from one iteration to the next.
@@ -414,10 +416,11 @@ struct SolveState {
     fixed: Vec<usize>,
     /// Bound multipliers of the previous QP, per candidate.
     zb_prev: Vec<f64>,
-    /// Gradient of the augmented bound term of the previous exact step, the
-    /// number of bound rows of its QP, and whether the step taken from it was
-    /// a full (possibly corrected) QP step.
-    bound_grad: Vec<f64>,
+    /// Gradient of the augmented bound term of the previous exact step, as a
+    /// multiplier of its bound row (`sign_b σ (d_i − target_i)`, per
+    /// candidate), the number of bound rows of its QP, and whether the step
+    /// taken from it was a full (possibly corrected) QP step.
+    zb_aug: Vec<f64>,
     n_bound_rows: usize,
     full_prev: bool,
     /// ℓ1 merit penalty `ν`.
@@ -615,9 +618,9 @@ impl<'a> Sqp<'a> {
         QpStep { d, y, zb, lin_viol }
     }
 
-    /// Scaled max-norm stationarity `‖∇f + Jᵀy + Σ sign_b z_b e_b + g_b‖∞ / s_d`
+    /// Scaled max-norm stationarity `‖∇f + Jᵀy + Σ sign_b z_b e_b‖∞ / s_d`
     /// of multipliers `y` (all rows) and `bound_z` (bound rows with their
-    /// multipliers), `g_b` the augmented bound term's gradient. `s_d` scales by
+    /// multipliers, as read by [`Self::bound_multipliers`]). `s_d` scales by
     /// the mean multiplier size over the `m + n_bound_rows` rows as IPOPT does
     /// (`max(100, mean |mult|)/100`). Fixed variables have free multipliers, so
     /// their rows do not count.
@@ -628,7 +631,6 @@ impl<'a> Sqp<'a> {
         jac: &[f64],
         y: &[f64],
         bound_z: &[(BoundRow, f64)],
-        bound_grad: &[f64],
         fixed: &[usize],
         n_bound_rows: usize,
     ) -> f64 {
@@ -637,9 +639,6 @@ impl<'a> Sqp<'a> {
         for &(b, z) in bound_z {
             r[b.var] += b.sign * z;
         }
-        for (ri, g) in r.iter_mut().zip(bound_grad) {
-            *ri += g;
-        }
         let y_norm1: f64 = y.iter().map(|v| v.abs()).sum::<f64>()
             + bound_z.iter().map(|(_, z)| z.abs()).sum::<f64>();
         let s_d = (y_norm1 / ((y.len() + n_bound_rows).max(1) as f64)).max(100.0) / 100.0;
@@ -647,6 +646,67 @@ impl<'a> Sqp<'a> {
             r[i] = 0.0;
         }
         amax(&r) / s_d
+    }
+
+    /// The bound multipliers the KKT test may use at `x`, from the QP's bound
+    /// multipliers `zb` and the augmented bound term's gradient `zb_aug` (both
+    /// per candidate, in multiplier units), and the bounds' complementarity
+    /// `max |z_b · gap_b(x)|`.
+    ///
+    /// The exact-Hessian QP carries `½σ(d_i − t_i)²` on the bounds that were
+    /// active in the previous QP (`t_i` the step onto the bound), so its
+    /// stationarity has `σ(d_i − t_i)` next to the bound multiplier. On the
+    /// QP's feasible side `d_i` stops short of the bound, so that term always
+    /// has the sign of a *negative* multiplier of the bound (an upper bound
+    /// `x_i ≤ u_i` needs `+z e_i`, `z ≥ 0`, and `σ(d_i − t_i) = −σ·gap_i(x + d) ≤
+    /// 0`); it vanishes only when the step lands on the bound. It is a
+    /// penalty pulling `x_i` to a bound the QP did not hold it on, not a
+    /// multiplier: counted as one, it certified a point 5.9e-7 inside a
+    /// 21 rad/s knee-speed bound whose Lagrangian gradient had the wrong sign
+    /// for it (periodic 1.0 m: IPOPT lowered the cost by 2.5e-4 from there).
+    /// The KKT reading used here: the bound's multiplier is
+    /// `z_b + sign_b σ(d_i − t_i)`; only its nonnegative part is a valid
+    /// multiplier (a negative part stays in the stationarity residual), and
+    /// that part must also satisfy complementarity with the bound's gap at
+    /// `x` (the bound active within `tol_compl / z_b`), which the caller tests.
+    fn bound_multipliers(
+        &self,
+        x: &[f64],
+        zb: &[f64],
+        zb_aug: &[f64],
+    ) -> (Vec<(BoundRow, f64)>, f64) {
+        let (lo, hi) = self.nlp.bounds();
+        let mut compl: f64 = 0.0;
+        let mut out = Vec::new();
+        let mut worst: Option<(BoundRow, f64, f64, f64)> = None;
+        for (k, b) in self.candidates.iter().enumerate() {
+            let z = zb[k] + zb_aug[k];
+            if z == 0.0 && zb[k] == 0.0 {
+                continue;
+            }
+            let gap = if b.sign > 0.0 {
+                hi[b.var] - x[b.var]
+            } else {
+                x[b.var] - lo[b.var]
+            };
+            let zp = z.max(0.0);
+            if z < 0.0 && worst.is_none_or(|w| z < w.1) {
+                worst = Some((*b, z, zb[k], gap));
+            }
+            compl = compl.max((zp * gap).abs());
+            out.push((*b, zp));
+        }
+        if let (true, Some((b, z, zqp, gap))) = (self.settings.verbose, worst) {
+            if -z > self.settings.tol_opt {
+                eprintln!(
+                    "   augmented bound term not a multiplier: x[{}] {} bound, QP z {zqp:.2e}, \
+                     z + sign·σ(d − t) = {z:.2e}, gap {gap:.2e}",
+                    b.var,
+                    if b.sign > 0.0 { "upper" } else { "lower" }
+                );
+            }
+        }
+        (out, compl)
     }
 
     /// Whether the upper-triangular `p` is positive definite (sparse LDLᵀ
@@ -757,7 +817,7 @@ impl<'a> Sqp<'a> {
             hess: vec![0.0; nlp.hessian_structure().len()],
             fixed: (0..dims.n).filter(|&i| lo[i] == hi[i]).collect(),
             zb_prev: vec![0.0; self.candidates.len()],
-            bound_grad: vec![0.0; dims.n],
+            zb_aug: vec![0.0; self.candidates.len()],
             n_bound_rows: 0,
             full_prev: false,
             penalty: 1.0,
@@ -791,40 +851,22 @@ impl<'a> Sqp<'a> {
     /// ends without another QP.
     fn test_previous_multipliers(&self, st: &mut SolveState, it: usize) -> Result<(), Stop> {
         let dims = self.nlp.dims();
-        let (lo, hi) = self.nlp.bounds();
         let s = &self.settings;
         let (viol_inf, _) = violation(&st.cur.cons, dims.m_eq);
-        let bound_z: Vec<(BoundRow, f64)> = self
-            .candidates
-            .iter()
-            .copied()
-            .zip(st.zb_prev.iter().copied())
-            .filter(|&(_, z)| z != 0.0)
-            .collect();
+        let (bound_z, mut compl) = self.bound_multipliers(&st.x, &st.zb_prev, &st.zb_aug);
         let stat = self.stationarity(
             &st.grad,
             &st.jac,
             &st.y,
             &bound_z,
-            &st.bound_grad,
             &st.fixed,
             st.n_bound_rows,
         );
-        let mut compl: f64 = 0.0;
         let mut dual_ok = true;
         for i in 0..dims.m_in {
             let (yi, gi) = (st.y[dims.m_eq + i], st.cur.cons[dims.m_eq + i]);
             compl = compl.max((yi * gi).abs());
             dual_ok &= yi >= -s.tol_compl;
-        }
-        for &(b, z) in &bound_z {
-            let gap = if b.sign > 0.0 {
-                hi[b.var] - st.x[b.var]
-            } else {
-                st.x[b.var] - lo[b.var]
-            };
-            compl = compl.max((z * gap).abs());
-            dual_ok &= z >= -s.tol_compl;
         }
         if dual_ok && viol_inf <= s.tol_feas && stat <= s.tol_opt && compl <= s.tol_compl {
             st.stats.constraint_violation = viol_inf;
@@ -895,6 +937,7 @@ impl<'a> Sqp<'a> {
             &st.cur.cons,
             &st.jac,
             &st.zb_prev,
+            &st.zb_aug,
             st.prox,
             near,
             st.exact_damping,
@@ -997,6 +1040,7 @@ impl<'a> Sqp<'a> {
                         &st.cur.cons,
                         &st.jac,
                         &st.zb_prev,
+                        &st.zb_aug,
                         st.prox,
                         false,
                         0.0,
@@ -1104,8 +1148,9 @@ impl<'a> Sqp<'a> {
 
     /// KKT measures at the iterate with the QP's multipliers; keeps the bound
     /// multipliers and the augmented bound term's gradient σ(d_i − target_i)
-    /// (which acts as a bound multiplier) for the next working set and the
-    /// test at the next iterate.
+    /// for the next working set and the test at the next iterate (where
+    /// [`Self::bound_multipliers`] reads them: the augmented term is a
+    /// multiplier only where it has a valid multiplier's sign).
     fn kkt_with_qp_multipliers(
         &self,
         st: &mut SolveState,
@@ -1123,33 +1168,27 @@ impl<'a> Sqp<'a> {
                 st.zb_prev[c] = step.zb[k];
             }
         }
-        st.bound_grad.iter_mut().for_each(|g| *g = 0.0);
+        st.zb_aug.iter_mut().for_each(|g| *g = 0.0);
         if qp.exact {
-            for (i, g) in st.bound_grad.iter_mut().enumerate() {
-                let w = choice.bound_weight[i];
-                if w != 0.0 {
-                    *g = w * (step.d[i] - choice.bound_target[i]);
+            for (i, c) in choice.bound_cand.iter().enumerate() {
+                if let Some(k) = *c {
+                    let w = choice.bound_weight[i];
+                    st.zb_aug[k] =
+                        self.candidates[k].sign * w * (step.d[i] - choice.bound_target[i]);
                 }
             }
         }
-        let bound_z: Vec<(BoundRow, f64)> = lay
-            .bounds
-            .iter()
-            .copied()
-            .zip(step.zb.iter().copied())
-            .collect();
         st.n_bound_rows = lay.bounds.len();
+        let (bound_z, mut compl) = self.bound_multipliers(&st.x, &st.zb_prev, &st.zb_aug);
         let stat = self.stationarity(
             &st.grad,
             &st.jac,
             &step.y,
             &bound_z,
-            &st.bound_grad,
             &lay.fixed,
             st.n_bound_rows,
         );
         let (viol_inf, viol1) = violation(&st.cur.cons, dims.m_eq);
-        let mut compl: f64 = 0.0;
         for i in 0..dims.m_in {
             compl = compl.max((step.y[dims.m_eq + i] * st.cur.cons[dims.m_eq + i]).abs());
         }
@@ -1418,6 +1457,7 @@ impl<'a> Sqp<'a> {
         cons: &[f64],
         jac: &[f64],
         zb_prev: &[f64],
+        zb_aug: &[f64],
         prox: f64,
         near: bool,
         damping: f64,
@@ -1461,10 +1501,19 @@ impl<'a> Sqp<'a> {
                 .collect();
             let mut bound_diag = vec![0.0; n];
             let mut bound_target = vec![0.0; n];
+            let mut bound_cand = vec![None; n];
             for (k, b) in self.candidates.iter().enumerate() {
-                if zb_prev[k] > act {
+                // A bound is active when its multiplier as the KKT test reads
+                // it ([`Self::bound_multipliers`]: the QP's plus the last
+                // augmented term's) is positive. With the QP's alone, a bound
+                // that the previous augmented term held (QP z 2e-5 > 0, combined
+                // −4e-5) kept the term, whose pull σ·gap toward the bound then
+                // balanced the gradient away from it: d = 0 was the QP's
+                // solution at a non-KKT point, and the solve stalled there.
+                if zb_prev[k] + zb_aug[k] > act {
                     let i = b.var;
                     bound_diag[i] = 1.0;
+                    bound_cand[i] = Some(k);
                     bound_target[i] = if b.sign > 0.0 {
                         hi[i] - x[i]
                     } else {
@@ -1515,6 +1564,7 @@ impl<'a> Sqp<'a> {
                             row_weight: w.iter().map(|v| sg * v).collect(),
                             bound_weight: bound_diag.iter().map(|v| sg * v).collect(),
                             bound_target,
+                            bound_cand,
                         });
                     }
                     sg *= 10.0;
@@ -1539,6 +1589,7 @@ impl<'a> Sqp<'a> {
             row_weight: Vec::new(),
             bound_weight: Vec::new(),
             bound_target: Vec::new(),
+            bound_cand: Vec::new(),
         })
     }
 }

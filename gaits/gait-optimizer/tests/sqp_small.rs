@@ -189,3 +189,91 @@ fn inconsistent_constraints_are_reported_not_converged() {
     );
     assert!(sol.stats.to_string().contains("NOT CONVERGED"));
 }
+
+/// `min ψ(x₀) − x₁ s.t. x₁ = 1, x₀ ≤ 0.6`, `ψ' = x₀ − ½` for `x₀ ≥ 0` and
+/// `ψ' = −½ + 0.1 x₀` below (C¹, curvature 1 and 0.1). The optimum x₀ = ½ is
+/// inside the bound. From x₀ = −1 the flat piece's Newton step overshoots onto
+/// the bound (positive QP multiplier), so the next exact QP carries the
+/// augmented bound term `½σ(d₀ − 0)²`; its step d₀ ≈ −0.1 leaves the bound and
+/// stops short of ½ by σ·0.1, where ψ' = −σ d₀ (about 1e-5 with σ = 1e-4). The
+/// old termination test counted σ d₀ as the bound's multiplier (of the wrong
+/// sign for an upper bound, at a bound 0.1 away) and stopped there; the fixed
+/// one rejects it and takes the Newton step to ½.
+struct ReleasedBound {
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    jac: Vec<(usize, usize)>,
+    hess: Vec<(usize, usize)>,
+}
+
+impl ReleasedBound {
+    fn new() -> Self {
+        Self {
+            lo: vec![f64::NEG_INFINITY; 2],
+            hi: vec![0.6, f64::INFINITY],
+            jac: vec![(0, 1)],
+            hess: vec![(0, 0)],
+        }
+    }
+    fn psi(x: f64) -> (f64, f64, f64) {
+        if x >= 0.0 {
+            (0.5 * (x - 0.5).powi(2), x - 0.5, 1.0)
+        } else {
+            (0.125 - 0.5 * x + 0.05 * x * x, -0.5 + 0.1 * x, 0.1)
+        }
+    }
+}
+
+impl Nlp for ReleasedBound {
+    fn dims(&self) -> NlpDims {
+        NlpDims {
+            n: 2,
+            m_eq: 1,
+            m_in: 0,
+        }
+    }
+    fn bounds(&self) -> (&[f64], &[f64]) {
+        (&self.lo, &self.hi)
+    }
+    fn jacobian_structure(&self) -> &[(usize, usize)] {
+        &self.jac
+    }
+    fn hessian_structure(&self) -> &[(usize, usize)] {
+        &self.hess
+    }
+    fn eval(&self, x: &[f64], c: &mut [f64]) -> f64 {
+        c[0] = x[1] - 1.0;
+        Self::psi(x[0]).0 - x[1]
+    }
+    fn derivatives(&self, x: &[f64], g: &mut [f64], j: &mut [f64]) {
+        g[0] = Self::psi(x[0]).1;
+        g[1] = -1.0;
+        j[0] = 1.0;
+    }
+    fn hessian(&self, x: &[f64], _y: &[f64], _convexify: bool, out: &mut [f64]) {
+        out[0] = Self::psi(x[0]).2;
+    }
+}
+
+#[test]
+fn an_augmented_bound_term_of_the_wrong_sign_is_not_a_multiplier() {
+    let nlp = ReleasedBound::new();
+    let mut sqp = Sqp::new(
+        &nlp,
+        SqpSettings {
+            verbose: true,
+            ..SqpSettings::default()
+        },
+    );
+    // Warm-started with the equality's multiplier: exact Hessian from the start.
+    let sol = sqp.solve_warm(&[-1.0, 1.0], Some(&[1.0]));
+    assert_eq!(sol.stats.status, ExitStatus::Converged, "{}", sol.stats);
+    assert!(
+        sol.stats.exact_hessian_steps >= 2,
+        "the case needs the augmented bound term: {}",
+        sol.stats
+    );
+    // At the optimum ψ' = 0; the old test stopped at x₀ ≈ 0.5 + 1e-5 (ψ' ≈ 1e-5).
+    assert!((sol.x[0] - 0.5).abs() < 1e-8, "x0 = {}", sol.x[0]);
+    assert!((sol.x[1] - 1.0).abs() < 1e-12);
+}
