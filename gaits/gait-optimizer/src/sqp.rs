@@ -48,7 +48,11 @@
 //!   converging PSD steps for up to ~100 iterations.
 //! * **Termination**: constraint violation `≤ tol_feas`, stationarity of the
 //!   Lagrangian with the QP multipliers `≤ tol_opt` (scaled as IPOPT does by
-//!   the multiplier size) and complementarity `≤ tol_compl`. After a full
+//!   the multiplier size) and complementarity `≤ tol_compl`, inequalities
+//!   and bounds. The augmented bound term's gradient `σ(d_i − t_i)` joins a
+//!   bound's multiplier only as far as the sum stays a valid (nonnegative)
+//!   multiplier (`Sqp::bound_multipliers`; it is a penalty, not a
+//!   multiplier, where the step leaves the bound). After a full
 //!   step the test is first made with the previous QP's multipliers, which
 //!   saves the last QP when they already certify the new point. There is no
 //!   time limit, so a solve is a deterministic function of its inputs.
