@@ -78,8 +78,8 @@
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="sigma_pitch_rate" valueReference="6" causality="parameter" variability="fixed"
-                    description="Bryson weight: accepted pitch-rate error">
-      <Real unit="rad/s" start="0.5" min="1e-6"/>
+                    description="Bryson weight: accepted pitch-rate error (1.4 rad/s, loosened from 0.5 on Monte Carlo courses: README 'Robust jumping')">
+      <Real unit="rad/s" start="1.4" min="1e-6"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="sigma_force" valueReference="7" causality="parameter" variability="fixed"
@@ -320,6 +320,11 @@
     <ScalarVariable name="sample_time" valueReference="54" causality="output" variability="discrete" initial="calculated"
                     description="Communication point of the last solve">
       <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="start_sigma_pitch_rate" valueReference="55" causality="parameter" variability="fixed"
+                    description="Bryson weight of the pitch rate while the start gait plays (it takes off from the standing pose, whose pitch error it must remove; the periodic and stop gaits use sigma_pitch_rate)">
+      <Real unit="rad/s" start="0.5" min="1e-6"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -98,12 +98,18 @@ pub struct GaitMpcSettings {
     pub solver: MpcSettings,
     /// State reference.
     pub state_reference: StateReference,
+    /// Stage and last-stage weights while the start gait plays (`plan` has the others').
+    pub start_weights: [StageWeights; 2],
 }
+
+/// Bryson weight of the pitch rate during the start gait (rad/s; see
+/// [`GaitMpcSettings::default`]).
+pub const START_SIGMA_PITCH_RATE: f64 = 0.5;
 
 impl Default for GaitMpcSettings {
     /// `N = 10` stages of 1/30 s (the MPC's own period: one solve per stage, 0.33 s, the
     /// whole stance of a jump); Bryson weights accepting 2 cm of CoM position, 0.2 rad of
-    /// pitch, 0.1 m/s, 0.5 rad/s and 72 N of force deviation, three times heavier on the last
+    /// pitch, 0.1 m/s, 1.4 rad/s and 72 N of force deviation, three times heavier on the last
     /// stage; `μ = 0.6`, `0 ≤ f_z ≤ 700 N` per sagittal foot pair (about 6 body weights, the
     /// gait optimizer's bound (2j)); the gait's own states as `X_d`. The weights were tuned
     /// in closed loop with the plant (`examples/course.rs --sweep`, 36 runs of Cases I–III
@@ -111,9 +117,15 @@ impl Default for GaitMpcSettings {
     /// errors at take-off decide where a jump lands, so they dominate; a loose pitch weight
     /// lets the MPC trade a little pitch for the CoM velocity rather than saturate the legs
     /// fighting both. With the current library, `X_d` completes 31 of the 36 runs, the
-    /// rollout 24 (it completed 33 with the first library).
+    /// rollout 24 (it completed 33 with the first library). The pitch-rate weight was then
+    /// loosened from 0.5 to 1.4 rad/s for the periodic and stop gaits, in the same spirit,
+    /// on the Monte Carlo courses of the robustness issue (figures in the README, "Robust
+    /// jumping"); the start gait keeps 0.5 rad/s: it takes off from the standing pose, whose
+    /// pitch error it must remove (the box experiment starts 7.8° nose-up; with 1.4 rad/s its
+    /// rear feet land 8.8 cm short instead of 4.9 cm).
     fn default() -> Self {
-        let w = StageWeights::bryson(0.02, 0.2, 0.1, 0.5, 72.0);
+        let w = StageWeights::bryson(0.02, 0.2, 0.1, 1.4, 72.0);
+        let start = StageWeights::bryson(0.02, 0.2, 0.1, START_SIGMA_PITCH_RATE, 72.0);
         let plan = HorizonPlan {
             stages: 10,
             step_s: 1.0 / 30.0,
@@ -125,6 +137,7 @@ impl Default for GaitMpcSettings {
             plan,
             solver: MpcSettings::default(),
             state_reference: StateReference::Gait,
+            start_weights: [start, start.scaled(3.0)],
         }
     }
 }
@@ -285,7 +298,10 @@ impl GaitMpc {
         let (x0, feet) = self.measure(robot);
         let radius = self.model.geometry.foot_radius_m;
         let gravity = self.model.gravity_m_s2;
-        let plan = self.settings.plan;
+        let mut plan = self.settings.plan;
+        if command.kind != GaitKind::Periodic {
+            [plan.weights, plan.terminal_weights] = self.settings.start_weights;
+        }
         let horizon_s = plan.step_s * (plan.stages as f64 + 1.0);
         let mut stages = std::mem::take(&mut self.stages);
         let playback = self.playback(command.kind, command.distance_m)?;

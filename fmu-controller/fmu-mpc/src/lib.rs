@@ -78,6 +78,13 @@ fn settings(p: &Parameters) -> Result<GaitMpcSettings, String> {
         p.sigma_pitch_rate,
         p.sigma_force,
     );
+    let start = StageWeights::bryson(
+        p.sigma_position,
+        p.sigma_pitch,
+        p.sigma_velocity,
+        p.start_sigma_pitch_rate,
+        p.sigma_force,
+    );
     Ok(GaitMpcSettings {
         plan: HorizonPlan {
             stages,
@@ -98,6 +105,7 @@ fn settings(p: &Parameters) -> Result<GaitMpcSettings, String> {
             ..MpcSettings::default()
         },
         state_reference,
+        start_weights: [start, start.scaled(p.terminal_weight_factor)],
     })
 }
 

@@ -660,6 +660,7 @@ pub fn env_overrides(cfg: &mut RunConfig) {
         "SIG_RATE",
         "SIG_F",
         "TERMINAL",
+        "START_SIG_RATE",
     ]
     .iter()
     .any(|n| env(n).is_some())
@@ -669,12 +670,17 @@ pub fn env_overrides(cfg: &mut RunConfig) {
             env("SIG_POS").unwrap_or(0.02),
             env("SIG_PITCH").unwrap_or(0.2),
             env("SIG_VEL").unwrap_or(0.1),
-            env("SIG_RATE").unwrap_or(0.5),
+            env("SIG_RATE").unwrap_or(1.4),
             env("SIG_F").unwrap_or(72.0),
         ];
         let w = fmu_controller::StageWeights::bryson(s[0], s[1], s[2], s[3], s[4]);
+        let rate =
+            env("START_SIG_RATE").unwrap_or(fmu_controller::gait_mpc::START_SIGMA_PITCH_RATE);
+        let start = fmu_controller::StageWeights::bryson(s[0], s[1], s[2], rate, s[4]);
+        let factor = env("TERMINAL").unwrap_or(3.0);
         cfg.mpc.plan.weights = w;
-        cfg.mpc.plan.terminal_weights = w.scaled(env("TERMINAL").unwrap_or(3.0));
+        cfg.mpc.plan.terminal_weights = w.scaled(factor);
+        cfg.mpc.start_weights = [start, start.scaled(factor)];
     }
     if let Some(v) = env("MPC_MU") {
         cfg.mpc.plan.limits.friction_coefficient = v;
