@@ -22,72 +22,44 @@ pub use params::STONE_CAPACITY;
 pub(crate) mod md {
     include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 }
+use md::Inputs;
 pub use md::{vr, MODEL_INFO, VARIABLES};
 
-/// The motor-command inputs, per motor in the order of [`a1_model::idx`]'s joints: torque,
-/// then the joint PD's setpoints and gains ([`MotorCommand`]).
-const COMMAND: [[u32; 4]; 5] = [
-    [
-        vr::TAU_FRONT_HIP,
-        vr::TAU_FRONT_KNEE,
-        vr::TAU_REAR_HIP,
-        vr::TAU_REAR_KNEE,
-    ],
-    [
-        vr::Q_DES_FRONT_HIP,
-        vr::Q_DES_FRONT_KNEE,
-        vr::Q_DES_REAR_HIP,
-        vr::Q_DES_REAR_KNEE,
-    ],
-    [
-        vr::DQ_DES_FRONT_HIP,
-        vr::DQ_DES_FRONT_KNEE,
-        vr::DQ_DES_REAR_HIP,
-        vr::DQ_DES_REAR_KNEE,
-    ],
-    [
-        vr::KP_FRONT_HIP,
-        vr::KP_FRONT_KNEE,
-        vr::KP_REAR_HIP,
-        vr::KP_REAR_KNEE,
-    ],
-    [
-        vr::KD_FRONT_HIP,
-        vr::KD_FRONT_KNEE,
-        vr::KD_REAR_HIP,
-        vr::KD_REAR_KNEE,
-    ],
-];
-
-/// `(field, motor)` of a motor-command input's value reference in [`COMMAND`].
-fn command_index(r: u32) -> Option<(usize, usize)> {
-    COMMAND
-        .iter()
-        .enumerate()
-        .find_map(|(f, row)| row.iter().position(|&v| v == r).map(|j| (f, j)))
-}
-
-/// The command field an input value reference selects.
-fn command_slot(cmd: &mut MotorCommand, r: u32) -> Option<&mut f64> {
-    let (field, j) = command_index(r)?;
-    let row = match field {
-        0 => &mut cmd.torque_n_m,
-        1 => &mut cmd.q_des_rad,
-        2 => &mut cmd.qd_des_rad_s,
-        3 => &mut cmd.kp_n_m_per_rad,
-        _ => &mut cmd.kd_n_m_s_per_rad,
-    };
-    Some(&mut row[j])
-}
-
-fn command_rows(cmd: &MotorCommand) -> [&[f64; 4]; 5] {
-    [
-        &cmd.torque_n_m,
-        &cmd.q_des_rad,
-        &cmd.qd_des_rad_s,
-        &cmd.kp_n_m_per_rad,
-        &cmd.kd_n_m_s_per_rad,
-    ]
+/// The motor command the inputs hold, per motor in the order of [`a1_model::idx`]'s joints:
+/// torque, then the joint PD's setpoints and gains.
+fn command(i: &Inputs) -> MotorCommand {
+    MotorCommand {
+        torque_n_m: [
+            i.tau_front_hip,
+            i.tau_front_knee,
+            i.tau_rear_hip,
+            i.tau_rear_knee,
+        ],
+        q_des_rad: [
+            i.q_des_front_hip,
+            i.q_des_front_knee,
+            i.q_des_rear_hip,
+            i.q_des_rear_knee,
+        ],
+        qd_des_rad_s: [
+            i.dq_des_front_hip,
+            i.dq_des_front_knee,
+            i.dq_des_rear_hip,
+            i.dq_des_rear_knee,
+        ],
+        kp_n_m_per_rad: [
+            i.kp_front_hip,
+            i.kp_front_knee,
+            i.kp_rear_hip,
+            i.kp_rear_knee,
+        ],
+        kd_n_m_s_per_rad: [
+            i.kd_front_hip,
+            i.kd_front_knee,
+            i.kd_rear_hip,
+            i.kd_rear_knee,
+        ],
+    }
 }
 
 /// One A1Plant instance.
@@ -95,7 +67,7 @@ fn command_rows(cmd: &MotorCommand) -> [&[f64; 4]; 5] {
 pub struct A1PlantFmu {
     params: FmuParams,
     /// Per-motor commands (torque and joint PD), held over each communication step.
-    cmd: MotorCommand,
+    inputs: Inputs,
     /// The plant for the current parameters, or why the parameters do not make one.
     plant: Result<Plant, String>,
     /// Outputs at the current communication point (valid when `plant` is).
@@ -137,7 +109,7 @@ impl Model for A1PlantFmu {
     fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
         Ok(Self {
             params: FmuParams::default(),
-            cmd: MotorCommand::default(),
+            inputs: Inputs::default(),
             plant: Err("not initialized".into()),
             out: PlantOutputs::default(),
             started: false,
@@ -155,7 +127,7 @@ impl Model for A1PlantFmu {
             .as_mut()
             .map_err(|e| StepError::Error(format!("no plant: {e}")))?;
         plant
-            .do_step_command(h, &self.cmd)
+            .do_step_command(h, &command(&self.inputs))
             .map_err(|e| StepError::Error(params::plant_error(&e)))?;
         self.started = true;
         self.out = plant.outputs();
@@ -163,10 +135,7 @@ impl Model for A1PlantFmu {
     }
 
     fn get_real(&self, r: u32) -> Result<f64, String> {
-        if let Some((field, j)) = command_index(r) {
-            return Ok(command_rows(&self.cmd)[field][j]);
-        }
-        if let Some(v) = self.params.real(r) {
+        if let Some(v) = self.inputs.real(r).or(self.params.real(r)) {
             return Ok(*v);
         }
         self.plant()?;
@@ -216,7 +185,7 @@ impl Model for A1PlantFmu {
     }
 
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
-        if let Some(slot) = command_slot(&mut self.cmd, r) {
+        if let Some(slot) = self.inputs.real_mut(r) {
             *slot = v;
             return Ok(());
         }
@@ -275,11 +244,7 @@ impl Model for A1PlantFmu {
 
     fn serialize(&self, out: &mut Encoder) {
         out.put(&self.params);
-        for row in command_rows(&self.cmd) {
-            for v in row {
-                out.f64(*v);
-            }
-        }
+        out.put(&self.inputs);
         out.bool(self.started);
         match &self.plant {
             Ok(plant) => {
@@ -292,23 +257,12 @@ impl Model for A1PlantFmu {
 
     fn deserialize(&mut self, input: &mut Decoder<'_>) -> Result<(), DecodeError> {
         let params = FmuParams::decode(input)?;
-        let mut cmd = MotorCommand::default();
-        for row in [
-            &mut cmd.torque_n_m,
-            &mut cmd.q_des_rad,
-            &mut cmd.qd_des_rad_s,
-            &mut cmd.kp_n_m_per_rad,
-            &mut cmd.kd_n_m_s_per_rad,
-        ] {
-            for v in row {
-                *v = input.f64()?;
-            }
-        }
+        let inputs = Inputs::decode(input)?;
         let started = input.bool()?;
         let has_plant = input.bool()?;
         let mut next = Self {
             params,
-            cmd,
+            inputs,
             plant: Err(String::new()),
             out: PlantOutputs::default(),
             started,
