@@ -15,7 +15,9 @@
 use std::collections::BTreeMap;
 
 use a1_model::{A1Params, PlanarModel};
-use fmi2::export::{DecodeError, Decoder, Encoder, InstantiateContext, Logger, Model, StepError};
+use fmi2::export::{
+    Decode, DecodeError, Decoder, Encoder, InstantiateContext, Logger, Model, StepError,
+};
 use fmi2::vars::{Causality, VarType};
 
 use crate::bridge::{Bridge, BridgeConfig, BridgeOutputs, Limits, LinkCounters, Safety};
@@ -26,61 +28,47 @@ use crate::transport::UdpTransport;
 pub(crate) mod md {
     include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 }
+use md::Inputs;
 pub use md::{vr, MODEL_INFO, VARIABLES};
 
 /// Stones the map can hold (the `stone[i]` array of the XML).
 pub const STONE_CAPACITY: usize = md::array_len::STONE;
 const STONE_FIELDS: u32 = 3;
 
-/// The motor-command inputs: `[field][joint]`, fields tau, q_des, dq_des, kp, kd.
-const COMMAND: [[u32; 4]; 5] = [
-    [
-        vr::TAU_FRONT_HIP,
-        vr::TAU_FRONT_KNEE,
-        vr::TAU_REAR_HIP,
-        vr::TAU_REAR_KNEE,
-    ],
-    [
-        vr::Q_DES_FRONT_HIP,
-        vr::Q_DES_FRONT_KNEE,
-        vr::Q_DES_REAR_HIP,
-        vr::Q_DES_REAR_KNEE,
-    ],
-    [
-        vr::DQ_DES_FRONT_HIP,
-        vr::DQ_DES_FRONT_KNEE,
-        vr::DQ_DES_REAR_HIP,
-        vr::DQ_DES_REAR_KNEE,
-    ],
-    [
-        vr::KP_FRONT_HIP,
-        vr::KP_FRONT_KNEE,
-        vr::KP_REAR_HIP,
-        vr::KP_REAR_KNEE,
-    ],
-    [
-        vr::KD_FRONT_HIP,
-        vr::KD_FRONT_KNEE,
-        vr::KD_REAR_HIP,
-        vr::KD_REAR_KNEE,
-    ],
-];
-
-fn command_index(r: u32) -> Option<(usize, usize)> {
-    COMMAND
-        .iter()
-        .enumerate()
-        .find_map(|(f, row)| row.iter().position(|&v| v == r).map(|j| (f, j)))
-}
-
-fn command_rows(c: &mut PlanarCommand) -> [&mut [f64; 4]; 5] {
-    [
-        &mut c.tau_n_m,
-        &mut c.q_des_rad,
-        &mut c.dq_des_rad_s,
-        &mut c.kp_n_m_per_rad,
-        &mut c.kd_n_m_s_per_rad,
-    ]
+/// The planar command the motor-command inputs hold (per motor, `a1_model::idx` joint order).
+fn command(i: &Inputs) -> PlanarCommand {
+    PlanarCommand {
+        tau_n_m: [
+            i.tau_front_hip,
+            i.tau_front_knee,
+            i.tau_rear_hip,
+            i.tau_rear_knee,
+        ],
+        q_des_rad: [
+            i.q_des_front_hip,
+            i.q_des_front_knee,
+            i.q_des_rear_hip,
+            i.q_des_rear_knee,
+        ],
+        dq_des_rad_s: [
+            i.dq_des_front_hip,
+            i.dq_des_front_knee,
+            i.dq_des_rear_hip,
+            i.dq_des_rear_knee,
+        ],
+        kp_n_m_per_rad: [
+            i.kp_front_hip,
+            i.kp_front_knee,
+            i.kp_rear_hip,
+            i.kp_rear_knee,
+        ],
+        kd_n_m_s_per_rad: [
+            i.kd_front_hip,
+            i.kd_front_knee,
+            i.kd_rear_hip,
+            i.kd_rear_knee,
+        ],
+    }
 }
 
 fn is_real_parameter(r: u32) -> bool {
@@ -99,7 +87,7 @@ pub struct A1BridgeFmu {
     e_stop: bool,
     robot_address: String,
     local_address: String,
-    cmd: PlanarCommand,
+    inputs: Inputs,
     bridge: Option<Bridge>,
     logger: Logger,
 }
@@ -198,7 +186,7 @@ impl Model for A1BridgeFmu {
             e_stop: false,
             robot_address: String::new(),
             local_address: String::new(),
-            cmd: PlanarCommand::default(),
+            inputs: Inputs::default(),
             bridge: None,
             logger: ctx.logger().clone(),
         })
@@ -227,7 +215,7 @@ impl Model for A1BridgeFmu {
             .as_mut()
             .ok_or_else(|| StepError::Error("not connected".into()))?;
         let was_running = *bridge.safety() == Safety::Running;
-        match bridge.step(&self.cmd, self.e_stop) {
+        match bridge.step(&command(&self.inputs), self.e_stop) {
             Ok(()) => Ok(()),
             Err(why) => {
                 if was_running {
@@ -273,9 +261,8 @@ impl Model for A1BridgeFmu {
     }
 
     fn get_real(&self, r: u32) -> Result<f64, String> {
-        if let Some((f, j)) = command_index(r) {
-            let mut c = self.cmd;
-            return Ok(command_rows(&mut c)[f][j]);
+        if let Some(v) = self.inputs.real(r) {
+            return Ok(*v);
         }
         if let Some(v) = self.reals.get(&r) {
             return Ok(*v);
@@ -340,8 +327,8 @@ impl Model for A1BridgeFmu {
     }
 
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
-        if let Some((f, j)) = command_index(r) {
-            command_rows(&mut self.cmd)[f][j] = v;
+        if let Some(slot) = self.inputs.real_mut(r) {
+            *slot = v;
             return Ok(());
         }
         if is_real_parameter(r) {
@@ -446,12 +433,7 @@ impl Model for A1BridgeFmu {
         out.bool(self.e_stop);
         out.str(&self.robot_address);
         out.str(&self.local_address);
-        let mut c = self.cmd;
-        for row in command_rows(&mut c) {
-            for v in row.iter() {
-                out.f64(*v);
-            }
-        }
+        out.put(&self.inputs);
         match &self.bridge {
             Some(b) => {
                 out.bool(true);
@@ -477,12 +459,7 @@ impl Model for A1BridgeFmu {
         let e_stop = d.bool()?;
         let robot_address = d.str()?.to_string();
         let local_address = d.str()?.to_string();
-        let mut cmd = PlanarCommand::default();
-        for row in command_rows(&mut cmd) {
-            for v in row.iter_mut() {
-                *v = d.f64()?;
-            }
-        }
+        let inputs = Inputs::decode(d)?;
         let has_bridge = d.bool()?;
         match (&mut self.bridge, has_bridge) {
             (Some(b), true) => b.restore(d)?,
@@ -500,7 +477,7 @@ impl Model for A1BridgeFmu {
         self.e_stop = e_stop;
         self.robot_address = robot_address;
         self.local_address = local_address;
-        self.cmd = cmd;
+        self.inputs = inputs;
         Ok(())
     }
 }
