@@ -50,9 +50,9 @@ enum Command {
         /// Give a parameter (or an unconnected input) a value; for a single FMU, VAR=VALUE.
         #[arg(long, value_name = "COMPONENT.VAR=VALUE")]
         set: Vec<String>,
-        /// Drive unconnected inputs from a CSV file (FMPy's input file: a header `time,VAR,...`,
-        /// one row per sample; continuous Reals interpolated linearly, others held). In a
-        /// system the columns are COMPONENT.VAR.
+        /// Drive unconnected inputs and tunable parameters from a CSV file (FMPy's input file:
+        /// a header `time,VAR,...`, one row per sample; continuous Reals interpolated linearly,
+        /// others held). In a system the columns are COMPONENT.VAR.
         #[arg(long, value_name = "FILE.csv")]
         input: Option<PathBuf>,
         /// Pass loggingOn=true to the FMUs (their messages go to stderr).

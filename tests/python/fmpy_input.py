@@ -5,7 +5,7 @@ with FMPy's own reader (`fmpy.util.read_csv`, as `fmpy simulate --input-file` do
     {"fmpy": "<version>", "time": [...], "outputs": {"name": [...]},
      "applied": {"input": [...]}}
 
-`applied[u][k]` is the value FMPy's `Input` class sets for input `u` before the step from
+`applied[u][k]` is the value FMPy's `Input` class sets for input (or tunable parameter) `u` before the step from
 `time[k]` (`after_event=True`, as `simulateCS` calls it); with it the other side can check an
 output with direct feedthrough, which FMPy records before it applies the inputs of that time.
 
@@ -52,7 +52,8 @@ def main() -> int:
     t = signals[signals.dtype.names[0]]
     applied = {}
     for v in md.modelVariables:
-        if v.causality != "input" or v.name not in signals.dtype.names:
+        # FMPy's Input applies inputs and tunable parameters.
+        if (v.causality != "input" and v.variability != "tunable") or v.name not in signals.dtype.names:
             continue
         discrete = not (v.type == "Real" and v.variability not in ("discrete", "tunable"))
         table = np.asarray(np.stack([signals[v.name]]), dtype=np.float64)

@@ -168,6 +168,52 @@ fn first_order_input_file_matches_fmpy_bit_for_bit() {
 }
 
 #[test]
+fn a_tunable_parameter_column_is_held_and_matches_fmpy_bit_for_bit() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // FirstOrder's gain k is a tunable parameter: FMPy's Input sets it like a discrete
+    // input (held, not interpolated). Its changes are on the 1/8 s grid (FMPy shortens a
+    // step to reach an input event off it); between the samples at 0.25 and 0.75 the grid
+    // points must see 1.5 held, not a ramp to 2.
+    let csv = dir.path().join("input.csv");
+    std::fs::write(&csv, "time,u,k\n0,1,1\n0.25,1,1.5\n0.75,1,2\n1,1,0.25\n").expect("csv");
+    let fmu = fmu("FirstOrder");
+    let reference = fmpy(&fmu, &csv);
+    let (header, cols) = ours(&fmu, &csv, &dir.path().join("out"));
+    same_bits("time", column(&header, &cols, "time"), &reference.time);
+    for name in ["x", "steps"] {
+        same_bits(
+            name,
+            column(&header, &cols, &format!("FirstOrder.{name}")),
+            &bits(&reference.outputs[name]),
+        );
+    }
+    // What FMPy applied: held values, never a ramp between samples.
+    let k = bits(&reference.applied["k"]);
+    let time = column(&header, &cols, "time");
+    for (t, k) in time.iter().zip(&k) {
+        let want = match *t {
+            t if t < 0.25 => 1.0,
+            t if t < 0.75 => 1.5,
+            t if t < 1.0 => 2.0,
+            _ => 0.25,
+        };
+        assert_eq!(*k, want, "k at t = {t}");
+    }
+    // The column had its effect: without it (k = 1 throughout) x differs.
+    let plain = dir.path().join("plain.csv");
+    std::fs::write(&plain, "time,u\n0,1\n1,1\n").expect("csv");
+    let (h2, c2) = ours(&fmu, &plain, &dir.path().join("out_plain"));
+    let (x, x_plain) = (
+        column(&header, &cols, "FirstOrder.x"),
+        column(&h2, &c2, "FirstOrder.x"),
+    );
+    assert!(
+        x.iter().zip(x_plain).any(|(a, b)| a != b),
+        "the gain column changed nothing"
+    );
+}
+
+#[test]
 fn feedthrough_inputs_of_every_numeric_type_match_fmpy_one_row_apart() {
     let dir = tempfile::tempdir().expect("tempdir");
     // Integer and Boolean columns change on the grid; the Real column between it.
@@ -224,7 +270,8 @@ fn an_input_file_that_does_not_fit_is_refused_naming_line_and_column() {
         ),
         (
             "time,real_output\n0,1\n",
-            ":1:6: column \"real_output\": Feedthrough.real_output is not an input",
+            ":1:6: column \"real_output\": Feedthrough.real_output is neither an input nor a \
+             tunable parameter (causality \"output\"",
         ),
         (
             "time,nope\n0,1\n",

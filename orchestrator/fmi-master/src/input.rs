@@ -11,6 +11,8 @@
 //!   time the value after the step is applied (the value before it in Initialization Mode);
 //! - every other input (a discrete Real, Integer, Boolean) holds the last sample at or
 //!   before `t`;
+//! - a tunable parameter (FMPy's `Input` takes those too) is held like a discrete input and
+//!   set at the same points: in Initialization Mode and before every step;
 //! - before the first sample the first value holds, after the last the last;
 //! - times are compared as Python's `math.isclose` does (relative 1e-9).
 //!
@@ -284,11 +286,13 @@ impl InputFile {
                     .description
                     .model_variables
                     .iter()
-                    .filter(|v| v.causality == Causality::Input)
+                    .filter(|v| {
+                        v.causality == Causality::Input || v.variability == Variability::Tunable
+                    })
                     .map(|v| v.name.as_str())
                     .collect();
                 here(format!(
-                    "{} has no variable {var_name:?} (its inputs: {})",
+                    "{} has no variable {var_name:?} (its inputs and tunable parameters: {})",
                     comp.name,
                     if inputs.is_empty() {
                         "none".to_string()
@@ -297,10 +301,12 @@ impl InputFile {
                     }
                 ))
             })?;
-            if var.causality != Causality::Input {
+            // FMPy's `Input` takes inputs and tunable parameters (held, never interpolated).
+            if var.causality != Causality::Input && var.variability != Variability::Tunable {
                 return Err(here(format!(
-                    "{}.{} is not an input (causality \"{}\")",
-                    comp.name, var.name, var.causality
+                    "{}.{} is neither an input nor a tunable parameter (causality \"{}\", \
+                     variability \"{}\")",
+                    comp.name, var.name, var.causality, var.variability
                 )));
             }
             if let Some(conn) = bound
