@@ -293,6 +293,7 @@ fn time(rounds: usize) {
         }
         let q = p.state().q;
         let o = p.outputs();
+        let pen = p.last_substep().foot_penetration_m;
         // Warm-up round (caches, branch predictors), then the timed ones.
         let mut us_per_ms = Vec::with_capacity(rounds);
         for r in 0..=rounds {
@@ -316,7 +317,8 @@ fn time(rounds: usize) {
         println!(
             "{{\"sim\":\"plant\",\"scenario\":\"{name}\",\"step_ms\":{},\"internal_step_ms\":{},\
              \"round_s\":{ROUND_S},\"trunk_x_m\":{:.6},\"trunk_z_m\":{:.6},\"pitch_rad\":{:.6},\
-             \"trunk_z_min_m\":{:.6},\"q\":[{}],\"foot_contact\":[{},{}],\"us_per_ms\":[{list}]}}",
+             \"trunk_z_min_m\":{:.6},\"q\":[{}],\"foot_contact\":[{},{}],\
+             \"foot_penetration_m\":[{:.7},{:.7}],\"us_per_ms\":[{list}]}}",
             H_S * 1e3,
             start.config().internal_step_s * 1e3,
             q[idx::X],
@@ -329,6 +331,8 @@ fn time(rounds: usize) {
                 .join(","),
             o.foot_contact[0],
             o.foot_contact[1],
+            pen[0],
+            pen[1],
         );
     }
 }

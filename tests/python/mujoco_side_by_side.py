@@ -135,18 +135,19 @@ def mujoco_reference(mujoco, model, key: str) -> dict:
         mujoco.mj_step(model, data)
         z_min = min(z_min, float(data.qpos[1]))
     feet = {model.geom("front_foot").id, model.geom("rear_foot").id}
-    touching = sorted(
-        model.geom(int(g)).name
+    touching = {
+        model.geom(int(g)).name: -float(c.dist)
         for c in data.contact[: data.ncon]
         for g in (c.geom1, c.geom2)
         if int(g) in feet
-    )
+    }
     return {
         "trunk_x_m": float(data.qpos[0]),
         "trunk_z_m": float(data.qpos[1]),
         "pitch_rad": float(data.qpos[2]),
         "trunk_z_min_m": z_min,
-        "feet_touching": touching,
+        "feet_touching": sorted(touching),
+        "foot_penetration_m": [touching.get("front_foot", 0.0), touching.get("rear_foot", 0.0)],
     }
 
 
@@ -243,16 +244,21 @@ def main() -> int:
                 f"{ref['trunk_z_m']:>9.5f} {ref['trunk_z_min_m']:>9.5f}"
             )
     print()
-    print("# state after 1 s (x, z, pitch) and feet in contact")
+    print("# state after 1 s (x, z, pitch), feet in contact and their penetration (mm, front/rear)")
     for sc in SCENARIOS:
         p = plant[sc]
         feet = [n for n, c in zip(("front_foot", "rear_foot"), p["foot_contact"]) if c]
-        print(f"plant  {sc:<6} x={p['trunk_x_m']:.5f} z={p['trunk_z_m']:.5f} pitch={p['pitch_rad']:+.5f} feet={feet}")
+        pen = "/".join(f"{1e3 * v:.3f}" for v in p["foot_penetration_m"])
+        print(
+            f"plant  {sc:<6} x={p['trunk_x_m']:.5f} z={p['trunk_z_m']:.5f} pitch={p['pitch_rad']:+.5f} "
+            f"feet={feet} penetration={pen}"
+        )
         for label, step_ms, _ in configs:
             ref = rows[(label, step_ms, sc)]["ref"]
             print(
                 f"{label} {step_ms:g} ms {sc:<6} x={ref['trunk_x_m']:.5f} z={ref['trunk_z_m']:.5f} "
-                f"pitch={ref['pitch_rad']:+.5f} feet={ref['feet_touching']}"
+                f"pitch={ref['pitch_rad']:+.5f} feet={ref['feet_touching']} "
+                f"penetration={'/'.join(f'{1e3 * v:.3f}' for v in ref['foot_penetration_m'])}"
             )
 
     if args.json:
