@@ -108,6 +108,9 @@ enum Command {
         /// As for `run`.
         #[arg(long, value_name = "COMPONENT.VAR=VALUE")]
         set: Vec<String>,
+        /// As for `run`: check that the input file binds (its columns, how each is applied).
+        #[arg(long, value_name = "FILE.csv")]
+        input: Option<PathBuf>,
     },
 }
 
@@ -219,7 +222,8 @@ fn main() -> ExitCode {
             target,
             replace,
             set,
-        } => cli::validate(&target, &replace, &set),
+            input,
+        } => cli::validate(&target, &replace, &set, input.as_deref()),
     };
     match result {
         Ok(code) => code,

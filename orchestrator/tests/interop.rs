@@ -631,3 +631,70 @@ fn an_input_file_on_a_system_names_component_variables_and_refuses_connected_one
         assert!(!dir.path().join(format!("o{k}/results.csv")).exists());
     }
 }
+
+#[test]
+fn validate_binds_an_input_file_as_run_does_for_an_fmu_and_for_a_system() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::fmu("FirstOrder");
+    let good = dir.path().join("good.csv");
+    fs::write(&good, "time,u,k\n0,1,1\n0.25,1,1.5\n").unwrap();
+    let o = orchestrator(&[
+        "validate",
+        fmu.to_str().unwrap(),
+        "--input",
+        good.to_str().unwrap(),
+    ]);
+    let out = text(&o.stdout);
+    assert!(o.status.success(), "{out}\n{}", text(&o.stderr));
+    for needle in [
+        "2 rows, t = 0.0 … 0.25 s",
+        "FirstOrder.u (input Real): linear",
+        "FirstOrder.k (parameter Real): hold",
+    ] {
+        assert!(out.contains(needle), "{needle:?} not in:\n{out}");
+    }
+
+    // An output column: refused with the file, line and column, as `run --input` refuses it.
+    let bad = dir.path().join("bad.csv");
+    fs::write(&bad, "time,y\n0,1\n").unwrap();
+    let o = orchestrator(&[
+        "validate",
+        fmu.to_str().unwrap(),
+        "--input",
+        bad.to_str().unwrap(),
+    ]);
+    let all = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert_eq!(o.status.code(), Some(1), "{all}");
+    let want = format!(
+        "{}:1:6: column \"y\": FirstOrder.y is neither an input nor a tunable parameter",
+        bad.display()
+    );
+    assert!(all.contains(&want), "{want:?} not in:\n{all}");
+
+    // In a system: COMPONENT.VAR columns; an input driven by a connection is refused.
+    let sys = pair(dir.path(), "1/100");
+    let cols = dir.path().join("sys.csv");
+    fs::write(&cols, "time,A.u,B.u\n0,1,2\n").unwrap();
+    let o = orchestrator(&[
+        "validate",
+        sys.to_str().unwrap(),
+        "--input",
+        cols.to_str().unwrap(),
+    ]);
+    let all = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert_eq!(o.status.code(), Some(1), "{all}");
+    assert!(
+        all.contains("column \"B.u\": B.u is driven by the connection A.y -> B.u"),
+        "{all}"
+    );
+    fs::write(&cols, "time,A.u\n0,1\n").unwrap();
+    let o = orchestrator(&[
+        "validate",
+        sys.to_str().unwrap(),
+        "--input",
+        cols.to_str().unwrap(),
+    ]);
+    let out = text(&o.stdout);
+    assert!(o.status.success(), "{out}\n{}", text(&o.stderr));
+    assert!(out.contains("A.u (input Real): linear"), "{out}");
+}

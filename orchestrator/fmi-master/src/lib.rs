@@ -74,5 +74,5 @@ pub use task::{
     TaskSetup,
 };
 pub use time::{Rational, TimeError, Timebase};
-pub use validate::{validate_fmu, validate_system, Report as ValidationReport};
+pub use validate::{validate_fmu, validate_input, validate_system, Report as ValidationReport};
 pub use value::{Literal, Value};

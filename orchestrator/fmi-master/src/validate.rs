@@ -12,9 +12,10 @@ use std::path::{Path, PathBuf};
 
 use crate::bind;
 use crate::import::{Fmu, OpenOptions, UnpackedFmu};
+use crate::input::InputFile;
 use crate::interface;
 use crate::master::{evaluation_order, Timing};
-use crate::run::{check_replacements, load, PrepareError};
+use crate::run::{check_replacements, load, Loaded, PrepareError};
 use crate::system::Overrides;
 use crate::task::Task;
 
@@ -226,6 +227,69 @@ pub fn validate_system(
         }
     }
     Ok(r)
+}
+
+/// `validate --input FILE`: the input file bound to the loaded system (or single FMU) as
+/// `run --input` binds it — each column to an unconnected input or tunable parameter, with
+/// how it is applied — without running anything. The system's own problems are the other
+/// checks' to report; here they only stop the binding.
+pub fn validate_input(loaded: &Loaded, file: &InputFile) -> Report {
+    let mut r = Report::default();
+    let spec = &loaded.spec;
+    let mut unpacked: HashMap<PathBuf, UnpackedFmu> = HashMap::new();
+    for c in &spec.components {
+        if unpacked.contains_key(&c.fmu) {
+            continue;
+        }
+        match UnpackedFmu::open(&c.fmu, &OpenOptions::default()) {
+            Ok(u) => {
+                unpacked.insert(c.fmu.clone(), u);
+            }
+            Err(e) => {
+                r.errors.push(format!(
+                    "{}: not bound: component {}: {e}",
+                    file.path.display(),
+                    c.name
+                ));
+                return r;
+            }
+        }
+    }
+    let descriptions: Vec<Option<&model_description::ModelDescription>> = spec
+        .components
+        .iter()
+        .map(|c| unpacked.get(&c.fmu).map(|u| u.model_description()))
+        .collect();
+    let Some(bound) = bind::bind(spec, &descriptions).0 else {
+        r.errors.push(format!(
+            "{}: not bound: the system has errors",
+            file.path.display()
+        ));
+        return r;
+    };
+    match file.bind(&bound, loaded.single_fmu) {
+        Ok(signals) => {
+            r.lines.push(format!(
+                "input file {}: {} rows, t = {:?} … {:?} s",
+                file.path.display(),
+                file.time.len(),
+                file.time.first().copied().unwrap_or(0.0),
+                file.time.last().copied().unwrap_or(0.0),
+            ));
+            for s in &signals {
+                r.lines.push(format!(
+                    "  {}.{} ({} {}): {}",
+                    bound.components[s.component].name,
+                    s.var.name,
+                    s.var.causality,
+                    s.var.ty,
+                    if s.continuous { "linear" } else { "hold" }
+                ));
+            }
+        }
+        Err(e) => r.errors.push(e.to_string()),
+    }
+    r
 }
 
 /// Validates one FMU file without running its code.

@@ -16,8 +16,8 @@ use anyhow::{anyhow, bail, Context, Result};
 use a1_jump::sweep::{self, Shard, SweepOptions, SweepSpec};
 use fmi_master::{
     catch_termination_signals, describe_fmu, execute, is_fmu, is_scenario, load, load_fmu,
-    split_assignment, split_variable, validate_fmu, validate_system, BinaryCheck, Fmu, InputFile,
-    OpenOptions, Origin, Overrides, Rational, RunOptions, UnpackedFmu, VarRef,
+    split_assignment, split_variable, validate_fmu, validate_input, validate_system, BinaryCheck,
+    Fmu, InputFile, OpenOptions, Origin, Overrides, Rational, RunOptions, UnpackedFmu, VarRef,
 };
 use orchestrator::TASKS;
 
@@ -250,14 +250,19 @@ pub fn info(path: &Path, check: bool) -> Result<()> {
     Ok(())
 }
 
-pub fn validate(target: &Path, replace: &[String], set: &[String]) -> Result<ExitCode> {
+pub fn validate(
+    target: &Path,
+    replace: &[String],
+    set: &[String],
+    input: Option<&Path>,
+) -> Result<ExitCode> {
     let is_fmu = target
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("fmu"));
-    let report = if is_fmu {
+    let overrides = overrides_for(None, replace, set, is_fmu)?;
+    let mut report = if is_fmu {
         validate_fmu(target)
     } else {
-        let overrides = overrides(None, replace, set)?;
         validate_system(target, &overrides, TASKS).with_context(|| {
             if is_scenario(target) {
                 "the scenario cannot be read".to_string()
@@ -266,6 +271,28 @@ pub fn validate(target: &Path, replace: &[String], set: &[String]) -> Result<Exi
             }
         })?
     };
+    if let Some(path) = input {
+        let file = InputFile::load(path)?;
+        // Loaded again as `run` loads it (a single FMU as a one-component system), so the
+        // binding is exactly the run's.
+        let loaded = if is_fmu {
+            load_fmu(target, &overrides, None)
+        } else {
+            load(target, &overrides, TASKS)
+        };
+        match loaded {
+            Ok(loaded) => {
+                let r = validate_input(&loaded, &file);
+                report.lines.extend(r.lines);
+                report.errors.extend(r.errors);
+                report.warnings.extend(r.warnings);
+            }
+            // The checks above have reported why it does not load.
+            Err(e) => report
+                .errors
+                .push(format!("{}: not bound: {e}", path.display())),
+        }
+    }
     say!("{}", report.render());
     Ok(if report.ok() {
         ExitCode::SUCCESS
