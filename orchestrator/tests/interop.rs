@@ -635,17 +635,22 @@ fn an_input_file_on_a_system_names_component_variables_and_refuses_connected_one
 #[test]
 fn validate_binds_an_input_file_as_run_does_for_an_fmu_and_for_a_system() {
     let dir = tempfile::tempdir().unwrap();
+    // `validate TARGET --input CSV` with the CSV's text: (exit code, stdout and stderr).
+    let validate = |target: &Path, csv_text: &str| {
+        let csv = dir.path().join("input.csv");
+        fs::write(&csv, csv_text).unwrap();
+        let o = orchestrator(&[
+            "validate",
+            target.to_str().unwrap(),
+            "--input",
+            csv.to_str().unwrap(),
+        ]);
+        let all = format!("{}{}", text(&o.stdout), text(&o.stderr));
+        (o.status.code(), all, csv)
+    };
     let fmu = common::fmu("FirstOrder");
-    let good = dir.path().join("good.csv");
-    fs::write(&good, "time,u,k\n0,1,1\n0.25,1,1.5\n").unwrap();
-    let o = orchestrator(&[
-        "validate",
-        fmu.to_str().unwrap(),
-        "--input",
-        good.to_str().unwrap(),
-    ]);
-    let out = text(&o.stdout);
-    assert!(o.status.success(), "{out}\n{}", text(&o.stderr));
+    let (code, out, _) = validate(&fmu, "time,u,k\n0,1,1\n0.25,1,1.5\n");
+    assert_eq!(code, Some(0), "{out}");
     for needle in [
         "2 rows, t = 0.0 … 0.25 s",
         "FirstOrder.u (input Real): linear",
@@ -655,46 +660,23 @@ fn validate_binds_an_input_file_as_run_does_for_an_fmu_and_for_a_system() {
     }
 
     // An output column: refused with the file, line and column, as `run --input` refuses it.
-    let bad = dir.path().join("bad.csv");
-    fs::write(&bad, "time,y\n0,1\n").unwrap();
-    let o = orchestrator(&[
-        "validate",
-        fmu.to_str().unwrap(),
-        "--input",
-        bad.to_str().unwrap(),
-    ]);
-    let all = format!("{}{}", text(&o.stdout), text(&o.stderr));
-    assert_eq!(o.status.code(), Some(1), "{all}");
+    let (code, out, csv) = validate(&fmu, "time,y\n0,1\n");
+    assert_eq!(code, Some(1), "{out}");
     let want = format!(
         "{}:1:6: column \"y\": FirstOrder.y is neither an input nor a tunable parameter",
-        bad.display()
+        csv.display()
     );
-    assert!(all.contains(&want), "{want:?} not in:\n{all}");
+    assert!(out.contains(&want), "{want:?} not in:\n{out}");
 
     // In a system: COMPONENT.VAR columns; an input driven by a connection is refused.
     let sys = pair(dir.path(), "1/100");
-    let cols = dir.path().join("sys.csv");
-    fs::write(&cols, "time,A.u,B.u\n0,1,2\n").unwrap();
-    let o = orchestrator(&[
-        "validate",
-        sys.to_str().unwrap(),
-        "--input",
-        cols.to_str().unwrap(),
-    ]);
-    let all = format!("{}{}", text(&o.stdout), text(&o.stderr));
-    assert_eq!(o.status.code(), Some(1), "{all}");
+    let (code, out, _) = validate(&sys, "time,A.u,B.u\n0,1,2\n");
+    assert_eq!(code, Some(1), "{out}");
     assert!(
-        all.contains("column \"B.u\": B.u is driven by the connection A.y -> B.u"),
-        "{all}"
+        out.contains("column \"B.u\": B.u is driven by the connection A.y -> B.u"),
+        "{out}"
     );
-    fs::write(&cols, "time,A.u\n0,1\n").unwrap();
-    let o = orchestrator(&[
-        "validate",
-        sys.to_str().unwrap(),
-        "--input",
-        cols.to_str().unwrap(),
-    ]);
-    let out = text(&o.stdout);
-    assert!(o.status.success(), "{out}\n{}", text(&o.stderr));
+    let (code, out, _) = validate(&sys, "time,A.u\n0,1\n");
+    assert_eq!(code, Some(0), "{out}");
     assert!(out.contains("A.u (input Real): linear"), "{out}");
 }

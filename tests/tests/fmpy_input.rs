@@ -119,6 +119,19 @@ fn same_bits(what: &str, a: &[f64], b: &[f64]) {
     }
 }
 
+/// FirstOrder's rows: the same times, and the same state `x` and step count (its outputs
+/// without direct feedthrough), bit for bit.
+fn same_time_and_state(header: &[String], cols: &[Vec<f64>], reference: &Fmpy) {
+    same_bits("time", column(header, cols, "time"), &reference.time);
+    for name in ["x", "steps"] {
+        same_bits(
+            name,
+            column(header, cols, &format!("FirstOrder.{name}")),
+            &bits(&reference.outputs[name]),
+        );
+    }
+}
+
 #[test]
 fn first_order_input_file_matches_fmpy_bit_for_bit() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -130,15 +143,8 @@ fn first_order_input_file_matches_fmpy_bit_for_bit() {
     let reference = fmpy(&fmu, &csv);
     let (header, cols) = ours(&fmu, &csv, &dir.path().join("out"));
 
-    same_bits("time", column(&header, &cols, "time"), &reference.time);
     // The outputs without direct feedthrough (y and at_rest depend on u: see below).
-    for name in ["x", "steps"] {
-        same_bits(
-            name,
-            column(&header, &cols, &format!("FirstOrder.{name}")),
-            &bits(&reference.outputs[name]),
-        );
-    }
+    same_time_and_state(&header, &cols, &reference);
     // The inputs themselves: y = x + d·u with d = 0.5, so our y gives back the u we set at
     // each row's time, which must be the value FMPy sets before stepping from there.
     let u = bits(&reference.applied["u"]);
@@ -179,14 +185,7 @@ fn a_tunable_parameter_column_is_held_and_matches_fmpy_bit_for_bit() {
     let fmu = fmu("FirstOrder");
     let reference = fmpy(&fmu, &csv);
     let (header, cols) = ours(&fmu, &csv, &dir.path().join("out"));
-    same_bits("time", column(&header, &cols, "time"), &reference.time);
-    for name in ["x", "steps"] {
-        same_bits(
-            name,
-            column(&header, &cols, &format!("FirstOrder.{name}")),
-            &bits(&reference.outputs[name]),
-        );
-    }
+    same_time_and_state(&header, &cols, &reference);
     // What FMPy applied: held values, never a ramp between samples.
     let k = bits(&reference.applied["k"]);
     let time = column(&header, &cols, "time");
