@@ -3,7 +3,6 @@
 
 mod progress;
 mod report;
-mod sweep_interrupt;
 
 pub use report::{write_run_report, write_sweep_report, ReportOptions};
 
@@ -335,33 +334,31 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
         threads: args.jobs,
         replace,
     };
-    // Ctrl-C, SIGTERM or SIGHUP: the courses stop after their current tick and what
-    // finished is kept (see sweep_interrupt).
+    // Ctrl-C, SIGTERM or SIGHUP: every course's run loop polls fmi-master's flag and stops
+    // after its current tick (run.json marked `interrupted`), the courses not yet started do
+    // not start, and the sweep writes what finished, marked incomplete (a1_jump::sweep).
     catch_termination_signals().map_err(|e| anyhow!(e))?;
     let bar = progress::Courses::new(std::io::stderr().is_terminal());
     let outcome = sweep::run(&spec, &options, &|done, total| bar.update(done, total));
     bar.finish();
-    if let Some(signal) = fmi_master::pending_signal() {
-        let indices: Vec<usize> = (0..spec.courses)
-            .filter(|i| options.shard.is_none_or(|s| i % s.n == s.k))
-            .collect();
-        let name = fmi_master::signal_name(signal);
-        // A sweep that could not write its files at all has nothing to rewrite.
-        outcome?;
-        let kept = sweep_interrupt::finish(&options.output, &name, &indices)?;
+    let outcome = outcome?;
+    if let Some(i) = &outcome.summary.interruption {
+        let total =
+            i.courses_finished.len() + i.courses_interrupted.len() + i.courses_not_run.len();
         eprintln!(
-            "interrupted by {name}: {} of {} courses finished; {} and {} hold them (marked \
+            "interrupted by {}: {} of {total} courses finished; {} and {} hold them (marked \
              incomplete)",
-            kept.finished,
-            kept.total,
-            options.output.join("sweep.csv").display(),
-            options.output.join("sweep.json").display()
+            i.interrupted_by,
+            i.courses_finished.len(),
+            outcome.csv.display(),
+            outcome.json.display()
         );
+        let signal = fmi_master::pending_signal().unwrap_or(2);
         return Ok(ExitCode::from(
             u8::try_from(128 + signal).unwrap_or(u8::MAX),
         ));
     }
-    say!("{}", outcome?.describe());
+    say!("{}", outcome.describe());
     if args.report {
         write_sweep_report(&options.output)?;
     }
@@ -369,9 +366,6 @@ pub fn sweep(args: SweepArgs) -> Result<ExitCode> {
 }
 
 pub fn sweep_merge(shards: &[PathBuf], output: &Path) -> Result<ExitCode> {
-    for shard in shards {
-        sweep_interrupt::check_complete(shard)?;
-    }
     let outcome = sweep::merge(shards, output)?;
     say!("{}", outcome.describe());
     Ok(ExitCode::SUCCESS)

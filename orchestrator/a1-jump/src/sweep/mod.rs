@@ -17,13 +17,13 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use fmi_master::{execute, load, Overrides, RunOptions};
+use fmi_master::{execute, load, ExecuteError, Overrides, RunError, RunOptions};
 use rayon::prelude::*;
 
 use crate::evaluate::Summary;
 pub use draw::CourseDraw;
 pub use spec::{Distribution, SweepSpec};
-pub use table::{wilson_95, SweepSummary};
+pub use table::{wilson_95, Interruption, SweepSummary};
 
 /// The Tracker -> Plant motor-command connections an actuation latency is put on: each
 /// motor's torque and its joint-PD setpoints and gains, which a real robot's motors all
@@ -309,13 +309,23 @@ fn row(c: &CourseDraw, result: Result<(Summary, f64), String>) -> String {
     f.join(",")
 }
 
-/// Runs one course; `Err` when the run itself stopped (an FMU error), not when it failed.
+/// What became of one course.
+enum CourseRun {
+    /// It ran, or the run itself stopped on an FMU error: its sweep.csv row either way.
+    Done(String),
+    /// A termination signal stopped it mid-run (its run.json says so).
+    Interrupted,
+    /// A termination signal had arrived before it started.
+    NotStarted,
+}
+
+/// Runs one course; `Err` only when the sweep cannot go on (its files cannot be written).
 fn run_course(
     spec: &SweepSpec,
     c: &CourseDraw,
     dir: &Path,
     overrides: &Overrides,
-) -> Result<Result<(Summary, f64), String>, SweepError> {
+) -> Result<CourseRun, SweepError> {
     fs::create_dir_all(dir).map_err(|e| io_error(dir, e))?;
     let path = dir.join("scenario.toml");
     fs::write(&path, scenario_text(spec, c)?).map_err(|e| io_error(&path, e))?;
@@ -326,17 +336,24 @@ fn run_course(
         fmu_logging: false,
     };
     Ok(match execute(&loaded, &options, &mut |_, _| {}) {
-        Ok(outcome) => match outcome
-            .summary
-            .as_ref()
-            .and_then(|(r, _)| crate::summary(r))
-        {
-            Some(s) => Ok((s.clone(), outcome.wall_time_s)),
-            None => Err(outcome
-                .evaluation_note
-                .unwrap_or_else(|| "no jump evaluation".into())),
-        },
-        Err(e) => Err(e.to_string()),
+        Ok(outcome) => CourseRun::Done(row(
+            c,
+            match outcome
+                .summary
+                .as_ref()
+                .and_then(|(r, _)| crate::summary(r))
+            {
+                Some(s) => Ok((s.clone(), outcome.wall_time_s)),
+                None => Err(outcome
+                    .evaluation_note
+                    .unwrap_or_else(|| "no jump evaluation".into())),
+            },
+        )),
+        Err(ExecuteError::NotStarted { .. }) => CourseRun::NotStarted,
+        Err(e) if matches!(e.run_error(), Some(RunError::Interrupted { .. })) => {
+            CourseRun::Interrupted
+        }
+        Err(e) => CourseRun::Done(row(c, Err(e.to_string()))),
     })
 }
 
@@ -413,46 +430,64 @@ pub fn run(
         .map_err(|e| SweepError(format!("cannot start the worker threads: {e}")))?;
     let done = AtomicUsize::new(0);
     let total = indices.len();
-    let rows: Vec<Result<String, SweepError>> = pool.install(|| {
+    let runs: Vec<Result<(usize, CourseRun), SweepError>> = pool.install(|| {
         indices
             .par_iter()
             .map(|&i| {
                 let c = draw::draw(spec, i);
-                let r = run_course(spec, &c, &dir_of(i), &overrides).map(|r| row(&c, r));
+                let r = run_course(spec, &c, &dir_of(i), &overrides).map(|r| (i, r));
                 progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
                 r
             })
             .collect()
     });
-    let rows = rows.into_iter().collect::<Result<Vec<_>, _>>()?;
+    let (mut rows, mut finished, mut interrupted, mut not_run) = (vec![], vec![], vec![], vec![]);
+    for r in runs {
+        match r? {
+            (i, CourseRun::Done(row)) => {
+                rows.push(row);
+                finished.push(i);
+            }
+            (i, CourseRun::Interrupted) => interrupted.push(i),
+            (i, CourseRun::NotStarted) => not_run.push(i),
+        }
+    }
+    // A signal that came after the last course finished stopped nothing.
+    let interruption = fmi_master::pending_signal()
+        .filter(|_| !(interrupted.is_empty() && not_run.is_empty()))
+        .map(|signal| Interruption {
+            complete: false,
+            interrupted_by: fmi_master::signal_name(signal),
+            courses_finished: finished,
+            courses_interrupted: interrupted,
+            courses_not_run: not_run,
+        });
     write_outputs(
         &options.output,
-        spec.file.display().to_string(),
-        spec.seed,
-        spec.courses,
-        options.shard.map(|s| s.to_string()),
-        spec.text.clone(),
+        SweepSummary {
+            spec_file: spec.file.display().to_string(),
+            seed: spec.seed,
+            courses: spec.courses,
+            shard: options.shard.map(|s| s.to_string()),
+            spec: spec.text.clone(),
+            interruption,
+            ..SweepSummary::default()
+        },
         rows,
     )
 }
 
+/// Writes sweep.csv (the rows, by course) and sweep.json (`summary`'s identity and
+/// interruption, and the statistics of the rows), each atomically.
 fn write_outputs(
     output: &Path,
-    spec_file: String,
-    seed: u64,
-    courses: usize,
-    shard: Option<String>,
-    spec_text: String,
+    summary: SweepSummary,
     mut rows: Vec<String>,
 ) -> Result<SweepOutcome, SweepError> {
     rows.sort_by_key(|r| table::course_of(r));
     let stats = table::statistics(&rows).map_err(SweepError)?;
     let n = stats.rows;
     let summary = SweepSummary {
-        spec_file,
-        seed,
-        courses,
-        shard,
         courses_run: n,
         successes: stats.successes,
         success_rate: (n > 0).then(|| stats.successes as f64 / n as f64),
@@ -461,7 +496,7 @@ fn write_outputs(
         landings: stats.landings,
         rms_front_landing_error_m: stats.rms.map(|r| r[0]),
         rms_rear_landing_error_m: stats.rms.map(|r| r[1]),
-        spec: spec_text,
+        ..summary
     };
     fs::create_dir_all(output).map_err(|e| io_error(output, e))?;
     let csv = output.join("sweep.csv");
@@ -471,11 +506,11 @@ fn write_outputs(
         text.push_str(r);
         text.push('\n');
     }
-    fs::write(&csv, text).map_err(|e| io_error(&csv, e))?;
+    fmi_master::write_atomic(&csv, text.as_bytes()).map_err(|e| io_error(&csv, e))?;
     let json = output.join("sweep.json");
     let j = serde_json::to_string_pretty(&summary)
         .map_err(|e| SweepError(format!("{}: {e}", json.display())))?;
-    fs::write(&json, j + "\n").map_err(|e| io_error(&json, e))?;
+    fmi_master::write_atomic(&json, (j + "\n").as_bytes()).map_err(|e| io_error(&json, e))?;
     Ok(SweepOutcome { csv, json, summary })
 }
 
@@ -489,6 +524,12 @@ pub fn merge(shards: &[PathBuf], output: &Path) -> Result<SweepOutcome, SweepErr
         courses: usize,
         shard: Option<String>,
         spec: String,
+        complete: Option<bool>,
+        interrupted_by: Option<String>,
+        #[serde(default)]
+        courses_interrupted: Vec<usize>,
+        #[serde(default)]
+        courses_not_run: Vec<usize>,
     }
     let mut first: Option<ShardJson> = None;
     let mut seen: Vec<usize> = Vec::new();
@@ -499,6 +540,16 @@ pub fn merge(shards: &[PathBuf], output: &Path) -> Result<SweepOutcome, SweepErr
         let text = fs::read_to_string(&json_path).map_err(|e| io_error(&json_path, e))?;
         let j: ShardJson = serde_json::from_str(&text)
             .map_err(|e| SweepError(format!("{}: {e}", json_path.display())))?;
+        // Its rows are a part of the shard, and the merged sweep.json would not say so.
+        if j.complete == Some(false) {
+            return Err(SweepError(format!(
+                "{}: this shard was interrupted ({}; {} of its courses not finished); rerun it \
+                 before merging",
+                json_path.display(),
+                j.interrupted_by.as_deref().unwrap_or("a signal"),
+                j.courses_interrupted.len() + j.courses_not_run.len()
+            )));
+        }
         let shard = j
             .shard
             .as_deref()
@@ -564,5 +615,15 @@ pub fn merge(shards: &[PathBuf], output: &Path) -> Result<SweepOutcome, SweepErr
             missing.join(", ")
         )));
     }
-    write_outputs(output, f.spec_file, f.seed, f.courses, None, f.spec, rows)
+    write_outputs(
+        output,
+        SweepSummary {
+            spec_file: f.spec_file,
+            seed: f.seed,
+            courses: f.courses,
+            spec: f.spec,
+            ..SweepSummary::default()
+        },
+        rows,
+    )
 }

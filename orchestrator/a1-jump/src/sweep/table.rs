@@ -75,7 +75,7 @@ pub fn wilson_95(successes: usize, n: usize) -> Option<[f64; 2]> {
 }
 
 /// sweep.json.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct SweepSummary {
     /// The spec file as given.
     pub spec_file: String,
@@ -103,6 +103,25 @@ pub struct SweepSummary {
     pub rms_rear_landing_error_m: Option<f64>,
     /// The spec's text.
     pub spec: String,
+    /// Set (and `complete: false` written) when a signal stopped the sweep: these files
+    /// then hold the courses that finished, and say which did not.
+    #[serde(flatten)]
+    pub interruption: Option<Interruption>,
+}
+
+/// What a sweep stopped by SIGINT, SIGTERM or SIGHUP kept, as sweep.json reports it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Interruption {
+    /// Always `false`: the key a reader checks.
+    pub complete: bool,
+    /// The signal's name, e.g. `SIGINT`.
+    pub interrupted_by: String,
+    /// Courses whose rows are in sweep.csv.
+    pub courses_finished: Vec<usize>,
+    /// Courses stopped mid-run (their run.json says `interrupted`; no row).
+    pub courses_interrupted: Vec<usize>,
+    /// Courses that never started.
+    pub courses_not_run: Vec<usize>,
 }
 
 /// A row's course index, for ordering and for checking that shards are disjoint.
