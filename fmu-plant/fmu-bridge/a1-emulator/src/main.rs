@@ -660,6 +660,25 @@ fn evaluate(a: &EvalArgs) -> Result<bool> {
     let groups = ev.signals();
     let res_time = results.col("time")?;
     let res_tick = results.col("Plant.link_tick")?;
+    // The run ends with the newest state the bridge received: after it the master has stopped,
+    // the robot holds the last command until its own watchdog puts it in damping and then
+    // sinks (the emulator runs on for a second), which is not part of the run.
+    let physics_end = truth.rows.last().map_or(0.0, |r| r[t_col]);
+    let run_end = results
+        .rows
+        .iter()
+        .map(|r| r[res_tick] - t0_tick)
+        .filter(|t| t.is_finite())
+        .fold(f64::NEG_INFINITY, f64::max);
+    let run_end = if run_end.is_finite() {
+        run_end.min(physics_end)
+    } else {
+        physics_end
+    };
+    println!(
+        "evaluated on the truth up to the run's end, t = {run_end:.3} s (the newest state the \
+         bridge received; the emulator's log goes on to {physics_end:.3} s)"
+    );
     for (g, group) in groups.iter().enumerate() {
         if group.component == "Plant" {
             let cols: Vec<usize> = group
@@ -667,7 +686,7 @@ fn evaluate(a: &EvalArgs) -> Result<bool> {
                 .iter()
                 .map(|v| truth.col(v))
                 .collect::<Result<_>>()?;
-            for r in &truth.rows {
+            for r in truth.rows.iter().filter(|r| r[t_col] <= run_end) {
                 events.push((r[t_col], g, cols.iter().map(|&c| r[c]).collect()));
             }
         } else {
@@ -697,8 +716,7 @@ fn evaluate(a: &EvalArgs) -> Result<bool> {
     for (t, g, v) in &events {
         ev.sample(*g, *t, v);
     }
-    let sim = truth.rows.last().map_or(0.0, |r| r[t_col]);
-    let report = ev.finish(sim, 0.0);
+    let report = ev.finish(run_end, 0.0);
     println!("{}", report.text);
 
     // Estimator errors: the bridge's outputs at each logged step against the truth of the same
@@ -726,7 +744,7 @@ fn evaluate(a: &EvalArgs) -> Result<bool> {
     let t_fail = truth
         .rows
         .iter()
-        .find(|r| r[cc] != 0.0 || r[cf] != 0.0)
+        .find(|r| r[t_col] <= run_end && (r[cc] != 0.0 || r[cf] != 0.0))
         .map_or(f64::INFINITY, |r| r[t_col]);
     let errors = |until: f64| {
         let mut sq = [0.0; 5];
