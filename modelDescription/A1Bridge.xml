@@ -1147,6 +1147,16 @@
                     description="Sliding-foot detector: time constant of the low-pass of a foot's speed (s)">
       <Real unit="s" start="0.01" min="0.0"/>
     </ScalarVariable>
+    <!-- 219 -->
+    <ScalarVariable name="kf_contact_stiffness" valueReference="1104" causality="parameter" variability="fixed"
+                    description="Kalman filter: tangential stiffness of a stance foot pair's contact (N/m); the contact point stands -f_t/k_t from where it touched down, f_t the tangential ground force the joint torques balance; 0 turns the deflection off">
+      <Real unit="N/m" start="30000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 220 -->
+    <ScalarVariable name="kf_friction" valueReference="1105" causality="parameter" variability="fixed"
+                    description="Kalman filter: friction coefficient of the ground; a stance foot whose torque-based ground force is outside the cone (|f_x| > mu f_z) is slipping and is not used for that step; 0 turns the check off">
+      <Real start="0.8" min="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -224,6 +224,11 @@ impl Bridge {
         &self.out
     }
 
+    /// The state estimator (for diagnostics).
+    pub fn estimator(&self) -> &Estimator {
+        &self.estimator
+    }
+
     /// Every round trip measured (s), in order.
     pub fn round_trips_s(&self) -> &[f64] {
         &self.rtt_s
@@ -342,6 +347,9 @@ impl Bridge {
             joint_angles_rad: joints.q_rad,
             joint_rates_rad_s: joints.dq_rad_s,
             foot_force_n: force,
+            joint_torques_n_m: joints
+                .tau_est_n_m
+                .map(a1_model::actuation::planar_torque_from_motor),
         };
         self.estimator.update(&m, self.cfg.start_x);
         self.refresh(&m, joints);
@@ -433,6 +441,7 @@ impl Bridge {
             joint_angles_rad: ASSUMED_STANDING_Q,
             joint_rates_rad_s: [0.0; 4],
             foot_force_n: [cfg.estimator.force_on_n + 1.0; 2],
+            joint_torques_n_m: [0.0; 4],
         };
         b.estimator.update(&m, cfg.start_x);
         let joints = PlanarJoints {

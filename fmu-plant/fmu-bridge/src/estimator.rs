@@ -37,6 +37,29 @@
 //!   bridge: without it the take-off velocity came out 0.3 m/s low). A foot's velocity is not
 //!   used in its first `settle` seconds of contact (default 10 ms): at touchdown the foot
 //!   still slides and bounces.
+//! - **Tangential contact compliance** (an addition): the plant's contact holds a stance
+//!   foot with a tangential anchor spring (`k_t` = 3·10⁴ N/m per foot pair; a real foot's rubber
+//!   is compliant too), so under a tangential ground force `f_t` its contact point stands
+//!   `s = −f_t / k_t` from where it touched down (`s = 0` at touchdown, where the force is 0).
+//!   The foot centre then moves by `ω ρ dt + Δs`, and the no-slip velocity measurement is
+//!   `v = (ω ρ + ṡ) x̂ − d/dt (R r_i)`. `f_t` is the quasi-static ground force the joint
+//!   torques balance (`τ + Jᵀ F = 0`, the motors' `tauEst`); `ṡ` is low-passed over 3 ms
+//!   (the torque-based force moves ±10 N from one millisecond to the next with the encoder
+//!   noise in the motor PD). Measured on Case I's truth (`a1-emulator replay`, seeds 1-4):
+//!   x RMS 2.2 → 0.1-0.2 cm, x max 4.3 → 0.5-0.8 cm, take-off velocity error +0.02-0.04 →
+//!   +0.002-0.005 m/s. This was the systematic error that made the robot jump short: on each
+//!   rear push-off the contact point creeps back 0.4-0.5 cm as the force grows to ~160 N,
+//!   which the rolling term alone counts as trunk motion.
+//! - **Friction cone** (an addition): a stance foot whose torque-based ground force is outside
+//!   the cone, `|f_x| > μ f_z` (μ = 0.8, the study's ground), slips by Coulomb's law and is
+//!   treated as out of contact for that step, at once (the speed-based detector below needs
+//!   its 10 ms low-pass). Measured with `a1-emulator replay` (seeds 1-2): on the truth of the
+//!   lossy Case I run that failed at 4.69 s, x RMS 3.7 → 0.24-0.29 cm, max 10.4-10.8 →
+//!   0.8-1.05 cm (a front foot sliding forward at the cone while the rear foot bounced at its
+//!   touchdown had dragged the velocity 0.1 m/s off, and both feet were then excluded as
+//!   "sliding" against that wrong velocity for the whole next stance); on the two other Case I
+//!   truths, no worse (x max 0.51-0.81 → 0.54-0.83 cm, 1.30-1.38 → 1.24-1.31 cm). A margin
+//!   inside the cone (0.85 μ, 0.9 μ) was measured and is not better.
 //! - **Slip gate** (an addition to the Cheetah 3 filter): a stance foot's velocity
 //!   measurement whose normalized innovation exceeds `velocity_gate` standard deviations is
 //!   dropped for that step. Measured on the recorded hop of `tests/on_plant.rs`: a foot slipping
@@ -59,10 +82,11 @@
 //! contact, 3·10⁴ N/m); and at a landing both feet can slide back 1.1-1.2 cm over 60-80 ms
 //! (true foot-centre displacement −0.40 cm against +0.72 cm of rolling, front; +1.07 against
 //! +2.28, rear), which a filter that pins the stance feet turns into +1.4 cm of trunk x
-//! error. Left (not fixed): the rolling term overpredicts the rear foot centre's travel on
-//! each push-off stance (+2.0-2.3 cm against +0.8-1.3 cm true: the contact creeps back under
-//! the tangential force, at ~0.04 m/s, below the sliding threshold), so the take-off
-//! velocity comes out +0.03-0.05 m/s high and the estimate ends ahead. Not the cause: the
+//! error; and the rolling term alone overpredicted the rear foot centre's travel on each
+//! push-off stance (the contact point creeps back under the tangential force, at ~0.04 m/s,
+//! below the sliding threshold: the anchor spring's deflection, now modelled, see
+//! "Tangential contact compliance"), so the take-off velocity came out +0.03-0.05 m/s high,
+//! the estimate ended ahead and the robot jumped short. Not the cause: the
 //! contact detector (on within 1 ms of the plant's contact and off within 0 ms on the
 //! closed-loop run), stale states (each accepted packet is one predict over its own `tick`
 //! difference; a master step without a packet runs no filter step), nor the IMU lever arm
@@ -125,6 +149,15 @@ pub struct EstimatorParams {
     pub force_on_n: f64,
     /// Contact off below this (N).
     pub force_off_n: f64,
+    /// Tangential stiffness of a stance foot's contact per sagittal foot pair `k_t` (N/m):
+    /// under a tangential ground force `f_t` the contact point stands `−f_t / k_t` from where
+    /// it touched down, so the foot centre moves by `ω ρ dt` plus the change of that
+    /// deflection. `f_t` is the quasi-static force the joint torques balance. 0 turns it off.
+    pub contact_tangential_stiffness_n_per_m: f64,
+    /// Friction coefficient of the ground μ: a stance foot whose torque-based ground force is
+    /// outside the friction cone (`|f_x| > μ f_z`) is slipping (Coulomb) and is treated as out
+    /// of contact for that step; 0 turns it off.
+    pub friction_coefficient: f64,
 }
 
 impl Default for EstimatorParams {
@@ -147,6 +180,8 @@ impl Default for EstimatorParams {
             slide_tau_s: 0.01,
             force_on_n: 40.0,
             force_off_n: 15.0,
+            contact_tangential_stiffness_n_per_m: 3.0e4,
+            friction_coefficient: 0.8,
         }
     }
 }
@@ -198,6 +233,10 @@ pub struct Measurement {
     pub joint_rates_rad_s: [f64; 4],
     /// Normal force per sagittal foot pair `[front, rear]` (N).
     pub foot_force_n: [f64; 2],
+    /// Sagittal joint torques (both motors of a pair together) `[front hip, front knee, rear
+    /// hip, rear knee]` (N m), from the motors' `tauEst`; all 0 if unknown (the tangential
+    /// deflection is then 0).
+    pub joint_torques_n_m: [f64; 4],
 }
 
 const N: usize = 10;
@@ -208,6 +247,10 @@ const M: usize = 10;
 /// Longest a stance foot is treated as sliding (s): the landing slides measured on Case I
 /// last 60-80 ms (0.1 s cut some of them short: x max on the Case I replays 4.1 → 6.4 cm).
 const SLIDE_MAX_S: f64 = 0.2;
+/// Time constant of the low-pass of a stance foot's contact deflection rate (s). Measured with
+/// `a1-emulator replay` on Case I's truth (seeds 1-4): x RMS 0.40-0.57 cm unfiltered (1 ms),
+/// 0.11-0.23 cm at 3 ms, 0.28-0.69 at 5 ms, 0.41-0.96 at 10 ms, 0.61-0.66 at 20 ms.
+const DEFLECTION_RATE_TAU_S: f64 = 0.003;
 /// A sliding foot stops sliding below this fraction of `slip_reset_m_s`.
 const SLIDE_OFF_FRACTION: f64 = 0.5;
 
@@ -231,6 +274,14 @@ pub struct Estimator {
     rel_feet_vel: [[f64; 2]; 2],
     /// Rolling speed of each foot sphere's centre over a stationary contact point (m/s).
     rolling: [f64; 2],
+    /// Quasi-static tangential (world x) ground force on each foot pair from the joint
+    /// torques (N), of the last measurement.
+    tangential_force_n: [f64; 2],
+    /// Its normal (world z) component (N).
+    normal_force_n: [f64; 2],
+    /// Each stance foot's tangential contact deflection `−f_t / k_t` (m), and its rate (m/s).
+    deflection_m: [f64; 2],
+    deflection_rate_m_s: [f64; 2],
     /// Time each foot has been in contact (s).
     in_contact_s: [f64; 2],
     /// Each foot's speed over the ground from kinematics and the predicted trunk (m/s).
@@ -281,6 +332,10 @@ impl Estimator {
             rel_feet: [[0.0; 2]; 2],
             rel_feet_vel: [[0.0; 2]; 2],
             rolling: [0.0; 2],
+            tangential_force_n: [0.0; 2],
+            normal_force_n: [0.0; 2],
+            deflection_m: [0.0; 2],
+            deflection_rate_m_s: [0.0; 2],
             in_contact_s: [0.0; 2],
             slip_m_s: [0.0; 2],
             sliding: [false; 2],
@@ -294,7 +349,7 @@ impl Estimator {
     pub fn kinematic_velocities(&self) -> [[f64; 2]; 2] {
         [0, 1].map(|l| {
             [
-                self.rolling[l] - self.rel_feet_vel[l][0],
+                self.rolling[l] + self.deflection_rate_m_s[l] - self.rel_feet_vel[l][0],
                 -self.rel_feet_vel[l][1],
             ]
         })
@@ -336,7 +391,29 @@ impl Estimator {
             // ω ρ along +x (planar::y_cross of (0, −ρ)).
             let omega = m.pitch_rate_rad_s + dj[2 * l] + dj[2 * l + 1];
             self.rolling[l] = omega * rho;
+            // The pair's joint torques balance the ground force on its foot, quasi-statically
+            // (the legs are light): τ + Jᵀ F = 0, J the foot's Jacobian in hip and knee.
+            let jj = nalgebra::Matrix2::new(
+                f.jacobian[(0, leg.hip_q())],
+                f.jacobian[(0, leg.knee_q())],
+                f.jacobian[(1, leg.hip_q())],
+                f.jacobian[(1, leg.knee_q())],
+            );
+            let tau =
+                nalgebra::Vector2::new(m.joint_torques_n_m[2 * l], m.joint_torques_n_m[2 * l + 1]);
+            let force = jj
+                .transpose()
+                .try_inverse()
+                .map_or(nalgebra::Vector2::zeros(), |inv| -(inv * tau));
+            self.tangential_force_n[l] = force.x;
+            self.normal_force_n[l] = force.y;
         }
+    }
+
+    /// The tangential deflection of each stance foot's contact (m) and its quasi-static
+    /// tangential force (N), of the last measurement (for diagnostics).
+    pub fn contact_deflection(&self) -> ([f64; 2], [f64; 2]) {
+        (self.deflection_m, self.tangential_force_n)
     }
 
     /// Starts the filter: trunk at `x0` (m), the lower foot on the stone under it.
@@ -387,6 +464,37 @@ impl Estimator {
             return;
         }
         let dt = m.dt_s.clamp(0.0, 0.05);
+        // Tangential contact compliance. The plant's (and a rubber foot's) contact holds the
+        // foot with a tangential spring: under a tangential force f_t the contact point stands
+        // s = −f_t / k_t from where the foot touched down (s = 0 at touchdown, no force), so
+        // the foot centre moves by ω ρ dt + Δs and the no-slip trunk velocity is
+        // ω ρ + ṡ − d/dt (R r). Measured on Case I's push-offs: the rear foot's contact point
+        // creeps back 0.4-0.5 cm as the push-off force grows to ~160 N (3·10⁴ N/m).
+        let kt = pr.contact_tangential_stiffness_n_per_m;
+        let mut deflection_step = [0.0; 2];
+        for l in 0..2 {
+            let s_now = if self.contact.contact[l] && kt > 0.0 {
+                -self.tangential_force_n[l] / kt
+            } else {
+                0.0
+            };
+            deflection_step[l] = s_now - self.deflection_m[l];
+            // Its rate, low-passed: the torque-based force carries the motor PD's share of the
+            // encoder noise, ±10 N from one millisecond to the next, which is ±0.3 m/s of
+            // deflection rate.
+            let rate = if dt > 0.0 {
+                deflection_step[l] / dt
+            } else {
+                0.0
+            };
+            let beta = (dt / DEFLECTION_RATE_TAU_S).min(1.0);
+            self.deflection_rate_m_s[l] = if self.contact.contact[l] {
+                self.deflection_rate_m_s[l] + beta * (rate - self.deflection_rate_m_s[l])
+            } else {
+                0.0
+            };
+            self.deflection_m[l] = s_now;
+        }
         // Predict.
         let g = self.model.gravity_m_s2;
         let a_w = rotate(m.pitch_rad, m.accel_body_m_s2);
@@ -453,7 +561,12 @@ impl Estimator {
                 self.slide_blocked[l] = true;
                 self.sliding_s[l] = 0.0;
             }
-            if self.sliding[l] {
+            // At the friction cone the contact slips (Coulomb): the torque-based force says so
+            // at once, where the speed above needs its low-pass.
+            let at_cone = pr.friction_coefficient > 0.0
+                && self.tangential_force_n[l].abs()
+                    > pr.friction_coefficient * self.normal_force_n[l].max(0.0);
+            if self.sliding[l] || at_cone {
                 w[l] = 0.0;
                 self.slipping_steps += 1;
             }
@@ -466,7 +579,7 @@ impl Estimator {
             };
             // A stance foot's centre rolls with the calf.
             if w[l] > 0.0 {
-                self.x[4 + 2 * l] += self.rolling[l] * dt;
+                self.x[4 + 2 * l] += self.rolling[l] * dt + deflection_step[l];
             }
         }
         let infl = |l: usize| 1.0 + (1.0 - w[l]) * pr.swing_inflation;
@@ -532,7 +645,11 @@ impl Estimator {
                     continue;
                 }
                 h[(row, 2 + k)] = 1.0;
-                let roll = if k == 0 { self.rolling[l] } else { 0.0 };
+                let roll = if k == 0 {
+                    self.rolling[l] + self.deflection_rate_m_s[l]
+                } else {
+                    0.0
+                };
                 y[row] = roll - rel_v[k];
                 r[row] = pr.kinematics_velocity_noise.powi(2) * infl(l);
             }
@@ -614,11 +731,13 @@ impl Estimator {
         }
         v.push(f64::from(u8::from(self.initialized)));
         v.extend(self.in_contact_s);
+        v.extend(self.deflection_m);
+        v.extend(self.deflection_rate_m_s);
         v
     }
 
     /// Length of [`Estimator::snapshot`].
-    pub const SNAPSHOT_LEN: usize = N + N * N + 4 + 1 + 2;
+    pub const SNAPSHOT_LEN: usize = N + N * N + 4 + 1 + 2 + 4;
 
     /// Restores [`Estimator::snapshot`]; `false` (and nothing changed) if `v` has the wrong
     /// length.
@@ -635,6 +754,8 @@ impl Estimator {
         }
         self.initialized = c[4] != 0.0;
         self.in_contact_s = [c[5], c[6]];
+        self.deflection_m = [c[7], c[8]];
+        self.deflection_rate_m_s = [c[9], c[10]];
         true
     }
 }

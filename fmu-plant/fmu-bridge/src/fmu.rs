@@ -154,6 +154,8 @@ impl A1BridgeFmu {
                 accel_bias_prior: self.p(vr::KF_ACCEL_BIAS_PRIOR),
                 slip_reset_m_s: self.p(vr::KF_SLIP_RESET),
                 slide_tau_s: self.p(vr::KF_SLIDE_TAU),
+                contact_tangential_stiffness_n_per_m: self.p(vr::KF_CONTACT_STIFFNESS),
+                friction_coefficient: self.p(vr::KF_FRICTION),
                 force_on_n: on,
                 force_off_n: off,
             },

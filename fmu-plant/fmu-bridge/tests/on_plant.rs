@@ -11,7 +11,7 @@ use fmu_bridge::transport::{MemoryTransport, Transport};
 use fmu_bridge::wire::LowCmd;
 use fmu_plant::{MotorCommand, Plant, PlantConfig, PlantOutputs, SensorNoise};
 
-fn config(velocity_gate: f64) -> BridgeConfig {
+fn config(estimator: EstimatorParams) -> BridgeConfig {
     let robot = a1_model::A1Params::nominal();
     BridgeConfig {
         // The test runs faster than real time; the watchdog is tested on its own below.
@@ -32,10 +32,7 @@ fn config(velocity_gate: f64) -> BridgeConfig {
         },
         foot_force_scale: 1.0,
         foot_force_offset: 0.0,
-        estimator: EstimatorParams {
-            velocity_gate,
-            ..EstimatorParams::default()
-        },
+        estimator,
         stones: vec![[-2.0, 20.0, 0.0]],
         start_x: None,
     }
@@ -79,7 +76,7 @@ struct Run {
 }
 
 /// Runs `seconds` of the hop, the robot one millisecond ahead of the bridge as on a link.
-fn run(seconds: f64, noise: bool, velocity_gate: f64) -> Run {
+fn run(seconds: f64, noise: bool, estimator: EstimatorParams) -> Run {
     let mut cfg = PlantConfig::default();
     if noise {
         cfg.sensor_noise = SensorNoise {
@@ -93,7 +90,7 @@ fn run(seconds: f64, noise: bool, velocity_gate: f64) -> Run {
     let mut plant = Plant::new(cfg).unwrap();
     let (bridge_end, mut robot_end) = MemoryTransport::pair();
     let mut bridge = Bridge::new(
-        config(velocity_gate),
+        config(estimator),
         PlanarModel::nominal(),
         Box::new(bridge_end),
     );
@@ -216,10 +213,20 @@ fn errors(r: &Run) -> Errors {
     }
 }
 
+/// The filter with point contacts: no tangential contact deflection and no friction-cone
+/// check (the filter these bounds were measured on).
+fn point_contacts() -> EstimatorParams {
+    EstimatorParams {
+        contact_tangential_stiffness_n_per_m: 0.0,
+        friction_coefficient: 0.0,
+        ..EstimatorParams::default()
+    }
+}
+
 #[test]
 fn filter_tracks_a_recorded_hop_with_known_truth() {
     for noise in [false, true] {
-        let r = run(2.5, noise, EstimatorParams::default().velocity_gate);
+        let r = run(2.5, noise, point_contacts());
         // The trajectory is worth testing on: a flight phase and a forward displacement.
         let flight = r
             .truth
@@ -276,10 +283,43 @@ fn filter_tracks_a_recorded_hop_with_known_truth() {
     }
 }
 
+/// The default filter (tangential contact deflection from the joint torques, friction-cone
+/// check) on the same hop: worse than with point contacts here, where it made Case I through
+/// the bridge succeed. The hop's push-off is a step to `kp` = 100 (no controller), during
+/// which the quasi-static force from the joint torques lags the plant's contact force (leg
+/// inertia: its error drifts from +15 to −4 N over the 20 ms of push-off, ~+0.03 m/s of
+/// deflection rate), so the take-off velocity comes out +0.019 m/s (point contacts: +0.003).
+#[test]
+fn default_filter_on_the_recorded_hop() {
+    for noise in [false, true] {
+        let e = errors(&run(2.5, noise, EstimatorParams::default()));
+        eprintln!(
+            "noise {noise}: RMS x {:.4} z {:.4} m, vx {:.3} m/s; max x {:.4} z {:.4} m",
+            e.rms[0], e.rms[1], e.rms[3], e.max[0], e.max[1]
+        );
+        // About 1.25x what was measured (2026-12-18): RMS x 0.55 / 0.55 cm, max x 1.65 / 1.61
+        // cm, z max 0.54 / 0.85 cm without / with noise (point contacts: max x 0.69 / 0.87 cm,
+        // z max 0.02 / 0.20 cm).
+        assert!(
+            e.rms[0] < 0.007 && e.max[0] < 0.021,
+            "x: RMS {} max {}",
+            e.rms[0],
+            e.max[0]
+        );
+        assert!(e.max[1] < 0.011, "z max {}", e.max[1]);
+    }
+}
+
 #[test]
 fn without_the_slip_gate_the_take_off_velocity_is_dragged_off() {
-    let gated = errors(&run(1.6, false, 3.0));
-    let ungated = errors(&run(1.6, false, 0.0));
+    // The gate on the point-contact filter. (On the default filter the gate makes no such
+    // difference on this hop: max x 1.7 cm gated, 0.6 cm ungated, measured 2026-12-18.)
+    let gate = |velocity_gate| EstimatorParams {
+        velocity_gate,
+        ..point_contacts()
+    };
+    let gated = errors(&run(1.6, false, gate(3.0)));
+    let ungated = errors(&run(1.6, false, gate(0.0)));
     eprintln!(
         "max x error: gated {:.3} m, ungated {:.3} m",
         gated.max[0], ungated.max[0]

@@ -120,6 +120,8 @@ fn replay(params: EstimatorParams, seed: u64) -> Errors {
             joint_angles_rad: cq.map(|i| r[i]),
             joint_rates_rad_s: cdq.map(|i| r[i]),
             foot_force_n: force,
+            // The recording has no motor torques: no tangential contact deflection.
+            joint_torques_n_m: [0.0; 4],
         };
         est.update(&m, Some(0.0));
         let e = est.estimate();

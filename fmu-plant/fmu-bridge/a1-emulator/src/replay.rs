@@ -92,6 +92,8 @@ pub(crate) fn apply_override(p: &mut EstimatorParams, kv: &str) -> Result<()> {
         "slide_tau" => p.slide_tau_s = v,
         "accel_bias_noise" => p.accel_bias_noise = v,
         "accel_bias_prior" => p.accel_bias_prior = v,
+        "contact_tangential_stiffness" => p.contact_tangential_stiffness_n_per_m = v,
+        "friction" => p.friction_coefficient = v,
         _ => bail!("unknown estimator parameter {k}"),
     }
     Ok(())
@@ -200,6 +202,11 @@ pub(crate) fn replay(a: &ReplayArgs) -> Result<bool> {
         .iter()
         .map(|j| c(&format!("dq_{j}")))
         .collect::<Result<_>>()?;
+    // The motors' torque (each motor of a pair), as the emulator reports it in `tauEst`.
+    let ctau: Vec<usize> = joints
+        .iter()
+        .map(|j| c(&format!("tau_applied_{j}")))
+        .collect::<Result<_>>()?;
     let cf = [
         [c("force_front_x")?, c("force_front_z")?],
         [c("force_rear_x")?, c("force_rear_z")?],
@@ -228,7 +235,8 @@ pub(crate) fn replay(a: &ReplayArgs) -> Result<bool> {
             writeln!(
                 w,
                 "time,true_cf,true_cr,est_cf,est_cr,w_f,w_r,force_f,force_r,dx,dz,dvx,dvz,\
-                 kv_err_fx,kv_err_fz,kv_err_rx,kv_err_rz,foot_vx_f,foot_vx_r,vx,vz,slip_f,slip_r,sl_f,sl_r,std_vx"
+                 kv_err_fx,kv_err_fz,kv_err_rx,kv_err_rz,foot_vx_f,foot_vx_r,vx,vz,slip_f,slip_r,sl_f,sl_r,std_vx,\
+                 ft_est_f,ft_est_r,ft_f,ft_r,defl_f,defl_r"
             )?;
             Some(w)
         }
@@ -297,6 +305,8 @@ pub(crate) fn replay(a: &ReplayArgs) -> Result<bool> {
             joint_angles_rad: [r[cq[0]], r[cq[1]], r[cq[2]], r[cq[3]]],
             joint_rates_rad_s: [r[cdq[0]], r[cdq[1]], r[cdq[2]], r[cdq[3]]],
             foot_force_n: force,
+            joint_torques_n_m: [0, 1, 2, 3]
+                .map(|k| a1_model::actuation::planar_torque_from_motor(r[ctau[k]] as f32 as f64)),
         };
         est.update(&m, start_x);
         let e = est.estimate();
@@ -321,7 +331,8 @@ pub(crate) fn replay(a: &ReplayArgs) -> Result<bool> {
             writeln!(
                 w,
                 "{time},{},{},{},{},{:.3},{:.3},{:.1},{:.1},{:.5},{:.5},{:.4},{:.4},{:.4},{:.4},\
-                 {:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3},{:.3},{},{},{:.4}",
+                 {:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3},{:.3},{},{},{:.4},{:.1},{:.1},{:.1},{:.1},\
+                 {:.5},{:.5}",
                 u8::from(tc[0]),
                 u8::from(tc[1]),
                 u8::from(ec[0]),
@@ -346,7 +357,13 @@ pub(crate) fn replay(a: &ReplayArgs) -> Result<bool> {
                 est.sliding().0[1],
                 u8::from(est.sliding().1[0]),
                 u8::from(est.sliding().1[1]),
-                e.std[2]
+                e.std[2],
+                est.contact_deflection().1[0],
+                est.contact_deflection().1[1],
+                r[cf[0][0]],
+                r[cf[1][0]],
+                est.contact_deflection().0[0],
+                est.contact_deflection().0[1]
             )?;
         }
         for l in 0..2 {
