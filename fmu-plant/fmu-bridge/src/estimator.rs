@@ -43,11 +43,13 @@
 //!   `s = −f_t / k_t` from where it touched down (`s = 0` at touchdown, where the force is 0).
 //!   The foot centre then moves by `ω ρ dt + Δs`, and the no-slip velocity measurement is
 //!   `v = (ω ρ + ṡ) x̂ − d/dt (R r_i)`. `f_t` is the quasi-static ground force the joint
-//!   torques balance (`τ + Jᵀ F = 0`, the motors' `tauEst`); `ṡ` is low-passed over 3 ms
+//!   torques balance (`τ + Jᵀ F = 0`, the motors' `tauEst`); `ṡ` is low-passed over 5 ms
 //!   (the torque-based force moves ±10 N from one millisecond to the next with the encoder
-//!   noise in the motor PD). Measured on Case I's truth (`a1-emulator replay`, seeds 1-4):
-//!   x RMS 2.2 → 0.1-0.2 cm, x max 4.3 → 0.5-0.8 cm, take-off velocity error +0.02-0.04 →
-//!   +0.002-0.005 m/s. This was the systematic error that made the robot jump short: on each
+//!   noise in the motor PD). Measured on the truth of the Case I run through the bridge that
+//!   failed (`a1-emulator replay --until 2.5`, seeds 1-4, with the friction cone below): x
+//!   RMS 2.2-3.4 → 0.13-0.19 cm, x max 4.3-9.1 → 0.50-0.71 cm, take-off velocity error of
+//!   the first three jumps +0.006..+0.040 → −0.010..+0.002 m/s. This was the systematic error
+//!   that made the robot jump short: on each
 //!   rear push-off the contact point creeps back 0.4-0.5 cm as the force grows to ~160 N,
 //!   which the rolling term alone counts as trunk motion.
 //! - **Friction cone** (an addition): a stance foot whose torque-based ground force is outside
@@ -248,9 +250,14 @@ const M: usize = 10;
 /// last 60-80 ms (0.1 s cut some of them short: x max on the Case I replays 4.1 → 6.4 cm).
 const SLIDE_MAX_S: f64 = 0.2;
 /// Time constant of the low-pass of a stance foot's contact deflection rate (s). Measured with
-/// `a1-emulator replay` on Case I's truth (seeds 1-4): x RMS 0.40-0.57 cm unfiltered (1 ms),
-/// 0.11-0.23 cm at 3 ms, 0.28-0.69 at 5 ms, 0.41-0.96 at 10 ms, 0.61-0.66 at 20 ms.
-const DEFLECTION_RATE_TAU_S: f64 = 0.003;
+/// `a1-emulator replay` on the truth of nine Case I runs through the bridge (clean and lossy,
+/// seeds 1-3 of the replay's sensor draws, 27 replays, with the friction-cone check): mean x
+/// RMS 0.51 cm and worst x max 3.68 cm at 3 ms, 0.55 / 1.71 cm at 5 ms, 0.97 / 4.08 cm at
+/// 10 ms, 1.02 / 5.35 cm at 20 ms (on one truth alone, before the cone check: x RMS 0.40-0.57
+/// cm unfiltered, 0.11-0.23 at 3 ms, 0.28-0.69 at 5 ms). Shorter lets the torque-based
+/// force's noise through (±10-15 N from one millisecond to the next, ±0.3-0.5 m/s of rate);
+/// longer lags the push-off's force ramp.
+const DEFLECTION_RATE_TAU_S: f64 = 0.005;
 /// A sliding foot stops sliding below this fraction of `slip_reset_m_s`.
 const SLIDE_OFF_FRACTION: f64 = 0.5;
 

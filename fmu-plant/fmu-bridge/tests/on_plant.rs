@@ -288,7 +288,7 @@ fn filter_tracks_a_recorded_hop_with_known_truth() {
 /// the bridge succeed. The hop's push-off is a step to `kp` = 100 (no controller), during
 /// which the quasi-static force from the joint torques lags the plant's contact force (leg
 /// inertia: its error drifts from +15 to −4 N over the 20 ms of push-off, ~+0.03 m/s of
-/// deflection rate), so the take-off velocity comes out +0.019 m/s (point contacts: +0.003).
+/// deflection rate), so the take-off velocity comes out +0.02 m/s (point contacts: +0.003).
 #[test]
 fn default_filter_on_the_recorded_hop() {
     for noise in [false, true] {
@@ -297,11 +297,11 @@ fn default_filter_on_the_recorded_hop() {
             "noise {noise}: RMS x {:.4} z {:.4} m, vx {:.3} m/s; max x {:.4} z {:.4} m",
             e.rms[0], e.rms[1], e.rms[3], e.max[0], e.max[1]
         );
-        // About 1.25x what was measured (2026-12-18): RMS x 0.55 / 0.55 cm, max x 1.65 / 1.61
-        // cm, z max 0.54 / 0.85 cm without / with noise (point contacts: max x 0.69 / 0.87 cm,
-        // z max 0.02 / 0.20 cm).
+        // About 1.25x what was measured (2026-12-18): RMS x 0.64 / 0.80 cm, max x 1.92 / 2.25
+        // cm, z max 0.56 / 0.86 cm without / with noise (point contacts: RMS x 0.22 / 0.30 cm,
+        // max x 0.69 / 0.87 cm, z max 0.02 / 0.20 cm).
         assert!(
-            e.rms[0] < 0.007 && e.max[0] < 0.021,
+            e.rms[0] < 0.010 && e.max[0] < 0.028,
             "x: RMS {} max {}",
             e.rms[0],
             e.max[0]
