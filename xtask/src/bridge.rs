@@ -9,7 +9,9 @@
 //! Options: `--loss P`, `--latency S`, `--jitter S`, `--cut-at S` (drop everything for 50 ms at
 //! S s after the first command), `--seed N`, `--stop-time T`, `--watchdog S` (the bridge's,
 //! default 10 ms), `--set COMPONENT.VAR=VALUE` (to the orchestrator), `--scenario FILE`,
-//! `--name NAME` (output folder).
+//! `--name NAME` (output folder), `--rt-priority P` (run the emulator and the orchestrator,
+//! not the builds, under `chrt -f P`: SCHED_FIFO, so other load on the machine cannot stall
+//! the real-time loops; needs the privilege to, e.g. root).
 
 use std::net::UdpSocket;
 use std::path::Path;
@@ -27,6 +29,7 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
     let mut orchestrator_args: Vec<String> = Vec::new();
     let mut scenario = root.join("scenarios/case1.toml");
     let mut name = String::from("case1");
+    let mut rt_priority: Option<u32> = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || {
@@ -52,11 +55,18 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
                 orchestrator_args.push(format!("Plant.watchdog={}", value()?));
             }
             "--scenario" => scenario = root.join(value()?),
+            "--rt-priority" => {
+                let v = value()?;
+                rt_priority = Some(
+                    v.parse()
+                        .with_context(|| format!("--rt-priority {v}: not a priority (1-99)"))?,
+                );
+            }
             "--name" => name = value()?,
             other => bail!(
                 "cargo xtask bridge: unknown option {other} (options: --loss P, --latency S, \
                  --jitter S, --cut-at S, --seed N, --stop-time T, --watchdog S, --set C.V=X, \
-                 --scenario FILE, --name NAME)"
+                 --scenario FILE, --name NAME, --rt-priority P)"
             ),
         }
     }
@@ -116,7 +126,10 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
     let robot = format!("127.0.0.1:{port}");
     let truth = out.join("truth.csv");
     println!("xtask: a1-emulator on {robot} {}", emulator_args.join(" "));
-    let mut emulator = Command::new(bin.join("a1-emulator"))
+    if let Some(p) = rt_priority {
+        println!("xtask: the emulator and the orchestrator run under chrt -f {p} (SCHED_FIFO)");
+    }
+    let mut emulator = realtime(&bin.join("a1-emulator"), rt_priority)
         .arg("run")
         .arg("--fmu")
         .arg(target.join("fmu/A1Plant.fmu"))
@@ -137,7 +150,7 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
         "xtask: orchestrator run {} --replace Plant=A1Bridge.fmu --real-time",
         bridge_scenario.display()
     );
-    let status = Command::new(bin.join("orchestrator"))
+    let status = realtime(&bin.join("orchestrator"), rt_priority)
         .arg("run")
         .arg(&bridge_scenario)
         .arg("--replace")
@@ -197,4 +210,16 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// `bin` as a command, under `chrt -f P` (SCHED_FIFO at priority P) when asked.
+fn realtime(bin: &Path, priority: Option<u32>) -> Command {
+    match priority {
+        Some(p) => {
+            let mut c = Command::new("chrt");
+            c.arg("-f").arg(p.to_string()).arg(bin);
+            c
+        }
+        None => Command::new(bin),
+    }
 }
