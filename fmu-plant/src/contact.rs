@@ -15,8 +15,9 @@
 //! anchor). While `|−k_t s − c_t v_t| ≤ μ f_n` the contact sticks and the spring
 //! holds the foot in place — no drift under a constant tangential load, unlike
 //! a viscous (`f_t ∝ v_t`) regularisation. When the trial force exceeds the
-//! cone the contact slips: `f_t = ±μ f_n` and the anchor is re-set so that the
-//! spring carries exactly that force.
+//! cone the contact slips: `f_t = ±μ f_n`, and the anchor moves only as far
+//! as the spring itself leaves the cone (`|k_t s| ≤ μ f_n`; the elasto-plastic
+//! form: a slip is the plastic part of the tangential displacement).
 //!
 //! All parameters are for one **sagittal** contact point, i.e. for the two
 //! physical feet (or knees, ...) that it stands for together.
@@ -109,8 +110,11 @@ impl ContactParams {
         anchor_m: f64,
         tangential_vel_m_s: f64,
     ) -> FrictionResult {
-        let trial = -self.tangential_stiffness_n_per_m * anchor_m
-            - self.tangential_damping_n_s_per_m * tangential_vel_m_s;
+        let (k, c) = (
+            self.tangential_stiffness_n_per_m,
+            self.tangential_damping_n_s_per_m,
+        );
+        let trial = -k * anchor_m - c * tangential_vel_m_s;
         let limit = self.friction_coefficient * normal_n;
         if trial.abs() <= limit {
             FrictionResult {
@@ -122,8 +126,17 @@ impl ContactParams {
             let force = limit.copysign(trial);
             FrictionResult {
                 force_n: force,
-                // Re-anchor: the spring alone now carries the sliding force.
-                anchor_m: -force / self.tangential_stiffness_n_per_m,
+                // Plastic slip moves the anchor only as far as the spring
+                // itself leaves the cone: its elongation is clipped to
+                // `|k s| ≤ μ f_n`, and a trial force that is outside only
+                // because of the damper is clipped without moving the anchor.
+                // (Re-set for the spring to carry the whole sliding force,
+                // `s = −f/k`, every crossing of the cone by the damper term
+                // alone moved the anchor by up to `c v_t / k`; how often that
+                // happened depended on Δt, and a bouncing robot's trunk moved
+                // by 2.7 cm over 1 s between 0.1 and 0.0125 ms steps;
+                // `tests/convergence.rs`.)
+                anchor_m: anchor_m.clamp(-limit / k, limit / k),
                 slipping: true,
             }
         }
@@ -180,7 +193,14 @@ mod tests {
         let r = c.friction(100.0, 1e-2, 0.5);
         assert!(r.slipping);
         assert_eq!(r.force_n, -80.0);
+        // The spring was beyond the cone: it is clipped onto it.
         assert!((r.anchor_m * c.tangential_stiffness_n_per_m - 80.0).abs() < 1e-9);
+        // Only the damper term is beyond the cone: the force is clipped, the
+        // anchor stays where the spring had it.
+        let r = c.friction(100.0, 1e-3, 2.0);
+        assert!(r.slipping);
+        assert_eq!(r.force_n, -80.0);
+        assert_eq!(r.anchor_m, 1e-3);
         let r = c.friction(0.0, 1e-3, 0.0);
         assert!(r.slipping && r.force_n == 0.0 && r.anchor_m == 0.0);
     }

@@ -23,7 +23,9 @@
 //! ## Contact model and why
 //! Compliant **Hunt–Crossley** normal force `f_n = max(0, k δ^1.5 (1 + d δ̇))`
 //! with **stick–slip Coulomb friction** through a tangential anchor spring
-//! (re-anchored on slip), see [`contact`]. Reasons:
+//! and damper (on slip the spring's elongation is clipped onto the cone, the
+//! elasto-plastic form, which makes the law converge in the step:
+//! `tests/convergence.rs`), see [`contact`]. Reasons:
 //! * the paper's simulator (Matlab Simscape Multibody) also uses a penalty
 //!   (spring–damper) contact with stick–slip friction, so landing transients
 //!   are comparable;

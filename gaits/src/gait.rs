@@ -359,8 +359,10 @@ pub struct Settings {
     /// two knots costs as much as a 1.2 rad joint deviation at one knot. It
     /// spreads the take-off push over several steps (peak rear force
     /// 0.29–0.47 kN instead of 0.48–0.61 kN) for 3–7 % more of the paper's
-    /// cost, and brings the plant replay's landings from up to 4.4 cm to
-    /// within 1.9 cm of their targets.
+    /// cost, and brought the plant replay's landings from up to 4.4 cm to
+    /// within 1.9 cm of their targets (measured before the plant's friction
+    /// anchor fix of 2026-12-22; the periodic gaits now replay 2–4 cm long,
+    /// `gait-optimizer/tests/plant_replay.rs`).
     pub w_force_rate: f64,
 }
 
