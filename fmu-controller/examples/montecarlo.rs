@@ -2,7 +2,7 @@
 //! no FMI), for tuning the controller quickly; the user-facing sweep is
 //! `orchestrator sweep`. `cargo run --release -p fmu-controller --example
 //! montecarlo -- [--n N] [--seed S] [--gap LO,HI] [--height H] [--payload LO,HI]
-//! [--mu LO,HI] [--latency LO,HI] [--sense MS] [--threads T] [--verbose]`
+//! [--mu LO,HI] [--latency LO,HI] [--sense MS] [--threads T] [--verbose [--all]]`
 //! (latency in whole milliseconds, drawn uniformly from LO..=HI).
 
 #[path = "../tests/closed_loop/mod.rs"]
@@ -64,6 +64,8 @@ fn main() {
     let sense = pair(&args, "--sense", (0.0, 0.0)).0 as usize;
     let threads = pair(&args, "--threads", (2.0, 2.0)).0 as usize;
     let verbose = args.iter().any(|a| a == "--verbose");
+    // With `--verbose`, one line for every successful course too (its landing errors).
+    let all = verbose && args.iter().any(|a| a == "--all");
     let only = pair(&args, "--only", (-1.0, -1.0)).0;
     let trace = args.iter().any(|a| a == "--trace");
     let lib = library();
@@ -148,6 +150,29 @@ fn main() {
             sf += l.front_error_m.powi(2);
             sr += l.rear_error_m.powi(2);
             nl += 1;
+        }
+        if r.failure.is_none() && all {
+            let c = &configs[*i];
+            println!(
+                "  ok #{i}: front errors {:?} | payload {:.2} mu {:.2} lat {} | D {:?} H {:?}",
+                r.landings
+                    .iter()
+                    .map(|l| (l.front_error_m * 100.0).round() as i32)
+                    .collect::<Vec<_>>(),
+                c.payload_kg,
+                c.ground_mu,
+                c.actuation_latency_ms,
+                c.course
+                    .distances_m
+                    .iter()
+                    .map(|d| (d * 100.0).round() as i32)
+                    .collect::<Vec<_>>(),
+                c.course
+                    .heights_m
+                    .iter()
+                    .map(|d| (d * 100.0).round() as i32)
+                    .collect::<Vec<_>>()
+            );
         }
         if let Some((t, why)) = &r.failure {
             let key: String = why

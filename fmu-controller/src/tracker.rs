@@ -23,6 +23,13 @@
 //!   measured trunk, so the leg keeps its pre-landing posture relative to the
 //!   body: the stone height is unknown, and a world-z target would retract the
 //!   leg above a lower stone instead of reaching for it.
+//! * **Step-up floor** (a departure, [`StepClearance`]): from the take-off stone's
+//!   front edge until just past the target stone's near edge the flying front
+//!   foot is kept at least a clearance above the take-off foothold, by the
+//!   Cartesian PD (the swing leg switches to it while the floor binds), so that it
+//!   clears the edge of a stone higher than planned instead of meeting its face;
+//!   the rear foot of a landing likewise stays above the front foothold (measured
+//!   at the front touchdown) until it is past the landing stone's near edge.
 //!
 //! All torques are sagittal joint torques until [`crate::pd::motor_commands`]
 //! halves them into per-motor commands and saturates them at ±33.5 N m.
@@ -35,6 +42,7 @@ use crate::pd::{joint_pd, motor_commands, swing_pd, CartesianGains, JointGains, 
 use crate::reference::JointReference;
 use crate::schedule::{GaitCommand, ScheduleError, ScheduleInput, ScheduleState, Scheduler};
 use crate::srb::LegForces;
+use crate::stones::{KnownStone, StoneMap};
 
 /// Gains of the tracker (sagittal joint torques: both motors of a pair).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -84,6 +92,21 @@ impl Default for TrackerGains {
     }
 }
 
+/// Over this x distance past the take-off stone's front edge the step-up floor rises to its
+/// height (m).
+const FLOOR_RISE_M: f64 = 0.05;
+
+/// How far past the landing stone's near edge the rear foot's floor starts to come down,
+/// and over how much further x it is gone (m): the rear target is 6.7 cm past the edge.
+const REAR_RELEASE_FROM_M: f64 = 0.02;
+const REAR_RELEASE_OVER_M: f64 = 0.03;
+
+/// The stone a jump leaves and the one it aims at, as the controller knows them.
+fn stones_of(map: &StoneMap, stone: usize) -> Option<(KnownStone, KnownStone)> {
+    let all = map.stones();
+    Some((*all.get(stone)?, *all.get(stone + 1)?))
+}
+
 /// Tracker settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrackerConfig {
@@ -91,6 +114,9 @@ pub struct TrackerConfig {
     pub gains: TrackerGains,
     /// Apply `Δτ_MPC` (off: the paper's joint-PD-only baseline).
     pub mpc_enabled: bool,
+    /// The landing front foot's world-z clearance floor for blind step-ups (`None`: the
+    /// foot follows the reference posture all the way down, as before).
+    pub step_clearance: Option<StepClearance>,
 }
 
 impl Default for TrackerConfig {
@@ -98,7 +124,75 @@ impl Default for TrackerConfig {
         Self {
             gains: TrackerGains::default(),
             mpc_enabled: true,
+            step_clearance: Some(StepClearance::default()),
         }
+    }
+}
+
+/// A floor under the flying front foot, in the world, so that it clears the front edge of
+/// a stone higher than planned (the controller does not know stone heights, only their x
+/// ranges).
+///
+/// The gaits are planned for level stones; from a stone lower than the next one by 12–16 cm
+/// their front foot, coming down along a diagonal as the body flies on, can meet the next
+/// stone's edge or face instead of its top (a touchdown off the stone: the run stops). The
+/// floor keeps the foot at least `clearance_m` above the foot height planned for the landing
+/// (the take-off stone's top, where the segment was anchored on the measured foothold) from
+/// the take-off stone's front edge until the foot's desired x is `release_from_m` past the
+/// target stone's near edge, then lowers it linearly to nothing over `release_over_m`.
+/// Beyond that the foot follows the reference posture as before, free to reach down to a
+/// lower stone. The floor is released early on purpose: held until the foot nears its
+/// target, a contact on a higher stone is delayed towards the planned touchdown instant,
+/// when the trunk is on its level-planned descent and the retracted leg's knee, below its
+/// foot, meets the stone top (measured in the README, "Robust jumping").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepClearance {
+    /// Height of the floor above the planned landing foot height (m).
+    pub clearance_m: f64,
+    /// How far past the target stone's near edge the floor starts to come down (m).
+    pub release_from_m: f64,
+    /// Over how much further x it comes down to nothing (m).
+    pub release_over_m: f64,
+    /// Height of the rear foot's floor above the front foothold while a landing's rear foot
+    /// comes in over the stone's near edge (m; 0: none). After a step-up the rear foot,
+    /// following the posture on a trunk the front touchdown stopped low, could catch that
+    /// edge.
+    pub rear_clearance_m: f64,
+}
+
+impl Default for StepClearance {
+    /// 16 cm above the take-off foothold's foot centre (the foot sphere clears the edge of a
+    /// stone up to 16 cm higher, the largest step between stones of U(−8, 8) cm), released
+    /// from the near edge over 7 cm: on 600 in-process courses with heights ±8 cm (seeds 5, 6,
+    /// 7) 486 landed against 474 without the floor; five neighbours (14–18 cm, released from
+    /// 2 cm before to 1 cm past the edge) landed 472–490, so the gain is about 2 points. The
+    /// rear foot's 2 cm: 497 of the same 600 (4 cm 494, 8 cm 485, none 486).
+    fn default() -> Self {
+        Self {
+            clearance_m: 0.16,
+            release_from_m: 0.0,
+            release_over_m: 0.07,
+            rear_clearance_m: 0.02,
+        }
+    }
+}
+
+impl StepClearance {
+    /// The floor's height above the planned landing foot height and its rate of change with
+    /// the foot's x, `past_m` beyond the target stone's near edge; `None` once released.
+    fn floor(&self, past_m: f64) -> Option<(f64, f64)> {
+        let end = self.release_from_m + self.release_over_m;
+        if past_m >= end {
+            return None;
+        }
+        if past_m <= self.release_from_m || self.release_over_m <= 0.0 {
+            return Some((self.clearance_m, 0.0));
+        }
+        let w = (end - past_m) / self.release_over_m;
+        Some((
+            self.clearance_m * w,
+            -self.clearance_m / self.release_over_m,
+        ))
     }
 }
 
@@ -345,7 +439,24 @@ impl Tracker {
         } else {
             0.0
         };
-        // Along z: the reference posture on the measured trunk.
+        // Along z: the reference posture on the measured trunk, kept above the step-up
+        // floor.
+        let hold = self.posture_foot(leg, q, qd, r);
+        let (mut z_d, mut vz_d) = (hold.position.y, hold.velocity.y);
+        let floor = match leg {
+            Leg::Front => self.front_floor(s, t, x_d, vx_d),
+            Leg::Rear => self.rear_floor(s, t, x_d, vx_d),
+        };
+        if let Some((z_f, vz_f)) = floor {
+            if z_f > z_d {
+                (z_d, vz_d) = (z_f, vz_f);
+            }
+        }
+        (Vector2::new(x_d, z_d), Vector2::new(vx_d, vz_d))
+    }
+
+    /// Where the reference joint angles put `leg`'s foot on the measured trunk (world).
+    fn posture_foot(&self, leg: Leg, q: &QVec, qd: &QVec, r: &JointReference) -> FootState {
         let mut qh = *q;
         let mut vh = *qd;
         for j in 0..4 {
@@ -354,11 +465,89 @@ impl Tracker {
         }
         let poses = Poses::new(&self.model, &qh);
         let twists = Twists::new(&self.model, &poses, &vh);
-        let hold = FootState::new(&self.model, &poses, &twists, leg);
-        (
-            Vector2::new(x_d, hold.position.y),
-            Vector2::new(vx_d, hold.velocity.y),
-        )
+        FootState::new(&self.model, &poses, &twists, leg)
+    }
+
+    /// The step-up floor ([`StepClearance`]) under the front foot of a jump in flight, at
+    /// desired foot x `x_m` moving at `vx_m_s`: world height and rate (m, m/s). `None`
+    /// outside a flight, before the foot has left the take-off stone, or without a target.
+    fn front_floor(&self, s: &ScheduleState, t: f64, x_m: f64, vx_m_s: f64) -> Option<(f64, f64)> {
+        let c = self.config.step_clearance?;
+        let seg = &s.segment;
+        let p = &seg.playback;
+        if t < p.takeoff_s()? {
+            return None;
+        }
+        if !x_m.is_finite() {
+            return None;
+        }
+        let (takeoff, target) = stones_of(self.scheduler.stones(), seg.stone)?;
+        // Over its own stone the foot is as high as planned above a top the robot stands
+        // on; the floor rises over the first centimetres past that stone's front edge, so
+        // the target does not step.
+        let (rise, drise_dx) = match (x_m - takeoff.x_end_m()) / FLOOR_RISE_M {
+            u if u <= 0.0 => return None,
+            u if u < 1.0 => (u, 1.0 / FLOOR_RISE_M),
+            _ => (1.0, 0.0),
+        };
+        let (h, dh_dx) = c.floor(x_m - target.x_start_m)?;
+        // The planned landing foot height: the gait frame's stone top (z = 0) is the take-off
+        // stone's top, where the segment was anchored on the measured foothold.
+        let z_land = seg.origin_m.y + p.last_knot().foot_m[Leg::Front.index()].y;
+        let rate = dh_dx * rise + h * drise_dx;
+        Some((z_land + h * rise, rate * vx_m_s))
+    }
+
+    /// The floor under the rear foot of a landing ([`StepClearance::rear_clearance_m`]): the
+    /// front foothold's height plus the clearance until the foot's desired x `x_m` is
+    /// [`REAR_RELEASE_FROM_M`] past the near edge of the stone the front feet landed on,
+    /// released over [`REAR_RELEASE_OVER_M`]; world height and rate (m, m/s). The front
+    /// foothold is measured (the segment is anchored on it at the front touchdown), so this
+    /// is the stone's own height as the robot's kinematics found it, not a given one.
+    fn rear_floor(&self, s: &ScheduleState, t: f64, x_m: f64, vx_m_s: f64) -> Option<(f64, f64)> {
+        let c = self.config.step_clearance?;
+        if c.rear_clearance_m <= 0.0 || !x_m.is_finite() {
+            return None;
+        }
+        let seg = &s.segment;
+        let p = &seg.playback;
+        if t >= p.rear_landing_s()? && seg.rear_down {
+            return None;
+        }
+        let stone = self.scheduler.stones().stones().get(seg.stone)?;
+        let past = x_m - stone.x_start_m;
+        let end = REAR_RELEASE_FROM_M + REAR_RELEASE_OVER_M;
+        if past >= end {
+            return None;
+        }
+        let foothold = seg.origin_m.y + p.first_knot().foot_m[Leg::Front.index()].y;
+        if past <= REAR_RELEASE_FROM_M {
+            return Some((foothold + c.rear_clearance_m, 0.0));
+        }
+        let w = (end - past) / REAR_RELEASE_OVER_M;
+        let rate = -c.rear_clearance_m / REAR_RELEASE_OVER_M * vx_m_s;
+        Some((foothold + c.rear_clearance_m * w, rate))
+    }
+
+    /// The Cartesian target of a flying front foot that the swing leg's joint reference
+    /// would put below the step-up floor: the posture's x, the floor's z.
+    fn swing_lift(
+        &self,
+        s: &ScheduleState,
+        t: f64,
+        q: &QVec,
+        qd: &QVec,
+        r: &JointReference,
+    ) -> Option<(Vector2<f64>, Vector2<f64>)> {
+        self.config.step_clearance?;
+        let hold = self.posture_foot(Leg::Front, q, qd, r);
+        let (z_f, vz_f) = self.front_floor(s, t, hold.position.x, hold.velocity.x)?;
+        (z_f > hold.position.y).then(|| {
+            (
+                Vector2::new(hold.position.x, z_f),
+                Vector2::new(hold.velocity.x, vz_f),
+            )
+        })
     }
 
     /// The torques at this sample for schedule state `s` (from
@@ -371,7 +560,17 @@ impl Tracker {
         let (q, qd) = (&input.q, &input.qd);
         let qj = JointVec::from_fn(|j, _| q[idx::JOINTS + j]);
         let qdj = JointVec::from_fn(|j, _| qd[idx::JOINTS + j]);
-        let modes = self.leg_modes(s, t, r.stance);
+        let mut modes = self.leg_modes(s, t, r.stance);
+        // Before the pre-landing configuration the flying front leg plays its joint
+        // reference, unless that would put the foot below the step-up floor: then it is a
+        // landing leg whose Cartesian PD holds the posture's x and the floor.
+        let lift = match modes[Leg::Front.index()] {
+            LegMode::Swing => self.swing_lift(s, t, q, qd, &r),
+            _ => None,
+        };
+        if lift.is_some() {
+            modes[Leg::Front.index()] = LegMode::Landing;
+        }
         let g = &self.config.gains;
         let stance_pd = joint_pd(&g.stance, &r.q_rad, &qj, &r.qd_rad_s, &qdj);
         let swing_pd_t = joint_pd(&g.swing, &r.q_rad, &qj, &r.qd_rad_s, &qdj);
@@ -419,7 +618,10 @@ impl Tracker {
                     }
                 }
                 LegMode::Landing => {
-                    let (p_d, v_d) = self.landing_target(s, t, leg, q, qd, &r);
+                    let (p_d, v_d) = match (leg, lift) {
+                        (Leg::Front, Some(lifted)) => lifted,
+                        _ => self.landing_target(s, t, leg, q, qd, &r),
+                    };
                     let c = swing_pd(&self.model, q, qd, leg, p_d, v_d, &g.cartesian);
                     tau[h] = r.tau_n_m[h] + c[0];
                     tau[k] = r.tau_n_m[k] + c[1];

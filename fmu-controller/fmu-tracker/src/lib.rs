@@ -106,6 +106,7 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
         TrackerConfig {
             gains,
             mpc_enabled: p.mpc_enabled,
+            ..TrackerConfig::default()
         },
     ))
 }

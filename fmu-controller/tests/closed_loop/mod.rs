@@ -69,6 +69,8 @@ pub struct RunConfig {
     pub mpc_timing: MpcTiming,
     /// Initial trunk x (m); 0 puts the feet on their targets.
     pub initial_x_m: f64,
+    /// The plant's internal step (s); the plant's default unless an experiment changes it.
+    pub plant_step_s: f64,
     pub stop_time_s: f64,
     /// Stop simulating once the run has failed.
     pub stop_on_failure: bool,
@@ -101,6 +103,7 @@ impl RunConfig {
             resolve_on_touchdown: false,
             mpc_timing: MpcTiming::Exact,
             initial_x_m: 0.0,
+            plant_step_s: fmu_plant::DEFAULT_INTERNAL_STEP_S,
             stop_time_s: 9.0,
             stop_on_failure: true,
             trace_every_ms: 0,
@@ -208,6 +211,7 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
     pc.params.payload.mass_kg = cfg.payload_kg;
     pc.contact.friction_coefficient = cfg.ground_mu;
     pc.sensor_noise = cfg.sensor_noise;
+    pc.internal_step_s = cfg.plant_step_s;
     // Feet on their targets: the trunk origin midway between them.
     pc.initial = InitialPose {
         x_m: Some(cfg.initial_x_m),
@@ -627,6 +631,12 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     {
         cfg.scheduler.fall_drop_m = v;
     }
+    if let Some(v) = std::env::var("TD_WINDOW")
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+    {
+        cfg.scheduler.touchdown_window_s = v;
+    }
     if std::env::var("NO_RECENTRE").is_ok() {
         cfg.scheduler.recentre_stop = false;
     }
@@ -634,6 +644,23 @@ pub fn env_overrides(cfg: &mut RunConfig) {
         cfg.tracker.mpc_enabled = false;
     }
     let env = |name: &str| std::env::var(name).ok().and_then(|v| v.parse::<f64>().ok());
+    if std::env::var("NO_STEP_CLEAR").is_ok() {
+        cfg.tracker.step_clearance = None;
+    }
+    if let Some(c) = cfg.tracker.step_clearance.as_mut() {
+        if let Some(v) = env("STEP_CLEAR") {
+            c.clearance_m = v;
+        }
+        if let Some(v) = env("STEP_RELEASE_FROM") {
+            c.release_from_m = v;
+        }
+        if let Some(v) = env("STEP_RELEASE_OVER") {
+            c.release_over_m = v;
+        }
+        if let Some(v) = env("REAR_CLEAR") {
+            c.rear_clearance_m = v;
+        }
+    }
     let g = &mut cfg.tracker.gains;
     if let Some(v) = env("KP_STANCE") {
         g.stance.kp_n_m_per_rad = nalgebra::Vector4::repeat(v);
@@ -712,5 +739,8 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     }
     if let Some(v) = env("X0") {
         cfg.initial_x_m = v;
+    }
+    if let Some(v) = env("PLANT_DT") {
+        cfg.plant_step_s = v;
     }
 }
