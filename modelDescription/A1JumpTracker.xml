@@ -796,6 +796,11 @@
                     description="At the stop gait's rear touchdown, centre its standing reference on the measured feet rather than on the front foot alone (after a short landing the front-anchored reference puts the rear foot off the stone's rear edge)">
       <Boolean start="true"/>
     </ScalarVariable>
+    <!-- 150 -->
+    <ScalarVariable name="front_landing_lead" valueReference="149" causality="parameter" variability="fixed"
+                    description="How far ahead in time the landing front foot's desired x runs on the gait's foot trajectory, so that it is over the target before the planned touchdown and comes down onto it on a stone higher or lower than planned (0: the trajectory as planned)">
+      <Real unit="s" start="0.03" min="0.0" max="0.2"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -30,6 +30,12 @@
 //!   clears the edge of a stone higher than planned instead of meeting its face;
 //!   the rear foot of a landing likewise stays above the front foothold (measured
 //!   at the front touchdown) until it is past the landing stone's near edge.
+//! * **Landing lead** (a departure, [`TrackerConfig::front_landing_lead_s`]): the
+//!   landing front foot's desired x runs 30 ms ahead on the gait's foot trajectory, so
+//!   it is over the target before the planned touchdown and comes down onto it. The
+//!   stone height is unknown; a foot still travelling forward at touchdown lands short
+//!   of its target by about the height error on a higher stone (and long on a lower
+//!   one), and short under an unknown payload, whose flight is lower.
 //!
 //! All torques are sagittal joint torques until [`crate::pd::motor_commands`]
 //! halves them into per-motor commands and saturates them at ±33.5 N m.
@@ -117,6 +123,12 @@ pub struct TrackerConfig {
     /// The landing front foot's world-z clearance floor for blind step-ups (`None`: the
     /// foot follows the reference posture all the way down, as before).
     pub step_clearance: Option<StepClearance>,
+    /// How far ahead in time (s) the landing front foot's desired x runs on the gait's
+    /// foot trajectory, so that it reaches the target's x before the planned touchdown and
+    /// comes down onto it (0: the trajectory as planned). At the planned touchdown instant
+    /// the foot is where the gait puts it, so the landing posture is the planned one; only
+    /// a touchdown earlier or later than planned finds the foot nearer its target.
+    pub front_landing_lead_s: f64,
 }
 
 impl Default for TrackerConfig {
@@ -125,6 +137,9 @@ impl Default for TrackerConfig {
             gains: TrackerGains::default(),
             mpc_enabled: true,
             step_clearance: Some(StepClearance::default()),
+            // 30 ms: the nominal sweep's front landing RMS 4.7 → 2.9 cm (README, "Robust
+            // jumping"); 40 ms lands a little less (386 against 395 of 400 in-process).
+            front_landing_lead_s: 0.03,
         }
     }
 }
@@ -424,7 +439,12 @@ impl Tracker {
             (Leg::Front, _) => (stones.front_target_m(seg.stone + 1), p.duration_s()),
             (Leg::Rear, _) => (stones.rear_target_m(seg.stone + 1), p.duration_s()),
         };
-        let now = p.knot_at(t.min(landing_t));
+        let lead = match leg {
+            Leg::Front => self.config.front_landing_lead_s,
+            Leg::Rear => 0.0,
+        };
+        let t_x = t + lead;
+        let now = p.knot_at(t_x.min(landing_t));
         let land = p.knot_at(landing_t);
         let planned_x = match (leg, landing_t < p.duration_s()) {
             // The rear foot of a jump lands in the next segment, `d` behind
@@ -434,7 +454,7 @@ impl Tracker {
         };
         let shift = target.map_or(0.0, |x| x - planned_x);
         let x_d = o.x + now.foot_m[l].x + shift;
-        let vx_d = if t < landing_t {
+        let vx_d = if t_x < landing_t {
             now.foot_vel_m_s[l].x
         } else {
             0.0

@@ -116,3 +116,52 @@ fn a_missed_stone_is_detected_and_the_robot_stops() {
     assert!(!r.tracker_finished, "a failed run is never done");
     assert!(r.tracker_jumps <= 3, "{shown}");
 }
+
+/// Root mean square of the front landing errors (m).
+fn front_rms_m(r: &RunResult) -> f64 {
+    let n = r.landings.len().max(1) as f64;
+    (r.landings
+        .iter()
+        .map(|l| l.front_error_m.powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt()
+}
+
+/// Under Case III's unknown 2 kg the flight is lower than planned and the front feet touch
+/// down early. With the landing lead (the front foot over its target 30 ms before the planned
+/// touchdown) they land on their targets: RMS 1.0 cm measured, against 3.6 cm (all ten
+/// short, 2–7 cm) with the foot on the gait's own path. The bound of 2 cm is twice the
+/// measured figure; the no-lead run must be at least twice as far off, so a lead that
+/// stopped acting would fail the test.
+#[test]
+fn the_landing_lead_puts_the_front_feet_on_target_under_an_unknown_payload() {
+    let lib = library();
+    let cfg = RunConfig::case(3);
+    assert!(
+        cfg.tracker.front_landing_lead_s > 0.0,
+        "the lead is on by default"
+    );
+    let with = run(&cfg, &lib);
+    let mut off = cfg.clone();
+    off.tracker.front_landing_lead_s = 0.0;
+    let without = run(&off, &lib);
+    assert!(
+        with.success && without.success,
+        "{:?} {:?}",
+        with.failure,
+        without.failure
+    );
+    let (a, b) = (front_rms_m(&with), front_rms_m(&without));
+    assert!(a < 0.02, "with the lead: front RMS {:.1} cm", a * 100.0);
+    assert!(
+        b > 2.0 * a,
+        "without the lead {:.1} cm, with {:.1} cm",
+        b * 100.0,
+        a * 100.0
+    );
+    assert!(
+        without.landings.iter().all(|l| l.front_error_m < 0.0),
+        "without the lead every landing is short"
+    );
+}

@@ -257,3 +257,21 @@ fn the_schedule_outputs_do_not_depend_on_the_mpc_forces() {
         assert!(deps.contains(&j), "f_front_z depends on {input}");
     }
 }
+
+#[test]
+fn a_landing_lead_out_of_range_is_refused_naming_the_parameter() {
+    let fmu = Fmu::open(fmu_path("A1JumpTracker")).expect("opens");
+    let mut inst = fmu
+        .instantiate("Tracker", false, true)
+        .expect("instantiates");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
+    inst.enter_initialization_mode().expect("init");
+    let text = match inst.set_real(&[vr(&fmu, "front_landing_lead")], &[0.5]) {
+        Err(e) => format!("{e} {:?}", inst.log().records()),
+        Ok(()) => {
+            let e = inst.exit_initialization_mode().expect_err("refused");
+            format!("{e} {:?}", inst.log().records())
+        }
+    };
+    assert!(text.contains("front_landing_lead"), "{text}");
+}

@@ -50,6 +50,9 @@ pub use md::{vr, Inputs, Parameters, MODEL_INFO, VARIABLES};
 
 pub use fmu_controller::resources::load_library;
 
+/// Largest `front_landing_lead` (s): the XML's `max`, about the pre-landing phase's length.
+const MAX_LANDING_LEAD_S: f64 = 0.2;
+
 /// The tracker for these parameters; an error names the parameter.
 fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
     let count = usize::try_from(p.stone_count)
@@ -101,11 +104,18 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
             kd_n_s_per_m: Vector2::new(p.kd_cartesian_x, p.kd_cartesian_z) * pair,
         },
     };
+    let lead = p.front_landing_lead;
+    if !(0.0..=MAX_LANDING_LEAD_S).contains(&lead) {
+        return Err(format!(
+            "front_landing_lead must be in [0, {MAX_LANDING_LEAD_S}] s, got {lead}"
+        ));
+    }
     Ok(Tracker::new(
         scheduler,
         TrackerConfig {
             gains,
             mpc_enabled: p.mpc_enabled,
+            front_landing_lead_s: lead,
             ..TrackerConfig::default()
         },
     ))

@@ -644,6 +644,9 @@ pub fn env_overrides(cfg: &mut RunConfig) {
         cfg.tracker.mpc_enabled = false;
     }
     let env = |name: &str| std::env::var(name).ok().and_then(|v| v.parse::<f64>().ok());
+    if let Some(v) = env("FRONT_LEAD") {
+        cfg.tracker.front_landing_lead_s = v;
+    }
     if std::env::var("NO_STEP_CLEAR").is_ok() {
         cfg.tracker.step_clearance = None;
     }
