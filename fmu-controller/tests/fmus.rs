@@ -185,14 +185,20 @@ fn a_gait_command_the_library_cannot_serve_gives_no_correction_and_never_nan() {
     );
 }
 
-#[test]
-fn a_bad_stone_map_fails_initialization_naming_the_parameter() {
+/// A tracker instance in Initialization Mode, its parameters at their defaults.
+fn tracker_in_initialization() -> (Fmu, Instance) {
     let fmu = Fmu::open(fmu_path("A1JumpTracker")).expect("opens");
     let mut inst = fmu
         .instantiate("Tracker", false, true)
         .expect("instantiates");
     inst.setup_experiment(None, 0.0, None).expect("setup");
     inst.enter_initialization_mode().expect("init");
+    (fmu, inst)
+}
+
+#[test]
+fn a_bad_stone_map_fails_initialization_naming_the_parameter() {
+    let (fmu, mut inst) = tracker_in_initialization();
     // Stone 1 starts inside stone 0 (which ends at 0.25 m).
     inst.set_real(&[vr(&fmu, "stone[1].x")], &[0.1])
         .expect("parameter");
@@ -260,12 +266,7 @@ fn the_schedule_outputs_do_not_depend_on_the_mpc_forces() {
 
 #[test]
 fn a_landing_lead_out_of_range_is_refused_naming_the_parameter() {
-    let fmu = Fmu::open(fmu_path("A1JumpTracker")).expect("opens");
-    let mut inst = fmu
-        .instantiate("Tracker", false, true)
-        .expect("instantiates");
-    inst.setup_experiment(None, 0.0, None).expect("setup");
-    inst.enter_initialization_mode().expect("init");
+    let (fmu, mut inst) = tracker_in_initialization();
     let text = match inst.set_real(&[vr(&fmu, "front_landing_lead")], &[0.5]) {
         Err(e) => format!("{e} {:?}", inst.log().records()),
         Ok(()) => {
