@@ -715,6 +715,11 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     if let Some(v) = env("MPC_MU") {
         cfg.mpc.plan.limits.friction_coefficient = v;
     }
+    // An oracle for a friction estimate: the MPC's cone this far below the ground's μ (at
+    // most the library's 0.6).
+    if let Some(m) = env("MPC_MU_ORACLE") {
+        cfg.mpc.plan.limits.friction_coefficient = (cfg.ground_mu - m).min(0.6);
+    }
     if let Some(v) = env("FZ_MAX") {
         cfg.mpc.plan.limits.fz_max_n = v;
     }
