@@ -801,6 +801,16 @@
                     description="How far ahead in time the landing front foot's desired x runs on the gait's foot trajectory, so that it is over the target before the planned touchdown and comes down onto it on a stone higher or lower than planned (0: the trajectory as planned)">
       <Real unit="s" start="0.03" min="0.0" max="0.2"/>
     </ScalarVariable>
+    <!-- 151 -->
+    <ScalarVariable name="rear_landing_follow" valueReference="150" causality="parameter" variability="fixed"
+                    description="How far (0 to 1) the rear foot of a landing moves its target from the stone's rear target towards one foot spacing behind where the front feet came down (0: the stone's target)">
+      <Real start="0.5" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- 152 -->
+    <ScalarVariable name="rear_landing_edge_margin" valueReference="151" causality="parameter" variability="fixed"
+                    description="Closest the moved rear landing target comes to the stone's rear edge">
+      <Real unit="m" start="0.05" min="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -36,6 +36,11 @@
 //!   stone height is unknown; a foot still travelling forward at touchdown lands short
 //!   of its target by about the height error on a higher stone (and long on a lower
 //!   one), and short under an unknown payload, whose flight is lower.
+//! * **Rear landing follows the front** (a departure,
+//!   [`TrackerConfig::rear_landing_follow`]): the rear foot of a landing aims halfway
+//!   between its stone's target and one foot spacing behind the measured front foothold
+//!   (kept 5 cm inside the stone's rear edge), so that a short or long front landing does
+//!   not leave the robot standing cramped or stretched for its next push-off.
 //!
 //! All torques are sagittal joint torques until [`crate::pd::motor_commands`]
 //! halves them into per-motor commands and saturates them at ±33.5 N m.
@@ -129,6 +134,15 @@ pub struct TrackerConfig {
     /// the foot is where the gait puts it, so the landing posture is the planned one; only
     /// a touchdown earlier or later than planned finds the foot nearer its target.
     pub front_landing_lead_s: f64,
+    /// How far (0–1) the rear foot of a landing moves its target from the stone's rear
+    /// target towards one foot spacing behind where the front feet came down (0: the
+    /// stone's target, as before). After a front landing short of its target (a higher
+    /// stone, a long jump, payload) the stone's target leaves the feet closer together than
+    /// the gait stands, and the next push-off from that cramped stance is weak and pitched.
+    pub rear_landing_follow: f64,
+    /// Closest the moved rear target comes to the stone's rear edge (m); the stone's own
+    /// target, 6.7 cm from the edge, is never moved back beyond it.
+    pub rear_landing_edge_margin_m: f64,
 }
 
 impl Default for TrackerConfig {
@@ -140,6 +154,10 @@ impl Default for TrackerConfig {
             // 30 ms: the nominal sweep's front landing RMS 4.7 → 2.9 cm (README, "Robust
             // jumping"); 40 ms lands a little less (386 against 395 of 400 in-process).
             front_landing_lead_s: 0.03,
+            // Halfway, 5 cm: gaps U(0.55, 0.95) (the rest nominal) 84 → 97 of 100 in-process;
+            // README, "Robust jumping".
+            rear_landing_follow: 0.5,
+            rear_landing_edge_margin_m: 0.05,
         }
     }
 }
@@ -434,7 +452,7 @@ impl Tracker {
         // on the target, held from its landing instant on.
         let (target, landing_t) = match (leg, p.rear_landing_s()) {
             (Leg::Rear, Some(t_rl)) if t < t_rl || !seg.rear_down => {
-                (stones.rear_target_m(seg.stone), t_rl)
+                (self.rear_landing_target(s, q), t_rl)
             }
             (Leg::Front, _) => (stones.front_target_m(seg.stone + 1), p.duration_s()),
             (Leg::Rear, _) => (stones.rear_target_m(seg.stone + 1), p.duration_s()),
@@ -473,6 +491,26 @@ impl Tracker {
             }
         }
         (Vector2::new(x_d, z_d), Vector2::new(vx_d, vz_d))
+    }
+
+    /// Target x of the rear foot of a landing ([`TrackerConfig::rear_landing_follow`]): the
+    /// stone's rear target moved by that fraction towards one foot spacing behind the
+    /// front foot (measured, on the ground: the rear foot of a landing comes down after the
+    /// front), but not nearer the stone's rear edge than
+    /// [`TrackerConfig::rear_landing_edge_margin_m`]. `None` without a stone.
+    fn rear_landing_target(&self, s: &ScheduleState, q: &QVec) -> Option<f64> {
+        let seg = &s.segment;
+        let stones = self.scheduler.stones();
+        let target = stones.rear_target_m(seg.stone)?;
+        let w = self.config.rear_landing_follow;
+        if w <= 0.0 {
+            return Some(target);
+        }
+        let stone = stones.stones().get(seg.stone)?;
+        let front = foot_centres(&self.model, q)[Leg::Front.index()].x;
+        let spaced = front - stones.foot_spacing_m();
+        let lowest = (stone.x_start_m + self.config.rear_landing_edge_margin_m).min(target);
+        Some((target + w * (spaced - target)).max(lowest))
     }
 
     /// Where the reference joint angles put `leg`'s foot on the measured trunk (world).

@@ -165,3 +165,60 @@ fn the_landing_lead_puts_the_front_feet_on_target_under_an_unknown_payload() {
         "without the lead every landing is short"
     );
 }
+
+/// RMS over the landings of how far the feet stand from the gait's spacing (m): the front
+/// error less the rear error, the stones' two targets being one spacing apart.
+fn spacing_rms_m(r: &RunResult) -> f64 {
+    let n = r.landings.len().max(1) as f64;
+    let sq: f64 = r
+        .landings
+        .iter()
+        .map(|l| (l.front_error_m - l.rear_error_m).powi(2))
+        .sum();
+    (sq / n).sqrt()
+}
+
+/// After a short front landing (Case II's jump onto a stone 8 cm higher than known lands
+/// about 6 cm short) the rear foot aims halfway towards one spacing behind the front
+/// feet instead of at its stone's target, so the robot does not stand cramped for its
+/// next push-off. Measured: spacing RMS 2.8 cm with the stone's target, 1.6 cm following;
+/// after the short landing the rear foot lands 1.4 cm behind its target instead of 0.7 cm
+/// in front of it. Asserted: the spacing RMS at most 85 % of the unfollowed one, and every
+/// rear foot after a front landing more than 3 cm short behind its target.
+#[test]
+fn the_rear_landing_follows_a_short_front_landing() {
+    let lib = library();
+    let cfg = RunConfig::case(2);
+    assert!(cfg.tracker.rear_landing_follow > 0.0, "on by default");
+    let with = run(&cfg, &lib);
+    let mut off = cfg.clone();
+    off.tracker.rear_landing_follow = 0.0;
+    let without = run(&off, &lib);
+    assert!(
+        with.success && without.success,
+        "{:?} {:?}",
+        with.failure,
+        without.failure
+    );
+    let (a, b) = (spacing_rms_m(&with), spacing_rms_m(&without));
+    assert!(
+        a <= 0.85 * b,
+        "spacing RMS {:.1} cm following, {:.1} cm not",
+        a * 100.0,
+        b * 100.0
+    );
+    let short: Vec<_> = with
+        .landings
+        .iter()
+        .filter(|l| l.front_error_m < -0.03)
+        .collect();
+    assert!(!short.is_empty(), "Case II has a short landing");
+    for l in short {
+        assert!(
+            l.rear_error_m < 0.0,
+            "front {:+.3}, rear {:+.3} m",
+            l.front_error_m,
+            l.rear_error_m
+        );
+    }
+}

@@ -265,14 +265,20 @@ fn the_schedule_outputs_do_not_depend_on_the_mpc_forces() {
 }
 
 #[test]
-fn a_landing_lead_out_of_range_is_refused_naming_the_parameter() {
-    let (fmu, mut inst) = tracker_in_initialization();
-    let text = match inst.set_real(&[vr(&fmu, "front_landing_lead")], &[0.5]) {
-        Err(e) => format!("{e} {:?}", inst.log().records()),
-        Ok(()) => {
-            let e = inst.exit_initialization_mode().expect_err("refused");
-            format!("{e} {:?}", inst.log().records())
-        }
-    };
-    assert!(text.contains("front_landing_lead"), "{text}");
+fn landing_parameters_out_of_range_are_refused_naming_the_parameter() {
+    for (name, bad) in [
+        ("front_landing_lead", 0.5),
+        ("rear_landing_follow", 1.5),
+        ("rear_landing_edge_margin", -0.1),
+    ] {
+        let (fmu, mut inst) = tracker_in_initialization();
+        let text = match inst.set_real(&[vr(&fmu, name)], &[bad]) {
+            Err(e) => format!("{e} {:?}", inst.log().records()),
+            Ok(()) => {
+                let e = inst.exit_initialization_mode().expect_err("refused");
+                format!("{e} {:?}", inst.log().records())
+            }
+        };
+        assert!(text.contains(name), "{name}: {text}");
+    }
 }

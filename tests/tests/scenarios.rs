@@ -112,8 +112,8 @@ fn case_iii_unknown_payload_succeeds() {
 
 /// Paper Fig. 10b/10c. With the MPC, both foot pairs land on the target stone, within 6 cm
 /// of their targets: the front feet land within 1 cm, the rear feet short (4.9 cm with the
-/// plant's old friction anchor, 5.2 cm since its fix of 2026-12-22, 5.6 cm with the front
-/// foot's landing lead), 5.1 cm inside the stone's rear edge (targets 0.107 m from the
+/// plant's old friction anchor, 5.2 cm since its fix of 2026-12-22, 5.5 cm with the front
+/// foot's landing lead and the rear landing's follow), 5.2 cm inside the stone's rear edge (targets 0.107 m from the
 /// edges of the 0.58 m stone); the courses' worst landings are 5–7 cm, on unknown heights.
 /// With the joint PD and feed-forward alone the trunk keeps the box's 7.8° nose-up pitch through
 /// the take-off and the rear feet come back down on the start stone, on the box, short of

@@ -110,12 +110,26 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
             "front_landing_lead must be in [0, {MAX_LANDING_LEAD_S}] s, got {lead}"
         ));
     }
+    if !(0.0..=1.0).contains(&p.rear_landing_follow) {
+        return Err(format!(
+            "rear_landing_follow must be in [0, 1], got {}",
+            p.rear_landing_follow
+        ));
+    }
+    if !(p.rear_landing_edge_margin >= 0.0 && p.rear_landing_edge_margin.is_finite()) {
+        return Err(format!(
+            "rear_landing_edge_margin must be a non-negative length, got {}",
+            p.rear_landing_edge_margin
+        ));
+    }
     Ok(Tracker::new(
         scheduler,
         TrackerConfig {
             gains,
             mpc_enabled: p.mpc_enabled,
             front_landing_lead_s: lead,
+            rear_landing_follow: p.rear_landing_follow,
+            rear_landing_edge_margin_m: p.rear_landing_edge_margin,
             ..TrackerConfig::default()
         },
     ))

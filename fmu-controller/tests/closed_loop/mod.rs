@@ -647,6 +647,12 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     if let Some(v) = env("FRONT_LEAD") {
         cfg.tracker.front_landing_lead_s = v;
     }
+    if let Some(v) = env("REAR_FOLLOW") {
+        cfg.tracker.rear_landing_follow = v;
+    }
+    if let Some(v) = env("REAR_MARGIN") {
+        cfg.tracker.rear_landing_edge_margin_m = v;
+    }
     if std::env::var("NO_STEP_CLEAR").is_ok() {
         cfg.tracker.step_clearance = None;
     }
