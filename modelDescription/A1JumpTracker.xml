@@ -803,7 +803,7 @@
     </ScalarVariable>
     <!-- 151 -->
     <ScalarVariable name="rear_landing_follow" valueReference="150" causality="parameter" variability="fixed"
-                    description="How far (0 to 1) the rear foot of a landing moves its target from the stone's rear target towards one foot spacing behind where the front feet came down (0: the stone's target)">
+                    description="How far (0 to 1) the rear foot of a landing moves its target from the stone's rear target towards one foot spacing behind where the front foot stands (0: the stone's target)">
       <Real start="0.5" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- 152 -->

@@ -38,8 +38,8 @@
 //!   one), and short under an unknown payload, whose flight is lower.
 //! * **Rear landing follows the front** (a departure,
 //!   [`TrackerConfig::rear_landing_follow`]): the rear foot of a landing aims halfway
-//!   between its stone's target and one foot spacing behind the measured front foothold
-//!   (kept 5 cm inside the stone's rear edge), so that a short or long front landing does
+//!   between its stone's target and one foot spacing behind where the front foot stands
+//!   (measured; kept 5 cm inside the stone's rear edge), so that a short or long front landing does
 //!   not leave the robot standing cramped or stretched for its next push-off.
 //!
 //! All torques are sagittal joint torques until [`crate::pd::motor_commands`]
@@ -135,7 +135,7 @@ pub struct TrackerConfig {
     /// a touchdown earlier or later than planned finds the foot nearer its target.
     pub front_landing_lead_s: f64,
     /// How far (0–1) the rear foot of a landing moves its target from the stone's rear
-    /// target towards one foot spacing behind where the front feet came down (0: the
+    /// target towards one foot spacing behind where the front foot stands (measured; 0: the
     /// stone's target, as before). After a front landing short of its target (a higher
     /// stone, a long jump, payload) the stone's target leaves the feet closer together than
     /// the gait stands, and the next push-off from that cramped stance is weak and pitched.
@@ -154,8 +154,8 @@ impl Default for TrackerConfig {
             // 30 ms: the nominal sweep's front landing RMS 4.7 → 2.9 cm (README, "Robust
             // jumping"); 40 ms lands a little less (386 against 395 of 400 in-process).
             front_landing_lead_s: 0.03,
-            // Halfway, 5 cm: gaps U(0.55, 0.95) (the rest nominal) 84 → 97 of 100 in-process;
-            // README, "Robust jumping".
+            // Halfway, 5 cm: gaps U(0.55, 0.95) (the rest nominal) 84 → 98 of 100 and the
+            // hard courses 218 → 271 of 500 in-process; README, "Robust jumping".
             rear_landing_follow: 0.5,
             rear_landing_edge_margin_m: 0.05,
         }
