@@ -117,6 +117,27 @@ fn a_missed_stone_is_detected_and_the_robot_stops() {
     assert!(r.tracker_jumps <= 3, "{shown}");
 }
 
+/// Case `case` run as configured and with the setting that `knob` picks set to 0; both must
+/// succeed, and the setting must be on by default.
+fn with_and_without(
+    case: u32,
+    knob: impl Fn(&mut RunConfig) -> &mut f64,
+) -> (RunResult, RunResult) {
+    let lib = library();
+    let mut cfg = RunConfig::case(case);
+    assert!(*knob(&mut cfg) > 0.0, "on by default");
+    let with = run(&cfg, &lib);
+    *knob(&mut cfg) = 0.0;
+    let without = run(&cfg, &lib);
+    assert!(
+        with.success && without.success,
+        "{:?} {:?}",
+        with.failure,
+        without.failure
+    );
+    (with, without)
+}
+
 /// Root mean square of the front landing errors (m).
 fn front_rms_m(r: &RunResult) -> f64 {
     let n = r.landings.len().max(1) as f64;
@@ -136,22 +157,7 @@ fn front_rms_m(r: &RunResult) -> f64 {
 /// stopped acting would fail the test.
 #[test]
 fn the_landing_lead_puts_the_front_feet_on_target_under_an_unknown_payload() {
-    let lib = library();
-    let cfg = RunConfig::case(3);
-    assert!(
-        cfg.tracker.front_landing_lead_s > 0.0,
-        "the lead is on by default"
-    );
-    let with = run(&cfg, &lib);
-    let mut off = cfg.clone();
-    off.tracker.front_landing_lead_s = 0.0;
-    let without = run(&off, &lib);
-    assert!(
-        with.success && without.success,
-        "{:?} {:?}",
-        with.failure,
-        without.failure
-    );
+    let (with, without) = with_and_without(3, |c| &mut c.tracker.front_landing_lead_s);
     let (a, b) = (front_rms_m(&with), front_rms_m(&without));
     assert!(a < 0.02, "with the lead: front RMS {:.1} cm", a * 100.0);
     assert!(
@@ -187,19 +193,7 @@ fn spacing_rms_m(r: &RunResult) -> f64 {
 /// rear foot after a front landing more than 3 cm short behind its target.
 #[test]
 fn the_rear_landing_follows_a_short_front_landing() {
-    let lib = library();
-    let cfg = RunConfig::case(2);
-    assert!(cfg.tracker.rear_landing_follow > 0.0, "on by default");
-    let with = run(&cfg, &lib);
-    let mut off = cfg.clone();
-    off.tracker.rear_landing_follow = 0.0;
-    let without = run(&off, &lib);
-    assert!(
-        with.success && without.success,
-        "{:?} {:?}",
-        with.failure,
-        without.failure
-    );
+    let (with, without) = with_and_without(2, |c| &mut c.tracker.rear_landing_follow);
     let (a, b) = (spacing_rms_m(&with), spacing_rms_m(&without));
     assert!(
         a <= 0.85 * b,
