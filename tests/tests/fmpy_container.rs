@@ -72,6 +72,7 @@ fn case_i_lands_all_ten_jumps_as_an_fmpy_container_fmu() {
             "MPC.solve_count",
             "Plant.base_x",
             "Plant.base_z",
+            "Tracker.gait_seq",
         ])
         .output()
         .unwrap_or_else(|e| panic!("cannot run {}: {e}", script.display()));
@@ -99,26 +100,71 @@ fn case_i_lands_all_ten_jumps_as_an_fmpy_container_fmu() {
     // Stepped every 1 ms, the MPC still solves at 30 Hz: at 0, 1/30, ..., 15 s.
     assert_eq!(v["MPC.solve_count"], 451, "{r}");
 
-    // The trunk's path against our master's at the rows both have (every 10 ms): the
-    // one-step lag on the controllers' outputs moves it by about a centimetre (measured
-    // 1.1 cm in x, 0.6 cm in z on 2026-12-18); 5 cm would be a different gait.
+    // The trunk's path against our master's. The two exchanges differ by the container's
+    // one-step lag on the controllers' outputs, and the scheduler re-times each landing to
+    // the measured touchdowns (a late rear touchdown is waited for up to `max_rear_wait` =
+    // 30 ms), so a re-timing decision can flip between the two runs and the same gait then
+    // runs some tens of milliseconds apart. Compared at equal times that shows as distance
+    // (measured 2026-12-22: 5.9 cm in x, the last two jumps each about 30 ms shorter in the
+    // container; 1.1 cm in x and 0.6 cm in z on 2026-12-18, when no decision flipped), so
+    // timing and path are checked apart. Timing: the same schedule events (`gait_seq`
+    // counts every segment change and touchdown), each interval between them as long as
+    // ours within the 30 ms wait plus our 10 ms logging step (measured: 34 ms at most). Path: every point of our
+    // trunk's (x, z) path within 5 cm of the container's path near the same time (measured
+    // 2.7 cm); 5 cm would be a different gait.
     let (ours_h, ours_rows) = read_csv(&out.path().join("results.csv")).expect("results.csv");
     let (theirs_h, theirs_rows) = read_csv(&csv).expect("container.csv");
-    for name in ["Plant.base_x", "Plant.base_z"] {
-        let theirs = column(&theirs_h, &theirs_rows, name);
-        let mut worst: f64 = 0.0;
-        let mut shared = 0;
-        for (t, x) in column(&ours_h, &ours_rows, name) {
-            let k = (t * 1000.0).round() as usize;
-            let (tc, xc) = theirs[k];
-            assert!((tc - t).abs() < 1e-9, "row {k}: {tc} against {t}");
-            worst = worst.max((x - xc).abs());
-            shared += 1;
-        }
-        assert_eq!(shared, 1501, "{name}");
-        eprintln!("{name}: max |ours - container| = {worst:.4} m over {shared} rows");
-        assert!(worst < 0.05, "{name}: {worst} m from our master's run");
+    let events = |h: &[String], rows: &[Vec<String>]| -> Vec<f64> {
+        column(h, rows, "Tracker.gait_seq")
+            .windows(2)
+            .filter(|w| w[1].1 > w[0].1)
+            .map(|w| w[1].0)
+            .collect()
+    };
+    let (ours_l, theirs_l) = (events(&ours_h, &ours_rows), events(&theirs_h, &theirs_rows));
+    assert_eq!(
+        ours_l.len(),
+        theirs_l.len(),
+        "{ours_l:?} against {theirs_l:?}"
+    );
+    assert!(ours_l.len() >= 10, "{ours_l:?}");
+    let lengths = |l: &[f64]| -> Vec<f64> { l.windows(2).map(|w| w[1] - w[0]).collect() };
+    let shift = lengths(&ours_l)
+        .iter()
+        .zip(lengths(&theirs_l))
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    eprintln!(
+        "events: ours {ours_l:?}, container {theirs_l:?}: intervals differ by at most {shift:.3} s"
+    );
+    assert!(
+        shift <= 0.04,
+        "an interval between events {shift:.3} s longer or shorter than ours"
+    );
+
+    let path = |h: &[String], rows: &[Vec<String>]| -> Vec<(f64, f64, f64)> {
+        column(h, rows, "Plant.base_x")
+            .into_iter()
+            .zip(column(h, rows, "Plant.base_z"))
+            .map(|((t, x), (_, z))| (t, x, z))
+            .collect()
+    };
+    let (ours, theirs) = (path(&ours_h, &ours_rows), path(&theirs_h, &theirs_rows));
+    assert_eq!(ours.len(), 1501);
+    let mut worst: f64 = 0.0;
+    for &(t, x, z) in &ours {
+        let near = theirs
+            .iter()
+            .filter(|p| (p.0 - t).abs() <= 0.2)
+            .map(|p| (p.1 - x).hypot(p.2 - z))
+            .fold(f64::INFINITY, f64::min);
+        worst = worst.max(near);
     }
+    eprintln!("trunk path: every point within {worst:.4} m of the container's");
+    assert!(
+        worst < 0.05,
+        "our trunk path leaves the container's by {worst} m"
+    );
 }
 
 /// The exchange the note above describes: in a container of two FirstOrder FMUs with
