@@ -616,80 +616,74 @@ pub fn report(name: &str, r: &RunResult) -> String {
     )
 }
 
+/// The environment variable `name` as a number, if it is set to one.
+fn env_f64(name: &str) -> Option<f64> {
+    std::env::var(name).ok().and_then(|v| v.parse::<f64>().ok())
+}
+
+/// Whether the environment variable `name` is set (to anything).
+fn env_flag(name: &str) -> bool {
+    std::env::var(name).is_ok()
+}
+
+/// `*slot = $name` when the variable is set to a number.
+fn set(name: &str, slot: &mut f64) {
+    if let Some(v) = env_f64(name) {
+        *slot = v;
+    }
+}
+
 /// Tuning overrides from the environment (names as in the FMU parameters), for the
 /// examples' parameter scans.
 pub fn env_overrides(cfg: &mut RunConfig) {
-    if std::env::var("RESOLVE").is_ok() {
+    if env_flag("RESOLVE") {
         cfg.resolve_on_touchdown = true;
     }
-    if std::env::var("TRACKER_PD").is_ok() {
+    if env_flag("TRACKER_PD") {
         cfg.motor_pd = false;
     }
-    if let Some(v) = std::env::var("FALL_DROP")
-        .ok()
-        .and_then(|v| v.parse::<f64>().ok())
-    {
-        cfg.scheduler.fall_drop_m = v;
-    }
-    if let Some(v) = std::env::var("TD_WINDOW")
-        .ok()
-        .and_then(|v| v.parse::<f64>().ok())
-    {
-        cfg.scheduler.touchdown_window_s = v;
-    }
-    if std::env::var("NO_RECENTRE").is_ok() {
+    if env_flag("NO_RECENTRE") {
         cfg.scheduler.recentre_stop = false;
     }
-    if std::env::var("MPC_OFF").is_ok() {
+    if env_flag("MPC_OFF") {
         cfg.tracker.mpc_enabled = false;
     }
-    let env = |name: &str| std::env::var(name).ok().and_then(|v| v.parse::<f64>().ok());
-    if let Some(v) = env("FRONT_LEAD") {
-        cfg.tracker.front_landing_lead_s = v;
-    }
-    if let Some(v) = env("REAR_FOLLOW") {
-        cfg.tracker.rear_landing_follow = v;
-    }
-    if let Some(v) = env("REAR_MARGIN") {
-        cfg.tracker.rear_landing_edge_margin_m = v;
-    }
-    if std::env::var("NO_STEP_CLEAR").is_ok() {
+    if env_flag("NO_STEP_CLEAR") {
         cfg.tracker.step_clearance = None;
     }
+    set("FALL_DROP", &mut cfg.scheduler.fall_drop_m);
+    set("TD_WINDOW", &mut cfg.scheduler.touchdown_window_s);
+    set("WAIT", &mut cfg.scheduler.max_rear_wait_s);
+    set("FRONT_LEAD", &mut cfg.tracker.front_landing_lead_s);
+    set("REAR_FOLLOW", &mut cfg.tracker.rear_landing_follow);
+    set("REAR_MARGIN", &mut cfg.tracker.rear_landing_edge_margin_m);
     if let Some(c) = cfg.tracker.step_clearance.as_mut() {
-        if let Some(v) = env("STEP_CLEAR") {
-            c.clearance_m = v;
-        }
-        if let Some(v) = env("STEP_RELEASE_FROM") {
-            c.release_from_m = v;
-        }
-        if let Some(v) = env("STEP_RELEASE_OVER") {
-            c.release_over_m = v;
-        }
-        if let Some(v) = env("REAR_CLEAR") {
-            c.rear_clearance_m = v;
-        }
+        set("STEP_CLEAR", &mut c.clearance_m);
+        set("STEP_RELEASE_FROM", &mut c.release_from_m);
+        set("STEP_RELEASE_OVER", &mut c.release_over_m);
+        set("REAR_CLEAR", &mut c.rear_clearance_m);
     }
+    // Gains: one value for every joint (or both axes).
     let g = &mut cfg.tracker.gains;
-    if let Some(v) = env("KP_STANCE") {
-        g.stance.kp_n_m_per_rad = nalgebra::Vector4::repeat(v);
+    for (name, slot) in [
+        ("KP_STANCE", &mut g.stance.kp_n_m_per_rad),
+        ("KD_STANCE", &mut g.stance.kd_n_m_s_per_rad),
+        ("KP_SWING", &mut g.swing.kp_n_m_per_rad),
+        ("KD_SWING", &mut g.swing.kd_n_m_s_per_rad),
+    ] {
+        if let Some(v) = env_f64(name) {
+            *slot = nalgebra::Vector4::repeat(v);
+        }
     }
-    if let Some(v) = env("KD_STANCE") {
-        g.stance.kd_n_m_s_per_rad = nalgebra::Vector4::repeat(v);
+    for (name, slot) in [
+        ("KP_CART", &mut g.cartesian.kp_n_per_m),
+        ("KD_CART", &mut g.cartesian.kd_n_s_per_m),
+    ] {
+        if let Some(v) = env_f64(name) {
+            *slot = nalgebra::Vector2::repeat(v);
+        }
     }
-    if let Some(v) = env("KP_SWING") {
-        g.swing.kp_n_m_per_rad = nalgebra::Vector4::repeat(v);
-    }
-    if let Some(v) = env("KD_SWING") {
-        g.swing.kd_n_m_s_per_rad = nalgebra::Vector4::repeat(v);
-    }
-    if let Some(v) = env("KP_CART") {
-        g.cartesian.kp_n_per_m = nalgebra::Vector2::repeat(v);
-    }
-    if let Some(v) = env("KD_CART") {
-        g.cartesian.kd_n_s_per_m = nalgebra::Vector2::repeat(v);
-    }
-    if [
+    let weights = [
         "SIG_POS",
         "SIG_PITCH",
         "SIG_VEL",
@@ -697,64 +691,43 @@ pub fn env_overrides(cfg: &mut RunConfig) {
         "SIG_F",
         "TERMINAL",
         "START_SIG_RATE",
-    ]
-    .iter()
-    .any(|n| env(n).is_some())
-    {
+    ];
+    if weights.iter().any(|n| env_f64(n).is_some()) {
         // Defaults of `GaitMpcSettings::default`.
         let s = [
-            env("SIG_POS").unwrap_or(0.02),
-            env("SIG_PITCH").unwrap_or(0.2),
-            env("SIG_VEL").unwrap_or(0.1),
-            env("SIG_RATE").unwrap_or(1.4),
-            env("SIG_F").unwrap_or(72.0),
+            env_f64("SIG_POS").unwrap_or(0.02),
+            env_f64("SIG_PITCH").unwrap_or(0.2),
+            env_f64("SIG_VEL").unwrap_or(0.1),
+            env_f64("SIG_RATE").unwrap_or(1.4),
+            env_f64("SIG_F").unwrap_or(72.0),
         ];
         let w = fmu_controller::StageWeights::bryson(s[0], s[1], s[2], s[3], s[4]);
         let rate =
-            env("START_SIG_RATE").unwrap_or(fmu_controller::gait_mpc::START_SIGMA_PITCH_RATE);
+            env_f64("START_SIG_RATE").unwrap_or(fmu_controller::gait_mpc::START_SIGMA_PITCH_RATE);
         let start = fmu_controller::StageWeights::bryson(s[0], s[1], s[2], rate, s[4]);
-        let factor = env("TERMINAL").unwrap_or(3.0);
+        let factor = env_f64("TERMINAL").unwrap_or(3.0);
         cfg.mpc.plan.weights = w;
         cfg.mpc.plan.terminal_weights = w.scaled(factor);
         cfg.mpc.start_weights = [start, start.scaled(factor)];
     }
-    if let Some(v) = env("MPC_MU") {
-        cfg.mpc.plan.limits.friction_coefficient = v;
-    }
+    set("MPC_MU", &mut cfg.mpc.plan.limits.friction_coefficient);
     // An oracle for a friction estimate: the MPC's cone this far below the ground's μ (at
     // most the library's 0.6).
-    if let Some(m) = env("MPC_MU_ORACLE") {
+    if let Some(m) = env_f64("MPC_MU_ORACLE") {
         cfg.mpc.plan.limits.friction_coefficient = (cfg.ground_mu - m).min(0.6);
     }
-    if let Some(v) = env("FZ_MAX") {
-        cfg.mpc.plan.limits.fz_max_n = v;
-    }
-    if let Some(v) = env("STAGES") {
+    set("FZ_MAX", &mut cfg.mpc.plan.limits.fz_max_n);
+    if let Some(v) = env_f64("STAGES") {
         cfg.mpc.plan.stages = v as usize;
         cfg.mpc.solver.stages = v as usize;
     }
-    if let Some(v) = env("JOINT_NOISE") {
-        cfg.sensor_noise.joint_angle_std_rad = v;
-    }
-    if let Some(v) = env("JOINT_RATE_NOISE") {
-        cfg.sensor_noise.joint_rate_std_rad_s = v;
-    }
-    if let Some(v) = env("TD_WINDOW") {
-        cfg.scheduler.touchdown_window_s = v;
-    }
-    if let Some(v) = env("WAIT") {
-        cfg.scheduler.max_rear_wait_s = v;
-    }
-    if let Some(v) = env("MU") {
-        cfg.ground_mu = v;
-    }
-    if let Some(v) = env("PAYLOAD") {
-        cfg.payload_kg = v;
-    }
-    if let Some(v) = env("X0") {
-        cfg.initial_x_m = v;
-    }
-    if let Some(v) = env("PLANT_DT") {
-        cfg.plant_step_s = v;
-    }
+    set("JOINT_NOISE", &mut cfg.sensor_noise.joint_angle_std_rad);
+    set(
+        "JOINT_RATE_NOISE",
+        &mut cfg.sensor_noise.joint_rate_std_rad_s,
+    );
+    set("MU", &mut cfg.ground_mu);
+    set("PAYLOAD", &mut cfg.payload_kg);
+    set("X0", &mut cfg.initial_x_m);
+    set("PLANT_DT", &mut cfg.plant_step_s);
 }
