@@ -811,6 +811,41 @@
                     description="Closest the moved rear landing target comes to the stone's rear edge">
       <Real unit="m" start="0.05" min="0.0"/>
     </ScalarVariable>
+    <!-- 153 -->
+    <ScalarVariable name="trunk_impedance" valueReference="152" causality="parameter" variability="fixed"
+                    description="Add the 1 kHz trunk impedance between MPC solves on the legs in contact: a vertical force towards the reference height and a force pair towards the reference pitch, on top of the MPC's held correction (off: the MPC's correction alone, as in the paper; never applied with mpc_enabled off)">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 154 -->
+    <ScalarVariable name="trunk_kp_height" valueReference="153" causality="parameter" variability="fixed"
+                    description="Height stiffness of the trunk impedance (the whole robot: summed over the feet in contact)">
+      <Real unit="N/m" start="4000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 155 -->
+    <ScalarVariable name="trunk_kd_height" valueReference="154" causality="parameter" variability="fixed"
+                    description="Height damping of the trunk impedance (whole robot)">
+      <Real unit="N.s/m" start="300.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 156 -->
+    <ScalarVariable name="trunk_max_force" valueReference="155" causality="parameter" variability="fixed"
+                    description="Largest upward force of the trunk impedance's height term, summed over the feet (it never pulls down)">
+      <Real unit="N" start="400.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 157 -->
+    <ScalarVariable name="trunk_kp_pitch" valueReference="156" causality="parameter" variability="fixed"
+                    description="Pitch stiffness of the trunk impedance (applied as a force pair on the front and rear feet when both are down)">
+      <Real unit="N.m/rad" start="200.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 158 -->
+    <ScalarVariable name="trunk_kd_pitch" valueReference="157" causality="parameter" variability="fixed"
+                    description="Pitch damping of the trunk impedance">
+      <Real unit="N.m.s/rad" start="10.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 159 -->
+    <ScalarVariable name="trunk_max_pitch_force" valueReference="158" causality="parameter" variability="fixed"
+                    description="Largest force of the trunk impedance's pitch term on each foot">
+      <Real unit="N" start="40.0" min="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -13,6 +13,7 @@
 //! * [`solve`]: the MPC tick on clarabel ([`Mpc`]), reuse across ticks,
 //!   budget and fallback;
 //! * [`feedforward`]: `Δτ_MPC` (10) and `τ_ff` (11);
+//! * [`impedance`]: the 1 kHz trunk impedance between MPC solves (a departure);
 //! * [`pd`]: the joint PD (12), the Cartesian swing PD and motor saturation;
 //! * [`stones`]: the stone map as the robot knows it and the foot targets;
 //! * [`reference`](mod@reference): playback of an interpolated gait `Q(D)` (3a)–(3b);
@@ -123,6 +124,7 @@ pub mod error;
 pub mod feedforward;
 pub mod gait_mpc;
 pub mod horizon;
+pub mod impedance;
 pub mod pd;
 pub mod qp;
 pub mod reference;

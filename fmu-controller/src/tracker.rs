@@ -42,13 +42,18 @@
 //!   (measured; kept 5 cm inside the stone's rear edge), so that a short or long front landing does
 //!   not leave the robot standing cramped or stretched for its next push-off.
 //!
+//! * **Trunk impedance** (a departure, [`crate::impedance`]): between the MPC's 30 Hz
+//!   solves the legs in stance and contact also push the trunk towards its reference
+//!   height (upward only) and pitch, at 1 kHz, through the same `−J_jᵀ f` as (10).
+//!
 //! All torques are sagittal joint torques until [`crate::pd::motor_commands`]
 //! halves them into per-motor commands and saturates them at ±33.5 N m.
 
 use a1_model::{idx, A1Params, FootState, JointVec, Leg, PlanarModel, Poses, QVec, Twists};
 use nalgebra::Vector2;
 
-use crate::feedforward::mpc_compensation;
+use crate::feedforward::{contact_point, joint_torques_for_reaction};
+use crate::impedance::{trunk_forces, TrunkError, TrunkImpedance};
 use crate::pd::{joint_pd, motor_commands, swing_pd, CartesianGains, JointGains, MotorCommands};
 use crate::reference::JointReference;
 use crate::schedule::{GaitCommand, ScheduleError, ScheduleInput, ScheduleState, Scheduler};
@@ -143,6 +148,9 @@ pub struct TrackerConfig {
     /// Closest the moved rear target comes to the stone's rear edge (m); the stone's own
     /// target, 6.7 cm from the edge, is never moved back beyond it.
     pub rear_landing_edge_margin_m: f64,
+    /// The 1 kHz trunk impedance on the legs in contact ([`crate::impedance`]; `None`: the
+    /// MPC's held correction alone, as in the paper).
+    pub trunk_impedance: Option<TrunkImpedance>,
 }
 
 impl Default for TrackerConfig {
@@ -158,6 +166,9 @@ impl Default for TrackerConfig {
             // hard courses 218 → 271 of 500 in-process; README, "Robust jumping".
             rear_landing_follow: 0.5,
             rear_landing_edge_margin_m: 0.05,
+            // Hard courses 413 → 470 of 800 in-process, nominal and 2 ms latency unchanged;
+            // README, "Robust jumping".
+            trunk_impedance: Some(TrunkImpedance::default()),
         }
     }
 }
@@ -632,15 +643,39 @@ impl Tracker {
         let g = &self.config.gains;
         let stance_pd = joint_pd(&g.stance, &r.q_rad, &qj, &r.qd_rad_s, &qdj);
         let swing_pd_t = joint_pd(&g.swing, &r.q_rad, &qj, &r.qd_rad_s, &qdj);
+        let poses = Poses::new(&self.model, q);
+        // (10) Δτ_MPC = −J_jᵀ (f*_MPC − f_d).
         let delta = if self.config.mpc_enabled {
-            mpc_compensation(
+            joint_torques_for_reaction(
                 &self.model,
-                q,
-                &input.mpc_force_n,
-                &input.mpc_reference_force_n,
+                &poses,
+                &(input.mpc_force_n - input.mpc_reference_force_n),
             )
         } else {
             JointVec::zeros()
+        };
+        // The trunk impedance's forces, through the same −J_jᵀ; none in the paper's
+        // joint-PD-only baseline (MPC off).
+        let impedance = self
+            .config
+            .trunk_impedance
+            .filter(|_| self.config.mpc_enabled && !s.done);
+        let trunk = match impedance {
+            Some(gains) => {
+                let on = [0, 1].map(|l| modes[l] == LegMode::Stance && input.contact[l]);
+                let knot = p.knot_at(t);
+                let error = TrunkError {
+                    height_m: s.segment.origin_m.y + knot.q[idx::Z] - q[idx::Z],
+                    height_rate_m_s: knot.v[idx::Z] - qd[idx::Z],
+                    pitch_rad: q[idx::PITCH] - knot.q[idx::PITCH],
+                    pitch_rate_rad_s: qd[idx::PITCH] - knot.v[idx::PITCH],
+                };
+                let span = contact_point(&self.model, &poses, Leg::Front).x
+                    - contact_point(&self.model, &poses, Leg::Rear).x;
+                let f = trunk_forces(&gains, &error, on, span);
+                joint_torques_for_reaction(&self.model, &poses, &f)
+            }
+            None => JointVec::zeros(),
         };
         let mut tau = JointVec::zeros();
         let mut applied = JointVec::zeros();
@@ -661,6 +696,8 @@ impl Tracker {
                     for j in [h, k] {
                         let d = if on_ground { delta[j] } else { 0.0 };
                         applied[j] = d;
+                        // Zero unless the leg is in contact (`trunk_forces`).
+                        let d = d + trunk[j];
                         tau[j] = r.tau_n_m[j] + stance_pd[j] + d;
                         pd.feedforward_n_m[j] = r.tau_n_m[j] + d;
                         pd.kp_n_m_per_rad[j] = g.stance.kp_n_m_per_rad[j];

@@ -270,6 +270,8 @@ fn landing_parameters_out_of_range_are_refused_naming_the_parameter() {
         ("front_landing_lead", 0.5),
         ("rear_landing_follow", 1.5),
         ("rear_landing_edge_margin", -0.1),
+        ("trunk_kp_height", -1.0),
+        ("trunk_max_pitch_force", f64::NAN),
     ] {
         let (fmu, mut inst) = tracker_in_initialization();
         let text = match inst.set_real(&[vr(&fmu, name)], &[bad]) {

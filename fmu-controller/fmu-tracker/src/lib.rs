@@ -33,6 +33,7 @@ use fmi2::export::{
     Decode, DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
 };
 use fmu_controller::clock::SampleClock;
+use fmu_controller::impedance::TrunkImpedance;
 use fmu_controller::pd::{CartesianGains, JointGains};
 use fmu_controller::schedule::{
     kind_from_code, kind_to_code, Failure, ScheduleState, Scheduler, SchedulerConfig, Segment,
@@ -122,9 +123,31 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
             p.rear_landing_edge_margin
         ));
     }
+    let trunk = [
+        ("trunk_kp_height", p.trunk_kp_height),
+        ("trunk_kd_height", p.trunk_kd_height),
+        ("trunk_max_force", p.trunk_max_force),
+        ("trunk_kp_pitch", p.trunk_kp_pitch),
+        ("trunk_kd_pitch", p.trunk_kd_pitch),
+        ("trunk_max_pitch_force", p.trunk_max_pitch_force),
+    ];
+    if let Some((name, v)) = trunk.iter().find(|(_, v)| !(*v >= 0.0 && v.is_finite())) {
+        return Err(format!(
+            "{name} must be a non-negative finite number, got {v}"
+        ));
+    }
+    let trunk_impedance = p.trunk_impedance.then_some(TrunkImpedance {
+        kp_height_n_per_m: p.trunk_kp_height,
+        kd_height_n_s_per_m: p.trunk_kd_height,
+        max_force_n: p.trunk_max_force,
+        kp_pitch_n_m_per_rad: p.trunk_kp_pitch,
+        kd_pitch_n_m_s_per_rad: p.trunk_kd_pitch,
+        max_pitch_force_n: p.trunk_max_pitch_force,
+    });
     Ok(Tracker::new(
         scheduler,
         TrackerConfig {
+            trunk_impedance,
             gains,
             mpc_enabled: p.mpc_enabled,
             front_landing_lead_s: lead,

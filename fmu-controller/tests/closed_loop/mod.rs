@@ -655,6 +655,16 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     set("TD_WINDOW", &mut cfg.scheduler.touchdown_window_s);
     set("WAIT", &mut cfg.scheduler.max_rear_wait_s);
     set("FRONT_LEAD", &mut cfg.tracker.front_landing_lead_s);
+    if env_flag("NO_TRUNK_IMPEDANCE") {
+        cfg.tracker.trunk_impedance = None;
+    }
+    if let Some(t) = cfg.tracker.trunk_impedance.as_mut() {
+        set("TI_K", &mut t.kp_height_n_per_m);
+        set("TI_D", &mut t.kd_height_n_s_per_m);
+        set("TI_MAX", &mut t.max_force_n);
+        set("TI_KP", &mut t.kp_pitch_n_m_per_rad);
+        set("TI_DP", &mut t.kd_pitch_n_m_s_per_rad);
+    }
     set("REAR_FOLLOW", &mut cfg.tracker.rear_landing_follow);
     set("REAR_MARGIN", &mut cfg.tracker.rear_landing_edge_margin_m);
     if let Some(c) = cfg.tracker.step_clearance.as_mut() {
