@@ -29,7 +29,7 @@
 //! rear hip, rear knee]` (N m), each the sum over the left and right motors;
 //! [`crate::pd::motor_commands`] halves and saturates them.
 
-use a1_model::{JointVec, Leg, PlanarModel, Poses, QVec};
+use a1_model::{JointVec, Leg, PlanarModel, Poses};
 use nalgebra::{Matrix2, Vector2};
 
 use crate::srb::{force_x_index, LegForces};
@@ -71,15 +71,15 @@ pub fn joint_torques_for_reaction(
     tau
 }
 
-/// `Δτ_MPC` of (10) at configuration `q` for the MPC forces `f_mpc` and the
-/// reference `f_d` (N); legs whose entries of both are zero get zero torque.
+/// `Δτ_MPC` of (10) at the configuration of `poses` for the MPC forces `f_mpc` and
+/// the reference `f_d` (N); legs whose entries of both are zero get zero torque.
 pub fn mpc_compensation(
     model: &PlanarModel,
-    q: &QVec,
+    poses: &Poses,
     f_mpc: &LegForces,
     f_d: &LegForces,
 ) -> JointVec {
-    joint_torques_for_reaction(model, &Poses::new(model, q), &(f_mpc - f_d))
+    joint_torques_for_reaction(model, poses, &(f_mpc - f_d))
 }
 
 /// (11): `τ_ff = Δτ_MPC + τ_d + τ_PD` (sagittal joint torques, N m).
@@ -90,6 +90,7 @@ pub fn feedforward_torque(delta_mpc: &JointVec, tau_d: &JointVec, tau_pd: &Joint
 #[cfg(test)]
 mod tests {
     use super::*;
+    use a1_model::QVec;
 
     fn q() -> QVec {
         QVec::from([0.1, 0.28, -0.15, 0.75, -1.6, 1.05, -1.85])
@@ -106,7 +107,7 @@ mod tests {
         let poses = Poses::new(&model, &q);
         let f_mpc = LegForces::from([12.0, 95.0, -30.0, 140.0]);
         let f_d = LegForces::from([5.0, 80.0, -10.0, 150.0]);
-        let tau = mpc_compensation(&model, &q, &f_mpc, &f_d);
+        let tau = mpc_compensation(&model, &poses, &f_mpc, &f_d);
         let df = f_mpc - f_d;
         for leg in Leg::ALL {
             let b = leg.calf_body();
@@ -142,6 +143,7 @@ mod tests {
         // No force change, no compensation.
         let model = PlanarModel::nominal();
         let f = LegForces::from([3.0, 50.0, -2.0, 70.0]);
-        assert_eq!(mpc_compensation(&model, &q(), &f, &f), JointVec::zeros());
+        let poses = Poses::new(&model, &q());
+        assert_eq!(mpc_compensation(&model, &poses, &f, &f), JointVec::zeros());
     }
 }

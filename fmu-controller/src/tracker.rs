@@ -52,7 +52,7 @@
 use a1_model::{idx, A1Params, FootState, JointVec, Leg, PlanarModel, Poses, QVec, Twists};
 use nalgebra::Vector2;
 
-use crate::feedforward::{contact_point, joint_torques_for_reaction};
+use crate::feedforward::{contact_point, joint_torques_for_reaction, mpc_compensation};
 use crate::impedance::{trunk_forces, TrunkError, TrunkImpedance};
 use crate::pd::{joint_pd, motor_commands, swing_pd, CartesianGains, JointGains, MotorCommands};
 use crate::reference::JointReference;
@@ -166,7 +166,7 @@ impl Default for TrackerConfig {
             // hard courses 218 → 271 of 500 in-process; README, "Robust jumping".
             rear_landing_follow: 0.5,
             rear_landing_edge_margin_m: 0.05,
-            // Hard courses 413 → 470 of 800 in-process, nominal and 2 ms latency unchanged;
+            // Hard courses 413 → 463 of 800 in-process, nominal and 2 ms latency unchanged;
             // README, "Robust jumping".
             trunk_impedance: Some(TrunkImpedance::default()),
         }
@@ -646,10 +646,11 @@ impl Tracker {
         let poses = Poses::new(&self.model, q);
         // (10) Δτ_MPC = −J_jᵀ (f*_MPC − f_d).
         let delta = if self.config.mpc_enabled {
-            joint_torques_for_reaction(
+            mpc_compensation(
                 &self.model,
                 &poses,
-                &(input.mpc_force_n - input.mpc_reference_force_n),
+                &input.mpc_force_n,
+                &input.mpc_reference_force_n,
             )
         } else {
             JointVec::zeros()
