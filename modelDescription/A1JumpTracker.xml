@@ -846,6 +846,16 @@
                     description="Largest force of the trunk impedance's pitch term on each foot">
       <Real unit="N" start="40.0" min="0.0"/>
     </ScalarVariable>
+    <!-- 160 -->
+    <ScalarVariable name="rear_knee_clearance" valueReference="159" causality="parameter" variability="fixed"
+                    description="After a step down of at least rear_knee_step_down (both footholds measured), the rear foot of a landing comes down at least this far past the front edge of the stone it took off from, so that its trailing knee does not meet that edge (0: off)">
+      <Real unit="m" start="0.22" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <!-- 161 -->
+    <ScalarVariable name="rear_knee_step_down" valueReference="160" causality="parameter" variability="fixed"
+                    description="Step down (take-off foothold height minus landing foothold height, both measured by the robot) from which rear_knee_clearance applies">
+      <Real unit="m" start="0.07" min="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

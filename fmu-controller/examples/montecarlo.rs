@@ -113,6 +113,15 @@ fn main() {
                 .collect::<Vec<_>>()
         );
         println!("centres {:?}", c.course.centres());
+        // The exact draw, to rebuild the course elsewhere (a regression test).
+        println!(
+            "distances_m {:?}\nheights_m {:?}\npayload_kg {:?} ground_mu {:?} latency_ms {}",
+            c.course.distances_m,
+            c.course.heights_m,
+            c.payload_kg,
+            c.ground_mu,
+            c.actuation_latency_ms
+        );
         for row in &r.trace {
             println!(
                 "T {:.3} gt {:.3} seq {} x {:.3} z {:.3} p {:+.3} qj {:+.2} {:+.2} {:+.2} {:+.2} | c {:?} m {:?} | tau {:+.1} {:+.1} {:+.1} {:+.1} | feet {:.3},{:.3} {:.3},{:.3} | com {:.3} {:.3} ref {:.3} {:.3} pref {:+.3} | f {:+.0} {:+.0} {:+.0} {:+.0} fr {:+.0} {:+.0} {:+.0} {:+.0}",

@@ -258,6 +258,18 @@ pub struct Segment {
     pub wait_ticks: i64,
     /// `D` was clamped to the library range.
     pub clamped: bool,
+    /// Measured foothold height (front foot centre, world z, m) on the stone this
+    /// segment's landing took off from; `None` for a segment that did not begin with a
+    /// landing. With [`Segment::foothold_z_m`] it gives the step down of the landing.
+    pub takeoff_foothold_z_m: Option<f64>,
+}
+
+impl Segment {
+    /// Measured foothold height on this segment's stone (front foot centre at the first
+    /// knot, world z, m): where the segment was anchored.
+    pub fn foothold_z_m(&self) -> f64 {
+        self.origin_m.y + self.playback.first_knot().foot_m[0].y
+    }
 }
 
 /// The scheduler's state after a sample.
@@ -470,6 +482,7 @@ impl Scheduler {
                 rear_down: true,
                 wait_ticks: 0,
                 clamped,
+                takeoff_foothold_z_m: None,
             },
             seq: 0,
             done: false,
@@ -605,6 +618,7 @@ impl Scheduler {
                         ticks: 0,
                         wait_ticks: 0,
                         clamped,
+                        takeoff_foothold_z_m: None,
                     };
                     s.failure = Some(Failure::MissedStone);
                     s.seq = s.seq.wrapping_add(1);
@@ -625,6 +639,7 @@ impl Scheduler {
                     foot_x_m: input.foot_m[0].x,
                     error_m: input.foot_m[0].x - target,
                 });
+                let takeoff_foothold_z_m = Some(s.segment.foothold_z_m());
                 s.segment = Segment {
                     playback: Arc::new(playback),
                     origin_m,
@@ -633,6 +648,7 @@ impl Scheduler {
                     rear_down,
                     wait_ticks: 0,
                     clamped,
+                    takeoff_foothold_z_m,
                 };
                 s.seq = s.seq.wrapping_add(1);
                 s.jumps += 1;
@@ -658,6 +674,7 @@ impl Scheduler {
                 rear_down: true,
                 wait_ticks: 0,
                 clamped,
+                takeoff_foothold_z_m: None,
             };
             s.failure = Some(Failure::TrunkTooLow);
             s.seq = s.seq.wrapping_add(1);

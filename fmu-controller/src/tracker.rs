@@ -41,6 +41,10 @@
 //!   between its stone's target and one foot spacing behind where the front foot stands
 //!   (measured; kept 5 cm inside the stone's rear edge), so that a short or long front landing does
 //!   not leave the robot standing cramped or stretched for its next push-off.
+//! * **Rear knee clearance** (a departure, [`TrackerConfig::rear_knee_clearance_m`]):
+//!   after a step down of 7 cm or more (take-off and landing footholds both measured,
+//!   so no stone height is assumed) the rear foot of a landing comes down at least 22 cm
+//!   past the take-off stone's front edge, where its trailing knee would otherwise land.
 //!
 //! * **Trunk impedance** (a departure, [`crate::impedance`]): between the MPC's 30 Hz
 //!   solves the legs in stance and contact also push the trunk towards its reference
@@ -148,6 +152,15 @@ pub struct TrackerConfig {
     /// Closest the moved rear target comes to the stone's rear edge (m); the stone's own
     /// target, 6.7 cm from the edge, is never moved back beyond it.
     pub rear_landing_edge_margin_m: f64,
+    /// After a step down (see [`TrackerConfig::rear_knee_step_down_m`]) the rear foot of a
+    /// landing comes down at least this far (m) past the front edge of the stone it took off
+    /// from (0: off). The A1's rear knee trails its foot, by 16–20 cm in a landing
+    /// compressed by payload; with a narrow gap it then meets the front corner of a higher
+    /// take-off stone, the largest failure at μ ≥ 0.6 on the hard courses.
+    pub rear_knee_clearance_m: f64,
+    /// Step down (m, take-off foothold minus landing foothold, both measured) from which
+    /// [`TrackerConfig::rear_knee_clearance_m`] applies.
+    pub rear_knee_step_down_m: f64,
     /// The 1 kHz trunk impedance on the legs in contact ([`crate::impedance`]; `None`: the
     /// MPC's held correction alone, as in the paper).
     pub trunk_impedance: Option<TrunkImpedance>,
@@ -166,6 +179,10 @@ impl Default for TrackerConfig {
             // hard courses 218 → 271 of 500 in-process; README, "Robust jumping".
             rear_landing_follow: 0.5,
             rear_landing_edge_margin_m: 0.05,
+            // 22 cm past the edge from 7 cm of step down: hard courses 463 → 488 of 800
+            // in-process, nominal unchanged; README, "Robust jumping".
+            rear_knee_clearance_m: 0.22,
+            rear_knee_step_down_m: 0.07,
             // Hard courses 413 → 463 of 800 in-process, nominal and 2 ms latency unchanged;
             // README, "Robust jumping".
             trunk_impedance: Some(TrunkImpedance::default()),
@@ -521,7 +538,26 @@ impl Tracker {
         let front = foot_centres(&self.model, q)[Leg::Front.index()].x;
         let spaced = front - stones.foot_spacing_m();
         let lowest = (stone.x_start_m + self.config.rear_landing_edge_margin_m).min(target);
-        Some((target + w * (spaced - target)).max(lowest))
+        let x = (target + w * (spaced - target)).max(lowest);
+        Some(x.max(self.rear_knee_floor(s).unwrap_or(f64::NEG_INFINITY)))
+    }
+
+    /// The least x of the rear foot of a landing that keeps its trailing knee off the front
+    /// edge of the stone it took off from ([`TrackerConfig::rear_knee_clearance_m`]); `None`
+    /// when the landing is not a step down or there is no such stone.
+    fn rear_knee_floor(&self, s: &ScheduleState) -> Option<f64> {
+        let seg = &s.segment;
+        let c = self.config.rear_knee_clearance_m;
+        let from = seg.takeoff_foothold_z_m?;
+        if c <= 0.0 || from - seg.foothold_z_m() < self.config.rear_knee_step_down_m {
+            return None;
+        }
+        let prev = self
+            .scheduler
+            .stones()
+            .stones()
+            .get(seg.stone.checked_sub(1)?)?;
+        Some(prev.x_end_m() + c)
     }
 
     /// Where the reference joint angles put `leg`'s foot on the measured trunk (world).

@@ -216,3 +216,68 @@ fn the_rear_landing_follows_a_short_front_landing() {
         );
     }
 }
+
+/// A hard course with a step down onto a near stone (course 17 of `montecarlo --seed 5`
+/// with `hard.toml`'s ranges, as drawn): its fourth jump goes 12.5 cm down across a gap of
+/// 9 cm with 1.9 kg of unknown payload. The landing compresses the rear leg so far that its
+/// knee trails the foot by 16 cm, level with the take-off stone's top: aimed at its stone's
+/// target (6.7 cm inside the edge), the rear knee lands on that stone's front corner. With
+/// the knee clearance the rear foot comes down at least 22 cm past the corner and the course
+/// is landed. Asserted: success with it; without it, a rear-knee collision on that landing
+/// at the take-off stone's front edge (within 4 cm: the knee's radius and the corner's
+/// distance from the knee centre).
+#[test]
+fn the_rear_knee_clears_the_edge_of_a_higher_take_off_stone() {
+    let lib = library();
+    let mut cfg = RunConfig::case(1);
+    let distances_m = vec![
+        0.6661299175372459,
+        0.8121944070689713,
+        0.7641839164510167,
+        0.5919882472796721,
+        0.879665222536955,
+        0.7141164978230415,
+        0.7754489989894072,
+        0.6428380696912661,
+        0.7699827099195107,
+        0.6080547340863754,
+    ];
+    let heights_m = vec![
+        -0.03506674038486308,
+        -0.00037745302393427105,
+        0.057230831855403716,
+        -0.06827727001339984,
+        -0.07313247644394785,
+        -0.05354772871508457,
+        -0.07059975639528622,
+        0.03262477796500261,
+        -0.03179128146871703,
+        -0.014535151700974261,
+    ];
+    // The take-off stone of the fourth jump is stone 3; its front edge is half a stone past
+    // its centre.
+    let edge = distances_m[..3].iter().sum::<f64>() + 0.25;
+    cfg.course = a1_model::terrain::Course {
+        distances_m,
+        heights_m,
+        stone_length_m: 0.5,
+        end_length_m: 1.0,
+    };
+    cfg.payload_kg = 1.9174609053937157;
+    cfg.ground_mu = 0.85042632378257;
+    cfg.stop_time_s = 11.0;
+    assert!(cfg.tracker.rear_knee_clearance_m > 0.0, "on by default");
+    let with = run(&cfg, &lib);
+    assert!(with.success, "{}", report("with the knee clearance", &with));
+    cfg.tracker.rear_knee_clearance_m = 0.0;
+    let without = run(&cfg, &lib);
+    let shown = report("without", &without);
+    let (_, why) = without.failure.as_ref().expect(&shown);
+    let at = why
+        .strip_prefix("collision: Knee(Rear) at (")
+        .and_then(|r| r.split(',').next())
+        .and_then(|x| x.parse::<f64>().ok())
+        .unwrap_or_else(|| panic!("a rear-knee collision: {shown}"));
+    assert!((at - edge).abs() < 0.04, "at x = {at:.3} m: {shown}");
+    assert_eq!(without.stones_landed, 4, "{shown}");
+}

@@ -123,6 +123,18 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
             p.rear_landing_edge_margin
         ));
     }
+    if !(0.0..=0.5).contains(&p.rear_knee_clearance) {
+        return Err(format!(
+            "rear_knee_clearance must be in [0, 0.5] m, got {}",
+            p.rear_knee_clearance
+        ));
+    }
+    if !(p.rear_knee_step_down >= 0.0 && p.rear_knee_step_down.is_finite()) {
+        return Err(format!(
+            "rear_knee_step_down must be a non-negative finite length, got {}",
+            p.rear_knee_step_down
+        ));
+    }
     let trunk = [
         ("trunk_kp_height", p.trunk_kp_height),
         ("trunk_kd_height", p.trunk_kd_height),
@@ -153,6 +165,8 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
             front_landing_lead_s: lead,
             rear_landing_follow: p.rear_landing_follow,
             rear_landing_edge_margin_m: p.rear_landing_edge_margin,
+            rear_knee_clearance_m: p.rear_knee_clearance,
+            rear_knee_step_down_m: p.rear_knee_step_down,
             ..TrackerConfig::default()
         },
     ))
@@ -693,6 +707,8 @@ impl Model for A1JumpTrackerFmu {
                 out.bool(seg.rear_down);
                 out.i64(seg.wait_ticks);
                 out.bool(seg.clamped);
+                out.bool(seg.takeoff_foothold_z_m.is_some());
+                out.f64(seg.takeoff_foothold_z_m.unwrap_or(0.0));
                 out.u32(s.seq);
                 out.bool(s.done);
                 out.i32(s.failure.map_or(0, |f| f.code()));
@@ -751,6 +767,8 @@ impl Model for A1JumpTrackerFmu {
             let rear_down = d.bool()?;
             let wait_ticks = d.i64()?;
             let clamped = d.bool()?;
+            let has_takeoff = d.bool()?;
+            let takeoff_z = d.f64()?;
             let seq = d.u32()?;
             let done = d.bool()?;
             let failure = Failure::from_code(d.i32()?);
@@ -773,6 +791,7 @@ impl Model for A1JumpTrackerFmu {
                     rear_down,
                     wait_ticks,
                     clamped,
+                    takeoff_foothold_z_m: has_takeoff.then_some(takeoff_z),
                 },
                 seq,
                 done,

@@ -667,6 +667,8 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     }
     set("REAR_FOLLOW", &mut cfg.tracker.rear_landing_follow);
     set("REAR_MARGIN", &mut cfg.tracker.rear_landing_edge_margin_m);
+    set("KNEE_CLEAR", &mut cfg.tracker.rear_knee_clearance_m);
+    set("KNEE_STEP", &mut cfg.tracker.rear_knee_step_down_m);
     if let Some(c) = cfg.tracker.step_clearance.as_mut() {
         set("STEP_CLEAR", &mut c.clearance_m);
         set("STEP_RELEASE_FROM", &mut c.release_from_m);
