@@ -331,8 +331,10 @@ pub struct Settings {
     /// in a rigid transcription is an impulse spread over one 10 ms step, so
     /// this bound also limits the landing velocity of the feet.
     pub f_max_body_weights: f64,
-    /// (2k) friction coefficient the optimizer assumes: 0.6 (the plant's
-    /// ground has 0.8).
+    /// (2k) friction coefficient the optimizer assumes: 0.55 (the plant's
+    /// ground has 0.8 by default; `hard.toml` draws 0.5–0.9). 0.6 until 2026-12-22:
+    /// with 0.55 the hard sweep lands 64.0 % instead of 58.5 % (README, "Robust
+    /// jumping"); 0.5 costs more on the other courses than it gains at low friction.
     pub mu: f64,
     /// (2f) number of knots before touchdown with zero joint velocity: 10.
     pub prelanding_knots: usize,
@@ -375,7 +377,7 @@ impl Default for Settings {
             q_ref: [0.9, -1.8, 0.9, -1.8],
             f_min: 0.0,
             f_max_body_weights: 6.0,
-            mu: 0.6,
+            mu: 0.55,
             prelanding_knots: 10,
             terrain_clearance: 0.02,
             leg_separation: 0.02,
