@@ -625,7 +625,7 @@ impl Tracker {
         if past >= end {
             return None;
         }
-        let foothold = seg.origin_m.y + p.first_knot().foot_m[Leg::Front.index()].y;
+        let foothold = seg.foothold_z_m();
         if past <= REAR_RELEASE_FROM_M {
             return Some((foothold + c.rear_clearance_m, 0.0));
         }

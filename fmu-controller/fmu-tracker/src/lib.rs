@@ -117,25 +117,15 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
             p.rear_landing_follow
         ));
     }
-    if !(p.rear_landing_edge_margin >= 0.0 && p.rear_landing_edge_margin.is_finite()) {
-        return Err(format!(
-            "rear_landing_edge_margin must be a non-negative length, got {}",
-            p.rear_landing_edge_margin
-        ));
-    }
     if !(0.0..=0.5).contains(&p.rear_knee_clearance) {
         return Err(format!(
             "rear_knee_clearance must be in [0, 0.5] m, got {}",
             p.rear_knee_clearance
         ));
     }
-    if !(p.rear_knee_step_down >= 0.0 && p.rear_knee_step_down.is_finite()) {
-        return Err(format!(
-            "rear_knee_step_down must be a non-negative finite length, got {}",
-            p.rear_knee_step_down
-        ));
-    }
-    let trunk = [
+    let non_negative = [
+        ("rear_landing_edge_margin", p.rear_landing_edge_margin),
+        ("rear_knee_step_down", p.rear_knee_step_down),
         ("trunk_kp_height", p.trunk_kp_height),
         ("trunk_kd_height", p.trunk_kd_height),
         ("trunk_max_force", p.trunk_max_force),
@@ -143,7 +133,10 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
         ("trunk_kd_pitch", p.trunk_kd_pitch),
         ("trunk_max_pitch_force", p.trunk_max_pitch_force),
     ];
-    if let Some((name, v)) = trunk.iter().find(|(_, v)| !(*v >= 0.0 && v.is_finite())) {
+    if let Some((name, v)) = non_negative
+        .iter()
+        .find(|(_, v)| !(*v >= 0.0 && v.is_finite()))
+    {
         return Err(format!(
             "{name} must be a non-negative finite number, got {v}"
         ));
