@@ -11,7 +11,7 @@ use crate::{browser, cargo, run_cmd, venv};
 pub fn test(root: &Path) -> Result<()> {
     // Style first: it is the cheapest failure.
     run_cmd(cargo().current_dir(root).args(["fmt", "--all", "--check"]))?;
-    run_cmd(cargo().current_dir(root).args([
+    run_cmd(suite_cargo().current_dir(root).args([
         "clippy",
         "--workspace",
         "--all-targets",
@@ -25,7 +25,7 @@ pub fn test(root: &Path) -> Result<()> {
     let fmu_dir = target_dir(root).join("fmu");
 
     println!("xtask: cargo test --workspace");
-    let mut test = cargo();
+    let mut test = suite_cargo();
     test.current_dir(root)
         .args(["test", "--workspace", "--all-targets"])
         .env("A1_PYTHON", &python)
@@ -36,7 +36,7 @@ pub fn test(root: &Path) -> Result<()> {
     run_cmd(&mut test)?;
     // Doc tests are not part of --all-targets.
     run_cmd(
-        cargo()
+        suite_cargo()
             .current_dir(root)
             .args(["test", "--workspace", "--doc"]),
     )?;
@@ -61,7 +61,7 @@ fn rust_fmi_check(root: &Path, fmu_dir: &Path) -> Result<()> {
     }
     println!("xtask: rust-fmi cross-check");
     run_cmd(
-        cargo()
+        suite_cargo()
             .current_dir(root)
             .arg("test")
             .arg("--manifest-path")
@@ -69,6 +69,14 @@ fn rust_fmi_check(root: &Path, fmu_dir: &Path) -> Result<()> {
             .env("A1_FMU_DIR", fmu_dir)
             .env("CARGO_TARGET_DIR", target_dir(root).join("rust-fmi-check")),
     )
+}
+
+/// Cargo for the suite's one-off builds: no incremental compilation, whose caches (2 GB on a
+/// fresh clone) only pay back on the edit-rebuild loop a full suite run is not.
+fn suite_cargo() -> Command {
+    let mut c = cargo();
+    c.env("CARGO_INCREMENTAL", "0");
+    c
 }
 
 fn libclang_available() -> bool {
