@@ -1,6 +1,7 @@
 //! The two commands the README promises: the whole test suite, and the main job.
 
 use std::path::Path;
+use std::process::Command;
 
 use anyhow::{bail, Result};
 
