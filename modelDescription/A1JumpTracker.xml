@@ -856,6 +856,11 @@
                     description="Step down (take-off foothold height minus landing foothold height, both measured by the robot) from which rear_knee_clearance applies">
       <Real unit="m" start="0.07" min="0.0"/>
     </ScalarVariable>
+    <!-- 162 -->
+    <ScalarVariable name="recover_short" valueReference="161" causality="parameter" variability="fixed"
+                    description="A front landing more than this short of its target on a middle stone is finished with the stop gait, and the robot starts again from standing there instead of jumping on from a cramped stance (0: never)">
+      <Real unit="m" start="0.04" min="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -53,6 +53,19 @@
 //!   an MPC stepped faster than its period also re-solves immediately on a new
 //!   `seq` (the paper's re-solve at touchdown).
 //!
+//! # Recovering from a short landing (a departure from the paper)
+//!
+//! A front landing more than [`SchedulerConfig::recover_short_m`] (4 cm) short of its
+//! target on a middle stone is not followed by the next jump: the segment is a stop gait
+//! instead, the robot comes to rest standing over the feet it has, and then starts again
+//! from there with a start gait aimed at the next stone (after `settle_s` of standing, as
+//! at the beginning). Short landings are what a blind step-up or an unknown payload leave
+//! behind, and the rear foot of such a landing cannot come down a foot spacing behind the
+//! front one on the stone: the next push-off would start cramped and fall short again, or
+//! put a knee on a stone edge. The stop and start gaits are the library's own, so this
+//! keeps the paper's structure (gait library, interpolation, MPC, tracking); each restart
+//! costs about 0.8 s. Measured in the README, "Robust jumping".
+//!
 //! With `retime` off only the front touchdown is handled (the segment chain
 //! needs it) and the reference otherwise runs on its own clock: the baseline
 //! the touchdown handling is measured against.
@@ -75,6 +88,12 @@ use crate::stones::StoneMap;
 
 /// Bound on the placement fixed point of [`Scheduler`] (it converges in 3–5 passes).
 const MAX_PLACEMENT_PASSES: usize = 12;
+
+/// Default [`SchedulerConfig::recover_short_m`] (m). In-process, 800 hard courses (seeds
+/// 5–12): 508 landed without the restart, 603 / 600 / 586 / 554 with 3 / 4 / 6 / 9 cm; 2–5 cm
+/// are alike on 200 of them (144–145), so the larger of the flat optimum's values, which
+/// pauses least.
+pub const RECOVER_SHORT_M: f64 = 0.04;
 
 /// Default [`SchedulerConfig::fall_drop_m`] (m): see [`SchedulerConfig::default`].
 pub const FALL_DROP_M: f64 = 0.08;
@@ -183,13 +202,18 @@ pub struct SchedulerConfig {
     /// Centre the stop gait on the measured feet at its rear touchdown (see
     /// [`Scheduler::advance`]).
     pub recentre_stop: bool,
+    /// A front landing more than this short of its target on a middle stone is finished as
+    /// a stop, and the robot starts again from standing there (m; 0: never; see the module
+    /// docs, "Recovering from a short landing").
+    pub recover_short_m: f64,
 }
 
 impl Default for SchedulerConfig {
     /// 1 ms, 0.2 s of standing, re-timing on with at most 30 ms of waiting
     /// (a 5 cm lower stone delays a 1.5 m/s descent by about 30 ms), front
     /// touchdowns accepted from 50 ms before the pre-landing configuration
-    /// (a 6 cm higher stone advances it by about 40 ms).
+    /// (a 6 cm higher stone advances it by about 40 ms), a restart after a
+    /// front landing more than 4 cm short.
     fn default() -> Self {
         Self {
             period_s: 1e-3,
@@ -199,6 +223,7 @@ impl Default for SchedulerConfig {
             touchdown_window_s: 0.05,
             fall_drop_m: FALL_DROP_M,
             recentre_stop: true,
+            recover_short_m: RECOVER_SHORT_M,
         }
     }
 }
@@ -262,6 +287,8 @@ pub struct Segment {
     /// segment's landing took off from; `None` for a segment that did not begin with a
     /// landing. With [`Segment::foothold_z_m`] it gives the step down of the landing.
     pub takeoff_foothold_z_m: Option<f64>,
+    /// A stop that recovers from a short landing: a start follows it.
+    pub restart: bool,
 }
 
 impl Segment {
@@ -367,6 +394,7 @@ impl Scheduler {
         non_negative("settle_s", config.settle_s)?;
         non_negative("max_rear_wait_s", config.max_rear_wait_s)?;
         non_negative("touchdown_window_s", config.touchdown_window_s)?;
+        non_negative("recover_short_m", config.recover_short_m)?;
         let prelanding_knots = library
             .gaits(GaitKind::Periodic)
             .first()
@@ -483,6 +511,7 @@ impl Scheduler {
                 wait_ticks: 0,
                 clamped,
                 takeoff_foothold_z_m: None,
+                restart: false,
             },
             seq: 0,
             done: false,
@@ -619,13 +648,20 @@ impl Scheduler {
                         wait_ticks: 0,
                         clamped,
                         takeoff_foothold_z_m: None,
+                        restart: false,
                     };
                     s.failure = Some(Failure::MissedStone);
                     s.seq = s.seq.wrapping_add(1);
                     return Ok(s);
                 }
                 let last = stone >= self.stones.last();
-                let (kind, target) = if last {
+                let recover = self.config.recover_short_m;
+                let short = self
+                    .stones
+                    .front_target_m(stone)
+                    .is_some_and(|x| input.foot_m[0].x - x < -recover);
+                let restart = !last && recover > 0.0 && short;
+                let (kind, target) = if last || restart {
                     (GaitKind::Stop, None)
                 } else {
                     (GaitKind::Periodic, Some(stone + 1))
@@ -649,6 +685,7 @@ impl Scheduler {
                     wait_ticks: 0,
                     clamped,
                     takeoff_foothold_z_m,
+                    restart,
                 };
                 s.seq = s.seq.wrapping_add(1);
                 s.jumps += 1;
@@ -675,6 +712,7 @@ impl Scheduler {
                 wait_ticks: 0,
                 clamped,
                 takeoff_foothold_z_m: None,
+                restart: false,
             };
             s.failure = Some(Failure::TrunkTooLow);
             s.seq = s.seq.wrapping_add(1);
@@ -685,6 +723,30 @@ impl Scheduler {
 
         // The stop gait's end: stand.
         if !p.ends_in_flight() && t >= p.duration_s() && s.segment.rear_down {
+            if s.segment.restart && s.failure.is_none() {
+                // Recovered from a short landing: stand, then start again from here.
+                let stone = s.segment.stone;
+                let (playback, origin_m, clamped) = self.place(
+                    GaitKind::Start,
+                    input.foot_m[0],
+                    Some(stone + 1),
+                    p.distance_m(),
+                )?;
+                s.segment = Segment {
+                    playback: Arc::new(playback),
+                    origin_m,
+                    stone,
+                    ticks: -self.ticks(self.config.settle_s),
+                    rear_down: true,
+                    wait_ticks: 0,
+                    clamped,
+                    takeoff_foothold_z_m: None,
+                    restart: false,
+                };
+                s.seq = s.seq.wrapping_add(1);
+                s.hold = true;
+                return Ok(s);
+            }
             s.done = true;
             s.hold = true;
         }

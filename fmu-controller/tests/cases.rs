@@ -123,8 +123,15 @@ fn with_and_without(
     case: u32,
     knob: impl Fn(&mut RunConfig) -> &mut f64,
 ) -> (RunResult, RunResult) {
+    with_and_without_in(RunConfig::case(case), knob)
+}
+
+/// As [`with_and_without`], from the configuration `cfg`.
+fn with_and_without_in(
+    mut cfg: RunConfig,
+    knob: impl Fn(&mut RunConfig) -> &mut f64,
+) -> (RunResult, RunResult) {
     let lib = library();
-    let mut cfg = RunConfig::case(case);
     assert!(*knob(&mut cfg) > 0.0, "on by default");
     let with = run(&cfg, &lib);
     *knob(&mut cfg) = 0.0;
@@ -157,7 +164,11 @@ fn front_rms_m(r: &RunResult) -> f64 {
 /// stopped acting would fail the test.
 #[test]
 fn the_landing_lead_puts_the_front_feet_on_target_under_an_unknown_payload() {
-    let (with, without) = with_and_without(3, |c| &mut c.tracker.front_landing_lead_s);
+    // The lead alone: without it every landing is short, and the restart after a short
+    // landing (on by default) would pause the run at most stones until it runs out of time.
+    let mut cfg = RunConfig::case(3);
+    cfg.scheduler.recover_short_m = 0.0;
+    let (with, without) = with_and_without_in(cfg, |c| &mut c.tracker.front_landing_lead_s);
     let (a, b) = (front_rms_m(&with), front_rms_m(&without));
     assert!(a < 0.02, "with the lead: front RMS {:.1} cm", a * 100.0);
     assert!(
@@ -280,4 +291,66 @@ fn the_rear_knee_clears_the_edge_of_a_higher_take_off_stone() {
         .unwrap_or_else(|| panic!("a rear-knee collision: {shown}"));
     assert!((at - edge).abs() < 0.04, "at x = {at:.3} m: {shown}");
     assert_eq!(without.stones_landed, 4, "{shown}");
+}
+
+/// A hard course (in-process Monte Carlo seed 5, course 0: 1.3 kg of payload, friction 0.70,
+/// 1 ms of actuation latency) whose third jump goes up 12 cm onto a stone the robot does not
+/// know is higher: its front feet come down early, 13–17 cm short, and the rear feet, kept on
+/// the stone, land cramped behind them. Jumping on from there, the robot falls short again
+/// and puts a front knee on the stone; with the restart (the scheduler's `recover_short_m`) it
+/// stops on that stone, starts again from standing, and lands the course. Asserted: success
+/// with it, with at least one pause (more than 1 s between two landings, against 0.5–0.7 s
+/// for a jump); without it, a collision after the third landing.
+#[test]
+fn a_short_landing_is_recovered_by_stopping_and_starting_again() {
+    let lib = library();
+    let mut cfg = RunConfig::case(1);
+    cfg.course = a1_model::terrain::Course {
+        distances_m: vec![
+            0.8110451143108739,
+            0.9169510069736762,
+            0.7821994186829677,
+            0.9280230021697801,
+            0.807882172780723,
+            0.8107876051006627,
+            0.9066091676361918,
+            0.6456087993044606,
+            0.9230038053366014,
+            0.5584551566691226,
+        ],
+        heights_m: vec![
+            0.02995290713008128,
+            -0.06434452862450496,
+            0.06023136861833568,
+            0.0008474030712837116,
+            -0.03988421878439809,
+            -0.02670199686703139,
+            0.008287196529689955,
+            0.008767598869172152,
+            0.06794475883025546,
+            -0.01786932929616796,
+        ],
+        stone_length_m: 0.5,
+        end_length_m: 1.0,
+    };
+    cfg.payload_kg = 1.2706385974374734;
+    cfg.ground_mu = 0.6991967147930528;
+    cfg.actuation_latency_ms = 1;
+    cfg.stop_time_s = 11.0;
+    assert!(cfg.scheduler.recover_short_m > 0.0, "on by default");
+    let with = run(&cfg, &lib);
+    let shown = report("with the restart", &with);
+    assert!(with.success, "{shown}");
+    let longest = with
+        .landings
+        .windows(2)
+        .map(|w| w[1].time_s - w[0].time_s)
+        .fold(0.0, f64::max);
+    assert!(longest > 1.0, "a pause: {shown}");
+    cfg.scheduler.recover_short_m = 0.0;
+    let without = run(&cfg, &lib);
+    let shown = report("without", &without);
+    let (_, why) = without.failure.as_ref().expect(&shown);
+    assert!(why.starts_with("collision"), "{shown}");
+    assert_eq!(without.stones_landed, 3, "{shown}");
 }

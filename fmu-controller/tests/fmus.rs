@@ -274,6 +274,7 @@ fn landing_parameters_out_of_range_are_refused_naming_the_parameter() {
         ("trunk_max_pitch_force", f64::NAN),
         ("rear_knee_clearance", 0.6),
         ("rear_knee_step_down", f64::INFINITY),
+        ("recover_short", -0.01),
     ] {
         let (fmu, mut inst) = tracker_in_initialization();
         let text = match inst.set_real(&[vr(&fmu, name)], &[bad]) {

@@ -369,3 +369,75 @@ fn the_stop_gait_stands_centred_on_the_measured_feet() {
         }
     }
 }
+
+#[test]
+fn a_short_landing_on_a_middle_stone_stops_and_starts_again_from_there() {
+    // Paper course (stones 0 … 10): the front feet land on stone 1 more than the recovery
+    // threshold short of their target, or just within it.
+    let lib = library();
+    let course = Course::paper(false);
+    let map = course.known();
+    let recover = SchedulerConfig::default().recover_short_m;
+    assert!(recover > 0.0, "on by default");
+    for (short, restarts) in [(recover + 0.005, true), (recover - 0.005, false)] {
+        let sch = scheduler(&lib, map.clone(), true);
+        let mut s = to_first_prelanding(&sch, &course);
+        let x = course.front_target(1) - short;
+        s = sch
+            .advance(&s, &feet(x, x - 0.3, 0.0, [true, false]), 1)
+            .expect("touchdown");
+        assert_eq!(s.jumps, 1);
+        assert_eq!(s.segment.stone, 1);
+        assert!((s.landing.expect("reported").error_m + short).abs() < 1e-12);
+        if !restarts {
+            assert_eq!(s.segment.playback.kind(), GaitKind::Periodic);
+            assert!(!s.segment.restart);
+            continue;
+        }
+        // The landing is finished as a stop, not followed by the next jump...
+        assert_eq!(s.segment.playback.kind(), GaitKind::Stop);
+        assert!(s.segment.restart);
+        // ... the rear feet land cramped, 0.3 m behind the front ones, and the robot comes
+        // to rest there without claiming to be done or to have failed ...
+        let stand = feet(x, x - 0.3, 0.0, [true; 2]);
+        let seq = s.seq;
+        s = run_until(&sch, s, &stand, 3000, |s| {
+            s.segment.playback.kind() == GaitKind::Start
+        });
+        assert!(!s.done);
+        assert_eq!(s.failure, None);
+        assert!(s.seq > seq);
+        // ... and starts again from stone 1 after settling, aimed from where it stands at
+        // stone 2's front target.
+        assert_eq!(s.segment.stone, 1);
+        assert!(!s.segment.restart);
+        assert!(s.hold && s.segment.ticks < 0, "standing before the start");
+        s = run_until(&sch, s, &stand, 1000, |s| s.segment.ticks >= 0);
+        let first = s.segment.playback.first_knot().foot_m[0];
+        assert!((s.segment.origin_m + first - stand.foot_m[0]).norm() < 1e-12);
+        let target2 = map.front_target_m(2).expect("stone 2");
+        assert!((planned_front_landing(&s) - target2).abs() < 1e-9);
+        assert_eq!(s.jumps, 1, "a restart is not a jump");
+    }
+}
+
+#[test]
+fn a_short_landing_on_the_last_stone_just_stops() {
+    // Onto the last stone the stop gait ends the run whatever the landing error.
+    let lib = library();
+    let course = Course {
+        distances_m: vec![0.72],
+        ..Course::paper(false)
+    };
+    let sch = scheduler(&lib, course.known(), true);
+    let mut s = to_first_prelanding(&sch, &course);
+    let x = course.front_target(1) - 0.1;
+    s = sch
+        .advance(&s, &feet(x, x - 0.3, 0.0, [true, false]), 1)
+        .expect("touchdown");
+    assert_eq!(s.segment.playback.kind(), GaitKind::Stop);
+    assert!(!s.segment.restart);
+    let stand = feet(x, x - 0.3, 0.0, [true; 2]);
+    s = run_until(&sch, s, &stand, 3000, |s| s.done);
+    assert!(s.finished());
+}

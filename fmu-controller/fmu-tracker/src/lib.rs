@@ -77,6 +77,7 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
         touchdown_window_s: p.touchdown_window,
         fall_drop_m: p.fall_drop,
         recentre_stop: p.recentre_stop,
+        recover_short_m: p.recover_short,
     };
     let scheduler = Scheduler::new(Arc::clone(library), PlanarModel::nominal(), stones, config)
         .map_err(|e| e.to_string())?;
@@ -126,6 +127,7 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
     let non_negative = [
         ("rear_landing_edge_margin", p.rear_landing_edge_margin),
         ("rear_knee_step_down", p.rear_knee_step_down),
+        ("recover_short", p.recover_short),
         ("trunk_kp_height", p.trunk_kp_height),
         ("trunk_kd_height", p.trunk_kd_height),
         ("trunk_max_force", p.trunk_max_force),
@@ -702,6 +704,7 @@ impl Model for A1JumpTrackerFmu {
                 out.bool(seg.clamped);
                 out.bool(seg.takeoff_foothold_z_m.is_some());
                 out.f64(seg.takeoff_foothold_z_m.unwrap_or(0.0));
+                out.bool(seg.restart);
                 out.u32(s.seq);
                 out.bool(s.done);
                 out.i32(s.failure.map_or(0, |f| f.code()));
@@ -762,6 +765,7 @@ impl Model for A1JumpTrackerFmu {
             let clamped = d.bool()?;
             let has_takeoff = d.bool()?;
             let takeoff_z = d.f64()?;
+            let restart = d.bool()?;
             let seq = d.u32()?;
             let done = d.bool()?;
             let failure = Failure::from_code(d.i32()?);
@@ -785,6 +789,7 @@ impl Model for A1JumpTrackerFmu {
                     wait_ticks,
                     clamped,
                     takeoff_foothold_z_m: has_takeoff.then_some(takeoff_z),
+                    restart,
                 },
                 seq,
                 done,

@@ -652,6 +652,7 @@ pub fn env_overrides(cfg: &mut RunConfig) {
         cfg.tracker.step_clearance = None;
     }
     set("FALL_DROP", &mut cfg.scheduler.fall_drop_m);
+    set("RECOVER", &mut cfg.scheduler.recover_short_m);
     set("TD_WINDOW", &mut cfg.scheduler.touchdown_window_s);
     set("WAIT", &mut cfg.scheduler.max_rear_wait_s);
     set("FRONT_LEAD", &mut cfg.tracker.front_landing_lead_s);
