@@ -4,14 +4,45 @@
 //! montecarlo -- [--n N] [--seed S] [--gap LO,HI] [--height H] [--payload LO,HI]
 //! [--mu LO,HI] [--latency LO,HI] [--sense MS] [--threads T] [--verbose [--all]]`
 //! (latency in whole milliseconds, drawn uniformly from LO..=HI).
+//!
+//! `LOW_LIB=DIR [LOW_MU=0.6] [LOW_CONE=0.5]`: an oracle for a friction estimate, what knowing
+//! the ground were worth: courses whose ground friction is below `LOW_MU` run with the gait
+//! library in `DIR` (e.g. one planned for μ = 0.5: `gaits::gait::Settings::mu` changed, then
+//! `gaitgen all --out DIR`) and the MPC's friction cone at `LOW_CONE`.
 
 #[path = "../tests/closed_loop/mod.rs"]
 mod closed_loop;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
+
+use a1_model::A1Params;
+use gaits::library::Library;
 
 use closed_loop::{library, run, Course, RunConfig};
+
+/// The friction oracle of the module docs.
+struct FrictionOracle {
+    library: Arc<Library>,
+    below_mu: f64,
+    cone_mu: f64,
+}
+
+fn friction_oracle() -> Option<FrictionOracle> {
+    let dir = std::env::var("LOW_LIB").ok()?;
+    let number = |name: &str, default: f64| {
+        std::env::var(name)
+            .ok()
+            .map_or(default, |v| v.parse().expect("a number"))
+    };
+    let library = Library::load_dir(std::path::Path::new(&dir), &A1Params::nominal())
+        .expect("the LOW_LIB library loads");
+    Some(FrictionOracle {
+        library: Arc::new(library),
+        below_mu: number("LOW_MU", 0.6),
+        cone_mu: number("LOW_CONE", 0.5),
+    })
+}
 
 /// SplitMix64: enough for drawing test courses reproducibly.
 struct Rng(u64);
@@ -69,7 +100,7 @@ fn main() {
     let only = pair(&args, "--only", (-1.0, -1.0)).0;
     let trace = args.iter().any(|a| a == "--trace");
     let lib = library();
-
+    let oracle = friction_oracle();
     let configs: Vec<RunConfig> = (0..n)
         .map(|i| {
             let mut rng = Rng::new(seed, i as u64);
@@ -89,6 +120,9 @@ fn main() {
             cfg.sensing_latency_ms = sense;
             cfg.stop_time_s = 11.0;
             closed_loop::env_overrides(&mut cfg);
+            if let Some(o) = oracle.as_ref().filter(|o| cfg.ground_mu < o.below_mu) {
+                cfg.mpc.plan.limits.friction_coefficient = o.cone_mu;
+            }
             cfg
         })
         .collect();
@@ -144,7 +178,11 @@ fn main() {
                 if i >= configs.len() {
                     break;
                 }
-                let r = run(&configs[i], &lib);
+                let l = match &oracle {
+                    Some(o) if configs[i].ground_mu < o.below_mu => &o.library,
+                    _ => &lib,
+                };
+                let r = run(&configs[i], l);
                 results.lock().expect("no panic").push((i, r));
             });
         }
