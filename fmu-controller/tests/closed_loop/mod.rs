@@ -151,6 +151,8 @@ pub struct TakeoffError {
 
 #[derive(Clone, Debug, Default)]
 pub struct RunResult {
+    /// When the slip switch ([`SlipSwitch`]) fired, if it did.
+    pub slip_at_s: Option<f64>,
     pub takeoffs: Vec<TakeoffError>,
     pub success: bool,
     pub failure: Option<(f64, String)>,
@@ -182,6 +184,41 @@ pub struct RunResult {
     pub tracker_finished: bool,
     /// The tracker's jump count at the end.
     pub tracker_jumps: u32,
+}
+
+/// An experiment (README, "Robust jumping"), not the controller: at the first stance foot
+/// that slides, switch to a gait library planned for lower friction and lower the MPC's cone,
+/// for the rest of the run. A foot "slides" when its contact point (the calf's material point
+/// under the foot sphere, at rest while the foot rolls) has moved more than `distance_m`
+/// along x since it was both `settle_ms` into its contact and loaded with more than
+/// `min_fz_n`; the load gate reads the plant's true normal force, which a controller would
+/// have to estimate from its torques. `SLIP_LIB=DIR [SLIP_DIST=0.02] [SLIP_SETTLE=30]
+/// [SLIP_FZ=50] [SLIP_CONE=0.5]`.
+pub struct SlipSwitch {
+    pub library: Arc<Library>,
+    pub cone_mu: f64,
+    pub settle_ms: u32,
+    pub min_fz_n: f64,
+    pub distance_m: f64,
+}
+
+fn slip_switch() -> Option<&'static SlipSwitch> {
+    static S: std::sync::OnceLock<Option<SlipSwitch>> = std::sync::OnceLock::new();
+    S.get_or_init(|| {
+        let dir = std::env::var("SLIP_LIB").ok()?;
+        let library = Arc::new(
+            Library::load_dir(std::path::Path::new(&dir), &a1_model::A1Params::nominal())
+                .expect("SLIP_LIB loads"),
+        );
+        Some(SlipSwitch {
+            library,
+            cone_mu: env_f64("SLIP_CONE").unwrap_or(0.5),
+            settle_ms: env_f64("SLIP_SETTLE").unwrap_or(30.0) as u32,
+            min_fz_n: env_f64("SLIP_FZ").unwrap_or(50.0),
+            distance_m: env_f64("SLIP_DIST").unwrap_or(0.02),
+        })
+    })
+    .as_ref()
 }
 
 pub fn library() -> Arc<Library> {
@@ -226,9 +263,13 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
         cfg.scheduler,
     )
     .expect("valid scheduler");
-    let tracker = Tracker::new(scheduler, cfg.tracker);
+    let mut tracker = Tracker::new(scheduler, cfg.tracker);
     let mut mpc = GaitMpc::new(Arc::clone(library), cfg.mpc).expect("valid MPC");
     let model = PlanarModel::nominal();
+    let slip = slip_switch();
+    let mut slipped = false;
+    let mut in_contact_ms = [0u32; 2];
+    let mut slide_m = [0.0f64; 2];
 
     let mut res = RunResult::default();
     let period_ms = 1e-3;
@@ -275,6 +316,38 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
         let robot = sensed[0];
         let (q, qd, contact) = (robot.q, robot.qd, robot.contact);
 
+        if let (Some(sw), false) = (slip.as_ref(), slipped) {
+            let poses = Poses::new(&model, &q);
+            let twists = Twists::new(&model, &poses, &qd);
+            let r = model.geometry.foot_radius_m;
+            for l in 0..2 {
+                in_contact_ms[l] = if contact[l] { in_contact_ms[l] + 1 } else { 0 };
+            }
+            for leg in a1_model::Leg::ALL {
+                let l = leg.index();
+                if in_contact_ms[l] > sw.settle_ms && out.foot_forces_n[l][1] > sw.min_fz_n {
+                    let p = poses.foot(&model, leg) - nalgebra::Vector2::new(0.0, r);
+                    slide_m[l] += twists.point_velocity(&poses, leg.calf_body(), p).x * 1e-3;
+                } else {
+                    slide_m[l] = 0.0;
+                }
+            }
+            if slide_m.iter().any(|d| d.abs() > sw.distance_m) {
+                slipped = true;
+                res.slip_at_s = Some(t);
+                let scheduler = Scheduler::new(
+                    Arc::clone(&sw.library),
+                    PlanarModel::nominal(),
+                    course.known(),
+                    cfg.scheduler,
+                )
+                .expect("valid scheduler");
+                tracker = Tracker::new(scheduler, cfg.tracker);
+                let mut m = cfg.mpc;
+                m.plan.limits.friction_coefficient = sw.cone_mu;
+                mpc = GaitMpc::new(Arc::clone(&sw.library), m).expect("valid MPC");
+            }
+        }
         // Tracker schedule at t (depends on the plant only).
         let clock = Instant::now();
         let s = match &state {
