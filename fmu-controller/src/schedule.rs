@@ -493,26 +493,38 @@ impl Scheduler {
         Ok((playback, origin, clamped))
     }
 
+    /// A start gait on `stone`, placed at the measured front foot `front_m` and aimed at the
+    /// next stone (`guess_m`: the first `D` of the placement), held for `settle_s` of
+    /// standing before it begins.
+    fn standing_start(
+        &self,
+        front_m: Vector2<f64>,
+        stone: usize,
+        guess_m: f64,
+    ) -> Result<Segment, ScheduleError> {
+        let (playback, origin_m, clamped) =
+            self.place(GaitKind::Start, front_m, Some(stone + 1), guess_m)?;
+        Ok(Segment {
+            playback: Arc::new(playback),
+            origin_m,
+            stone,
+            ticks: -self.ticks(self.config.settle_s),
+            rear_down: true,
+            wait_ticks: 0,
+            clamped,
+            takeoff_foothold_z_m: None,
+            restart: false,
+        })
+    }
+
     /// The state at the first sample: standing on the stone under the front
     /// foot, the start gait placed where the robot stands and held for
     /// `settle_s`.
     pub fn initial(&self, input: &ScheduleInput) -> Result<ScheduleState, ScheduleError> {
         let stone = self.stones.nearest_stone(input.foot_m[0].x);
         let guess = self.library.range(GaitKind::Start).map_or(0.7, |r| r[0]);
-        let (playback, origin_m, clamped) =
-            self.place(GaitKind::Start, input.foot_m[0], Some(stone + 1), guess)?;
         Ok(ScheduleState {
-            segment: Segment {
-                playback: Arc::new(playback),
-                origin_m,
-                stone,
-                ticks: -self.ticks(self.config.settle_s),
-                rear_down: true,
-                wait_ticks: 0,
-                clamped,
-                takeoff_foothold_z_m: None,
-                restart: false,
-            },
+            segment: self.standing_start(input.foot_m[0], stone, guess)?,
             seq: 0,
             done: false,
             failure: None,
@@ -725,24 +737,8 @@ impl Scheduler {
         if !p.ends_in_flight() && t >= p.duration_s() && s.segment.rear_down {
             if s.segment.restart && s.failure.is_none() {
                 // Recovered from a short landing: stand, then start again from here.
-                let stone = s.segment.stone;
-                let (playback, origin_m, clamped) = self.place(
-                    GaitKind::Start,
-                    input.foot_m[0],
-                    Some(stone + 1),
-                    p.distance_m(),
-                )?;
-                s.segment = Segment {
-                    playback: Arc::new(playback),
-                    origin_m,
-                    stone,
-                    ticks: -self.ticks(self.config.settle_s),
-                    rear_down: true,
-                    wait_ticks: 0,
-                    clamped,
-                    takeoff_foothold_z_m: None,
-                    restart: false,
-                };
+                s.segment =
+                    self.standing_start(input.foot_m[0], s.segment.stone, p.distance_m())?;
                 s.seq = s.seq.wrapping_add(1);
                 s.hold = true;
                 return Ok(s);
