@@ -254,4 +254,20 @@ fn main() {
         100.0 * (sr / nl).sqrt(),
         reasons
     );
+    let slips: Vec<f64> = results
+        .iter()
+        .filter(|(_, r)| r.slip_at_s.is_some())
+        .map(|(i, _)| configs[*i].ground_mu)
+        .collect();
+    if !slips.is_empty() {
+        let band = |lo: f64, hi: f64| slips.iter().filter(|&&m| lo <= m && m < hi).count();
+        println!(
+            "slip switch fired in {} courses: μ < 0.6 {}, 0.6–0.7 {}, 0.7–0.8 {}, ≥ 0.8 {}",
+            slips.len(),
+            band(0.0, 0.6),
+            band(0.6, 0.7),
+            band(0.7, 0.8),
+            band(0.8, f64::INFINITY)
+        );
+    }
 }

@@ -191,15 +191,17 @@ pub struct RunResult {
 /// for the rest of the run. A foot "slides" when its contact point (the calf's material point
 /// under the foot sphere, at rest while the foot rolls) has moved more than `distance_m`
 /// along x since it was both `settle_ms` into its contact and loaded with more than
-/// `min_fz_n`; the load gate reads the plant's true normal force, which a controller would
-/// have to estimate from its torques. `SLIP_LIB=DIR [SLIP_DIST=0.02] [SLIP_SETTLE=30]
-/// [SLIP_FZ=50] [SLIP_CONE=0.5]`.
+/// `min_fz_n`. The load is the plant's true normal force, or with `estimated_load` what a
+/// controller can know: the force that balances the motors' applied torques in the leg's
+/// statics, `f = −J⁻ᵀ τ`. `SLIP_LIB=DIR [SLIP_DIST=0.02] [SLIP_SETTLE=30] [SLIP_FZ=50]
+/// [SLIP_CONE=0.5] [SLIP_EST=1]`.
 pub struct SlipSwitch {
     pub library: Arc<Library>,
     pub cone_mu: f64,
     pub settle_ms: u32,
     pub min_fz_n: f64,
     pub distance_m: f64,
+    pub estimated_load: bool,
 }
 
 fn slip_switch() -> Option<&'static SlipSwitch> {
@@ -216,6 +218,7 @@ fn slip_switch() -> Option<&'static SlipSwitch> {
             settle_ms: env_f64("SLIP_SETTLE").unwrap_or(30.0) as u32,
             min_fz_n: env_f64("SLIP_FZ").unwrap_or(50.0),
             distance_m: env_f64("SLIP_DIST").unwrap_or(0.02),
+            estimated_load: env_flag("SLIP_EST"),
         })
     })
     .as_ref()
@@ -325,7 +328,25 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
             }
             for leg in a1_model::Leg::ALL {
                 let l = leg.index();
-                if in_contact_ms[l] > sw.settle_ms && out.foot_forces_n[l][1] > sw.min_fz_n {
+                let fz = if sw.estimated_load {
+                    // Statics of the leg: the ground force that balances the motors' torques
+                    // (both motors of the sagittal pair), f = −J⁻ᵀ τ.
+                    let j = poses.point_jacobian(&model, leg.calf_body(), poses.foot(&model, leg));
+                    let jl = nalgebra::Matrix2::new(
+                        j[(0, idx::JOINTS + 2 * l)],
+                        j[(0, idx::JOINTS + 2 * l + 1)],
+                        j[(1, idx::JOINTS + 2 * l)],
+                        j[(1, idx::JOINTS + 2 * l + 1)],
+                    );
+                    let tau = nalgebra::Vector2::new(
+                        2.0 * out.applied_motor_torques_n_m[2 * l],
+                        2.0 * out.applied_motor_torques_n_m[2 * l + 1],
+                    );
+                    jl.transpose().lu().solve(&(-tau)).map_or(0.0, |f| f.y)
+                } else {
+                    out.foot_forces_n[l][1]
+                };
+                if in_contact_ms[l] > sw.settle_ms && fz > sw.min_fz_n {
                     let p = poses.foot(&model, leg) - nalgebra::Vector2::new(0.0, r);
                     slide_m[l] += twists.point_velocity(&poses, leg.calf_body(), p).x * 1e-3;
                 } else {
