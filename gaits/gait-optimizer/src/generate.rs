@@ -45,8 +45,18 @@ pub struct Solved {
 /// The problem of one library gait. Start and stop gaits are built around the
 /// initial state of the periodic gait of the same distance.
 pub fn spec(kind: GaitKind, distance: f64, periodic: Option<&Gait>) -> GaitSpec {
+    spec_with(kind, distance, periodic, Settings::default())
+}
+
+/// [`spec`] with other problem settings (e.g. another friction coefficient `mu`, for the
+/// low-friction library).
+pub fn spec_with(
+    kind: GaitKind,
+    distance: f64,
+    periodic: Option<&Gait>,
+    settings: Settings,
+) -> GaitSpec {
     let schedule = Schedule::default();
-    let settings = Settings::default();
     let state0 = periodic.map(|g| KnotState {
         q: g.trajectory.q[0],
         v: g.trajectory.v[0],
@@ -66,7 +76,10 @@ pub fn spec(kind: GaitKind, distance: f64, periodic: Option<&Gait>) -> GaitSpec 
             phases: schedule.stop(),
             settings,
         },
-        _ => GaitSpec::periodic(distance),
+        _ => GaitSpec {
+            settings,
+            ..GaitSpec::periodic(distance)
+        },
     }
 }
 
@@ -183,12 +196,23 @@ pub fn library_gaits(
     settings: &SqpSettings,
     command: &str,
 ) -> Vec<Result<Solved, GenerateError>> {
+    library_gaits_with(model, distance, Settings::default(), settings, command)
+}
+
+/// [`library_gaits`] with other problem settings (`problem`).
+pub fn library_gaits_with(
+    model: &GaitModel,
+    distance: f64,
+    problem: Settings,
+    settings: &SqpSettings,
+    command: &str,
+) -> Vec<Result<Solved, GenerateError>> {
     let mut out = Vec::new();
     let periodic = solve(
         model,
         GaitKind::Periodic,
         distance,
-        spec(GaitKind::Periodic, distance, None),
+        spec_with(GaitKind::Periodic, distance, None, problem.clone()),
         None,
         settings,
         command,
@@ -197,7 +221,7 @@ pub fn library_gaits(
     out.push(periodic);
     if let Some(p) = base {
         for kind in [GaitKind::Start, GaitKind::Stop] {
-            let sp = spec(kind, distance, Some(&p));
+            let sp = spec_with(kind, distance, Some(&p), problem.clone());
             out.push(solve(model, kind, distance, sp, None, settings, command));
         }
     }

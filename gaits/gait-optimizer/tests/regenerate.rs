@@ -171,3 +171,38 @@ fn a_solve_that_does_not_converge_is_an_error_not_a_gait() {
         Ok(_) => panic!("two iterations cannot converge"),
     }
 }
+
+/// The low-friction library (`gaits/library/low_friction`) is the main one's problem with the
+/// friction cone (2k) at μ = 0.5, and its files say how to regenerate them.
+#[test]
+fn the_low_friction_library_regenerates_from_its_files_command() {
+    let model = GaitModel::nominal();
+    let dir = gaits::library::Library::default_dir().join("low_friction");
+    let d = 0.6;
+    let path = dir.join(Gait::file_name(GaitKind::Periodic, d));
+    let stored = Gait::load(&path, &model.params).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(stored.settings.mu, 0.5);
+    let command = format!("{REGENERATE_COMMAND} --mu 0.5 --out gaits/library/low_friction");
+    assert_eq!(stored.command, command);
+    let problem = gait_optimizer::problem::Settings {
+        mu: 0.5,
+        ..Default::default()
+    };
+    let fresh = solve(
+        &model,
+        GaitKind::Periodic,
+        d,
+        gait_optimizer::generate::spec_with(GaitKind::Periodic, d, None, problem),
+        None,
+        &SqpSettings::default(),
+        &command,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert_matches(&stored, &fresh.gait);
+    for e in std::fs::read_dir(&dir).expect("low_friction/ exists") {
+        let p = e.expect("entry").path();
+        let g = Gait::load(&p, &model.params).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(g.command, command, "{}", p.display());
+        assert_eq!(g.settings.mu, 0.5, "{}", p.display());
+    }
+}

@@ -19,7 +19,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use gait_optimizer::generate::{bench, library_gaits, solve, spec, BenchRow, LIBRARY_DISTANCES};
+use gait_optimizer::generate::{
+    bench, library_gaits_with, solve, spec, BenchRow, LIBRARY_DISTANCES,
+};
 use gait_optimizer::model::GaitModel;
 use gait_optimizer::sqp::SqpSettings;
 use gaits::gait::{Gait, GaitKind, REGENERATE_COMMAND};
@@ -49,6 +51,10 @@ enum Command {
         /// Output folder (default: the crate's library/ folder).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Friction coefficient of the friction cone (2k) instead of the default 0.55; the
+        /// low-friction library is `--mu 0.5 --out gaits/library/low_friction`.
+        #[arg(long)]
+        mu: Option<f64>,
     },
     /// Solve one gait.
     One {
@@ -94,7 +100,20 @@ fn main() -> ExitCode {
         ..SqpSettings::default()
     };
     match cli.command {
-        Command::All { out } => {
+        Command::All { out, mu } => {
+            let mut problem = gait_optimizer::problem::Settings::default();
+            let mut command = REGENERATE_COMMAND.to_string();
+            if let Some(mu) = mu {
+                if !(mu.is_finite() && mu > 0.0) {
+                    eprintln!("--mu must be a positive number, got {mu}");
+                    return ExitCode::FAILURE;
+                }
+                problem.mu = mu;
+                command = format!("{REGENERATE_COMMAND} --mu {mu}");
+                if let Some(dir) = &out {
+                    command += &format!(" --out {}", dir.display());
+                }
+            }
             let dir = out.unwrap_or_else(Library::default_dir);
             if let Err(e) = std::fs::create_dir_all(&dir) {
                 eprintln!("cannot create {}: {e}", dir.display());
@@ -102,7 +121,7 @@ fn main() -> ExitCode {
             }
             let mut failed = 0;
             for &d in &LIBRARY_DISTANCES {
-                for r in library_gaits(&model, d, &settings, REGENERATE_COMMAND) {
+                for r in library_gaits_with(&model, d, problem.clone(), &settings, &command) {
                     match r {
                         Ok(s) => {
                             let path = dir.join(Gait::file_name(s.gait.kind, d));
