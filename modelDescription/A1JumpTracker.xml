@@ -861,6 +861,51 @@
                     description="A front landing more than this short of its target on a middle stone is finished with the stop gait, and the robot starts again from standing there instead of jumping on from a cramped stance (0: never)">
       <Real unit="m" start="0.04" min="0.0"/>
     </ScalarVariable>
+    <!-- 163 -->
+    <ScalarVariable name="slip_distance" valueReference="162" causality="parameter" variability="fixed"
+                    description="Slip detector: a stance foot whose contact point slides this far while it pushes (longer than slip_settle in contact, more than slip_load of normal force from the measured motor torques) switches every later gait to the low-friction library in resources/low_friction/ and the MPC to its low-friction cone, for the rest of the run (0: never)">
+      <Real unit="m" start="0.02" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <!-- 164 -->
+    <ScalarVariable name="slip_settle" valueReference="163" causality="parameter" variability="fixed"
+                    description="Slip detector: time in contact before a foot's slide counts (touchdown skid and impact are over)">
+      <Real unit="s" start="0.03" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- 165 -->
+    <ScalarVariable name="slip_load" valueReference="164" causality="parameter" variability="fixed"
+                    description="Slip detector: normal force per sagittal foot pair, f = -J^-T tau from the measured motor torques, above which a foot pushes">
+      <Real unit="N" start="50.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 166 -->
+    <ScalarVariable name="tau_measured_front_hip" valueReference="165" causality="input" variability="continuous"
+                    description="Measured torque of a front hip motor (the motor's estimate, tauEst; the plant's tau_applied_front_hip), for the slip detector; 0 when not connected, which never fires it">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 167 -->
+    <ScalarVariable name="tau_measured_front_knee" valueReference="166" causality="input" variability="continuous"
+                    description="Measured torque of a front knee motor (tauEst; the plant's tau_applied_front_knee), for the slip detector">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 168 -->
+    <ScalarVariable name="tau_measured_rear_hip" valueReference="167" causality="input" variability="continuous"
+                    description="Measured torque of a rear hip motor (tauEst; the plant's tau_applied_rear_hip), for the slip detector">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 169 -->
+    <ScalarVariable name="tau_measured_rear_knee" valueReference="168" causality="input" variability="continuous"
+                    description="Measured torque of a rear knee motor (tauEst; the plant's tau_applied_rear_knee), for the slip detector">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 170 -->
+    <ScalarVariable name="gait_low_friction" valueReference="169" causality="output" variability="discrete" initial="calculated"
+                    description="The gait being played comes from the low-friction library (resources/low_friction/, planned for friction 0.5): a stance foot slid earlier in the run (see slip_distance). The MPC plays the same library and narrows its friction cone">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 171 -->
+    <ScalarVariable name="slip_max_friction" valueReference="170" causality="parameter" variability="fixed"
+                    description="Slip detector: a slide fires only if the friction coefficient it reveals (the ratio of tangential to normal force from the measured torques over the slide; a sliding contact carries |fx| = mu fz) is below this; it reads 0.06-0.08 high">
+      <Real unit="1" start="0.7" min="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -904,6 +949,7 @@
       <Unknown index="144" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="146" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="147" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="170" dependencies="86 87 88 92 93 94 95 100 101"/>
     </Outputs>
     <InitialUnknowns>
       <!-- At initialization the outputs depend on the same inputs (and on the parameters). -->
@@ -944,6 +990,7 @@
       <Unknown index="144" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="146" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="147" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="170" dependencies="86 87 88 92 93 94 95 100 101"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

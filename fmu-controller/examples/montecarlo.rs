@@ -5,10 +5,14 @@
 //! [--mu LO,HI] [--latency LO,HI] [--sense MS] [--threads T] [--verbose [--all]]`
 //! (latency in whole milliseconds, drawn uniformly from LO..=HI).
 //!
-//! `LOW_LIB=DIR [LOW_MU=0.6] [LOW_CONE=0.5]`: an oracle for a friction estimate, what knowing
-//! the ground were worth: courses whose ground friction is below `LOW_MU` run with the gait
-//! library in `DIR` (e.g. one planned for μ = 0.5: `gaits::gait::Settings::mu` changed, then
-//! `gaitgen all --out DIR`) and the MPC's friction cone at `LOW_CONE`.
+//! The tracker's slip detector runs as in the FMUs (`NO_SLIP=1`: off; `SLIP_DIST`,
+//! `SLIP_SETTLE`, `SLIP_FZ`, `SLIP_MU`, `SLIP_CONE` set its thresholds); the counts of courses
+//! it fired on, and the friction its first slide revealed, are printed by true μ.
+//!
+//! `NO_SLIP=1 LOW_LIB=DIR [LOW_MU=0.6] [LOW_CONE=0.5]`: an oracle for a friction estimate, what
+//! knowing the ground were worth: courses whose ground friction is below `LOW_MU` run with the
+//! gait library in `DIR` (e.g. `gaits/library/low_friction`, planned for μ = 0.5) and the
+//! MPC's friction cone at `LOW_CONE`.
 
 #[path = "../tests/closed_loop/mod.rs"]
 mod closed_loop;
@@ -269,5 +273,36 @@ fn main() {
             band(0.7, 0.8),
             band(0.8, f64::INFINITY)
         );
+    }
+    // What the slides revealed of the ground: the first estimate per course, by true μ.
+    let mut bands = [(0usize, 0.0f64, f64::INFINITY, 0.0f64); 4];
+    for (i, r) in &results {
+        if let Some(&mu) = r.slip_estimates.first() {
+            let b = (((configs[*i].ground_mu - 0.5) * 10.0).floor().max(0.0) as usize).min(3);
+            let e = &mut bands[b];
+            e.0 += 1;
+            e.1 += mu;
+            e.2 = e.2.min(mu);
+            e.3 = e.3.max(mu);
+        }
+    }
+    if bands.iter().any(|b| b.0 > 0) {
+        let text: Vec<String> = bands
+            .iter()
+            .enumerate()
+            .filter(|(_, b)| b.0 > 0)
+            .map(|(k, b)| {
+                format!(
+                    "μ {:.1}–{:.1}: {} courses, mean {:.3} [{:.3}, {:.3}]",
+                    0.5 + 0.1 * k as f64,
+                    0.6 + 0.1 * k as f64,
+                    b.0,
+                    b.1 / b.0 as f64,
+                    b.2,
+                    b.3
+                )
+            })
+            .collect();
+        println!("first slide's friction estimate: {}", text.join("; "));
     }
 }

@@ -100,6 +100,9 @@ pub struct GaitMpcSettings {
     pub state_reference: StateReference,
     /// Stage and last-stage weights while the start gait plays (`plan` has the others').
     pub start_weights: [StageWeights; 2],
+    /// The friction cone's `μ` (7c) while a gait of the low-friction library plays
+    /// ([`GaitCommand::low_friction`]): 0.5, what that library was planned for.
+    pub low_friction_mu: f64,
 }
 
 /// Bryson weight of the pitch rate during the start gait (rad/s; see
@@ -138,9 +141,14 @@ impl Default for GaitMpcSettings {
             solver: MpcSettings::default(),
             state_reference: StateReference::Gait,
             start_weights: [start, start.scaled(3.0)],
+            low_friction_mu: LOW_FRICTION_MU,
         }
     }
 }
+
+/// The friction coefficient the low-friction library is planned for, and the MPC's cone
+/// while it plays (`gaitgen all --mu 0.5`; README, "Robust jumping").
+pub const LOW_FRICTION_MU: f64 = 0.5;
 
 /// What the MPC measures (world frame).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -179,11 +187,12 @@ impl HorizonSource for Source<'_> {
 /// The MPC of the jumping controller.
 pub struct GaitMpc {
     library: Arc<Library>,
+    low_friction: Option<Arc<Library>>,
     model: PlanarModel,
     settings: GaitMpcSettings,
     mpc: Mpc,
     prelanding_knots: usize,
-    cache: Option<(GaitKind, u64, GaitPlayback)>,
+    cache: Option<(bool, GaitKind, u64, GaitPlayback)>,
     stages: Vec<Stage>,
 }
 
@@ -206,8 +215,16 @@ impl GaitMpc {
             .gaits(GaitKind::Periodic)
             .first()
             .map_or(10, |g| g.settings.prelanding_knots);
+        if !(settings.low_friction_mu.is_finite() && settings.low_friction_mu > 0.0) {
+            return Err(MpcError::InvalidParameter {
+                name: "settings.low_friction_mu",
+                value: settings.low_friction_mu,
+            }
+            .into());
+        }
         Ok(Self {
             library,
+            low_friction: None,
             model,
             settings,
             mpc,
@@ -215,6 +232,13 @@ impl GaitMpc {
             cache: None,
             stages: Vec::with_capacity(settings.plan.stages),
         })
+    }
+
+    /// The MPC with the low-friction library, which the commands flagged
+    /// [`GaitCommand::low_friction`] are played from (the tracker's scheduler has the same).
+    pub fn with_low_friction(mut self, library: Arc<Library>) -> Self {
+        self.low_friction = Some(library);
+        self
     }
 
     /// The settings.
@@ -237,19 +261,34 @@ impl GaitMpc {
         &self.mpc
     }
 
-    fn playback(&mut self, kind: GaitKind, distance_m: f64) -> Result<&GaitPlayback, GaitMpcError> {
+    fn playback(
+        &mut self,
+        low: bool,
+        kind: GaitKind,
+        distance_m: f64,
+    ) -> Result<&GaitPlayback, GaitMpcError> {
         let key = distance_m.to_bits();
-        let hit = matches!(&self.cache, Some((k, d, _)) if *k == kind && *d == key);
+        let hit = matches!(&self.cache, Some((l, k, d, _)) if *l == low && *k == kind && *d == key);
         if !hit {
-            let r = self
-                .library
+            let library = match (&self.low_friction, low) {
+                (Some(l), true) => l,
+                (None, true) => {
+                    return Err(GaitMpcError::Library(
+                        "a low-friction gait is commanded, but the MPC has no low-friction \
+                         library (resources/low_friction/)"
+                            .into(),
+                    ))
+                }
+                _ => &self.library,
+            };
+            let r = library
                 .interpolate(kind, distance_m)
                 .map_err(|e| GaitMpcError::Library(e.to_string()))?;
             let p = GaitPlayback::new(&r, self.prelanding_knots, &self.model)?;
-            self.cache = Some((kind, key, p));
+            self.cache = Some((low, kind, key, p));
         }
         match &self.cache {
-            Some((_, _, p)) => Ok(p),
+            Some((_, _, _, p)) => Ok(p),
             None => Err(GaitMpcError::Library("gait cache empty".into())),
         }
     }
@@ -302,9 +341,16 @@ impl GaitMpc {
         if command.kind != GaitKind::Periodic {
             [plan.weights, plan.terminal_weights] = self.settings.start_weights;
         }
+        if command.low_friction {
+            // The cone the gait was planned with, never wider than the one set.
+            plan.limits.friction_coefficient = plan
+                .limits
+                .friction_coefficient
+                .min(self.settings.low_friction_mu);
+        }
         let horizon_s = plan.step_s * (plan.stages as f64 + 1.0);
         let mut stages = std::mem::take(&mut self.stages);
-        let playback = self.playback(command.kind, command.distance_m)?;
+        let playback = self.playback(command.low_friction, command.kind, command.distance_m)?;
         let now = command.time_s;
         let (takeoff, frozen) = if command.hold {
             // Full-length stages around a frozen reference.
@@ -341,5 +387,83 @@ impl GaitMpc {
         let out = built.and_then(|()| self.mpc.solve(&x0, &stages));
         self.stages = stages;
         Ok(out?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use a1_model::A1Params;
+
+    fn load(dir: &std::path::Path) -> Arc<Library> {
+        Arc::new(Library::load_dir(dir, &A1Params::nominal()).expect("library loads"))
+    }
+
+    /// The robot on the periodic gait's reference at `t_s`, in double contact, but 0.4 m/s
+    /// slower than the reference: the MPC asks for more forward force.
+    fn slow_robot(p: &GaitPlayback, t_s: f64) -> MeasuredRobot {
+        let k = p.knot_at(t_s);
+        let mut qd = k.v;
+        qd[a1_model::idx::X] -= 0.4;
+        MeasuredRobot {
+            q: k.q,
+            qd,
+            contact: p.stance_at(t_s),
+        }
+    }
+
+    #[test]
+    fn a_low_friction_command_plays_the_low_friction_library_in_its_narrower_cone() {
+        let main = load(&Library::default_dir());
+        let low = load(&Library::default_dir().join(crate::resources::LOW_FRICTION_DIR));
+        let settings = GaitMpcSettings::default();
+        let mut mpc = GaitMpc::new(Arc::clone(&main), settings)
+            .expect("valid")
+            .with_low_friction(Arc::clone(&low));
+        let r = low.interpolate(GaitKind::Periodic, 0.7).expect("gait");
+        let p = GaitPlayback::new(&r, 10, &PlanarModel::nominal()).expect("playback");
+        // In double contact, pushing off.
+        let t = (0..300)
+            .map(|k| k as f64 * 1e-3)
+            .find(|&t| p.stance_at(t) == [true, true])
+            .expect("double contact")
+            + 0.02;
+        let robot = slow_robot(&p, t);
+        let mut cmd = GaitCommand {
+            kind: GaitKind::Periodic,
+            distance_m: 0.7,
+            time_s: t,
+            origin_m: Vector2::zeros(),
+            hold: false,
+            seq: 0,
+            low_friction: true,
+        };
+        let ratio = |f: &LegForces| {
+            (0..2)
+                .filter(|&l| f[2 * l + 1] > 1.0)
+                .map(|l| (f[2 * l] / f[2 * l + 1]).abs())
+                .fold(0.0, f64::max)
+        };
+        let o = mpc.tick(&robot, &cmd).expect("tick");
+        assert!(!o.fallback, "{o:?}");
+        // (7c) at the low-friction μ, to the solver's tolerance.
+        assert!(ratio(&o.force_n) <= LOW_FRICTION_MU + 1e-6, "{o:?}");
+        // Its force reference is the low-friction gait's.
+        let f_low = o.reference_force_n;
+        cmd.low_friction = false;
+        let o = mpc.tick(&robot, &cmd).expect("tick");
+        assert_ne!(o.reference_force_n, f_low, "the main library's gait");
+        assert!(
+            ratio(&o.force_n) > LOW_FRICTION_MU + 1e-3,
+            "the wider cone is used: {o:?}"
+        );
+
+        // An MPC without the library says so rather than play the wrong gait.
+        let mut plain = GaitMpc::new(main, settings).expect("valid");
+        cmd.low_friction = true;
+        let e = plain
+            .tick(&robot, &cmd)
+            .expect_err("no low-friction library");
+        assert!(e.to_string().contains("low-friction"), "{e}");
     }
 }

@@ -19,6 +19,8 @@
 //! * [`reference`](mod@reference): playback of an interpolated gait `Q(D)` (3a)–(3b);
 //! * [`schedule`]: the jump state machine and gait scheduler (start,
 //!   periodic, stop gaits; `D_step`; touchdown re-timing);
+//! * [`slip`]: slip detection from the measured torques and foot kinematics, which switches
+//!   the scheduler (and the MPC) to the low-friction library (a departure);
 //! * [`tracker`]: the 1 kHz law, (11) for stance legs, joint PD for swing
 //!   legs, the Cartesian PD for landing legs;
 //! * [`gait_mpc`]: the MPC posed on the gait reference (what the MPC FMU runs);
@@ -41,7 +43,9 @@
 //!
 //! The tracker tells the MPC *which* reference is being played rather than
 //! streaming it: `gait_kind`, `jump_distance`, `gait_time`, `gait_origin_x/z`,
-//! `gait_hold`, `gait_seq`. Seven scalars instead of a horizon of
+//! `gait_hold`, `gait_seq`, and `gait_low_friction`, which of the two libraries it comes
+//! from (the main one, or `low_friction/`, planned for μ = 0.5, that the tracker's slip
+//! detector [`slip`] switches to). Eight scalars instead of a horizon of
 //! `N × (states, forces, contacts, levers)`, no coupling to the horizon length
 //! or stage timing of a particular MPC, and a contract any replacement (another
 //! solver, language or computer) can implement from documented files: read the
@@ -130,6 +134,7 @@ pub mod qp;
 pub mod reference;
 pub mod resources;
 pub mod schedule;
+pub mod slip;
 pub mod solve;
 pub mod srb;
 pub mod stones;

@@ -84,6 +84,7 @@ use nalgebra::Vector2;
 use thiserror::Error;
 
 use crate::reference::{GaitPlayback, PlaybackError};
+use crate::slip::SlipMonitor;
 use crate::stones::StoneMap;
 
 /// Bound on the placement fixed point of [`Scheduler`] (it converges in 3–5 passes).
@@ -180,6 +181,8 @@ pub struct GaitCommand {
     pub hold: bool,
     /// Incremented at every segment change and every touchdown event.
     pub seq: u32,
+    /// The gait comes from the low-friction library (and the MPC's cone narrows to it).
+    pub low_friction: bool,
 }
 
 /// Scheduler design constants.
@@ -289,6 +292,8 @@ pub struct Segment {
     pub takeoff_foothold_z_m: Option<f64>,
     /// A stop that recovers from a short landing: a start follows it.
     pub restart: bool,
+    /// Its gait comes from the low-friction library ([`Scheduler::with_low_friction`]).
+    pub low_friction: bool,
 }
 
 impl Segment {
@@ -319,6 +324,11 @@ pub struct ScheduleState {
     pub landing: Option<Landing>,
     /// Jumps whose front touchdown has happened.
     pub jumps: u32,
+    /// A stance foot slid ([`crate::slip`]): every segment placed from now on comes from the
+    /// low-friction library, if the scheduler has one. Latched for the rest of the run.
+    pub low_friction: bool,
+    /// The slip detector's accumulators.
+    pub slip: SlipMonitor,
 }
 
 impl ScheduleState {
@@ -342,6 +352,7 @@ impl ScheduleState {
             origin_m: self.segment.origin_m,
             hold: self.hold,
             seq: self.seq,
+            low_friction: self.segment.low_friction,
         }
     }
 }
@@ -362,6 +373,7 @@ pub struct ScheduleInput {
 #[derive(Clone, Debug)]
 pub struct Scheduler {
     library: Arc<Library>,
+    low_friction: Option<Arc<Library>>,
     model: PlanarModel,
     stones: StoneMap,
     config: SchedulerConfig,
@@ -407,11 +419,58 @@ impl Scheduler {
         }
         Ok(Self {
             library,
+            low_friction: None,
             model,
             stones,
             config,
             prelanding_knots,
         })
+    }
+
+    /// The scheduler with a second library, planned for lower friction, that segments come
+    /// from once [`ScheduleState::low_friction`] is set. It must cover the same distances
+    /// with the same pre-landing knots, so a switch never changes what the stone map allows.
+    pub fn with_low_friction(mut self, library: Arc<Library>) -> Result<Self, ScheduleError> {
+        for kind in [GaitKind::Start, GaitKind::Periodic, GaitKind::Stop] {
+            if library.range(kind) != self.library.range(kind) {
+                return Err(ScheduleError::Library(format!(
+                    "the low-friction library's {} gaits cover {:?} m, the library's {:?} m",
+                    kind.name(),
+                    library.range(kind),
+                    self.library.range(kind)
+                )));
+            }
+        }
+        let knots = library
+            .gaits(GaitKind::Periodic)
+            .first()
+            .map(|g| g.settings.prelanding_knots);
+        if knots != Some(self.prelanding_knots) {
+            return Err(ScheduleError::Library(format!(
+                "the low-friction library has {knots:?} pre-landing knots, the library {}",
+                self.prelanding_knots
+            )));
+        }
+        self.low_friction = Some(library);
+        Ok(self)
+    }
+
+    /// The low-friction library, if there is one.
+    pub fn low_friction_library(&self) -> Option<&Arc<Library>> {
+        self.low_friction.as_ref()
+    }
+
+    /// Whether a segment placed with the low-friction flag `want` comes from the
+    /// low-friction library.
+    fn uses_low(&self, want: bool) -> bool {
+        want && self.low_friction.is_some()
+    }
+
+    fn library_for(&self, low_friction: bool) -> &Arc<Library> {
+        match (&self.low_friction, low_friction) {
+            (Some(l), true) => l,
+            _ => &self.library,
+        }
     }
 
     /// The stone map.
@@ -429,9 +488,17 @@ impl Scheduler {
         &self.library
     }
 
-    /// `Q(D)` ready to play.
-    pub fn playback(&self, kind: GaitKind, distance_m: f64) -> Result<GaitPlayback, ScheduleError> {
-        let r = self.library.interpolate(kind, distance_m)?;
+    /// `Q(D)` ready to play, from the low-friction library if `low_friction` (and the
+    /// scheduler has one).
+    pub fn playback(
+        &self,
+        kind: GaitKind,
+        distance_m: f64,
+        low_friction: bool,
+    ) -> Result<GaitPlayback, ScheduleError> {
+        let r = self
+            .library_for(low_friction)
+            .interpolate(kind, distance_m)?;
         Ok(GaitPlayback::new(&r, self.prelanding_knots, &self.model)?)
     }
 
@@ -452,22 +519,23 @@ impl Scheduler {
 
     /// Places a segment of `kind` with its first-knot front foot centre at the
     /// measured `front_m`, aimed at the front target of `target_stone`
-    /// (`None`: keep `distance_m`, for the stop gait).
+    /// (`None`: keep `distance_m`, for the stop gait), from the low-friction library if `low`.
     fn place(
         &self,
+        low: bool,
         kind: GaitKind,
         front_m: Vector2<f64>,
         target_stone: Option<usize>,
         distance_m: f64,
     ) -> Result<(GaitPlayback, Vector2<f64>, bool), ScheduleError> {
         let [lo, hi] = self
-            .library
+            .library_for(low)
             .range(kind)
             .ok_or_else(|| ScheduleError::Library(format!("no {} gait", kind.name())))?;
         let target = target_stone.and_then(|s| self.stones.front_target_m(s));
         let mut d = distance_m.clamp(lo, hi);
         let mut clamped = !(lo..=hi).contains(&distance_m);
-        let mut playback = self.playback(kind, d)?;
+        let mut playback = self.playback(kind, d, low)?;
         let Some(target) = target else {
             let origin = front_m - playback.first_knot().foot_m[0];
             return Ok((playback, origin, clamped));
@@ -484,7 +552,7 @@ impl Scheduler {
             let next = raw.clamp(lo, hi);
             let converged = (next - d).abs() <= 1e-12;
             d = next;
-            playback = self.playback(kind, d)?;
+            playback = self.playback(kind, d, low)?;
             if converged {
                 break;
             }
@@ -498,12 +566,13 @@ impl Scheduler {
     /// standing before it begins.
     fn standing_start(
         &self,
+        low: bool,
         front_m: Vector2<f64>,
         stone: usize,
         guess_m: f64,
     ) -> Result<Segment, ScheduleError> {
         let (playback, origin_m, clamped) =
-            self.place(GaitKind::Start, front_m, Some(stone + 1), guess_m)?;
+            self.place(low, GaitKind::Start, front_m, Some(stone + 1), guess_m)?;
         Ok(Segment {
             playback: Arc::new(playback),
             origin_m,
@@ -514,6 +583,7 @@ impl Scheduler {
             clamped,
             takeoff_foothold_z_m: None,
             restart: false,
+            low_friction: low,
         })
     }
 
@@ -524,13 +594,15 @@ impl Scheduler {
         let stone = self.stones.nearest_stone(input.foot_m[0].x);
         let guess = self.library.range(GaitKind::Start).map_or(0.7, |r| r[0]);
         Ok(ScheduleState {
-            segment: self.standing_start(input.foot_m[0], stone, guess)?,
+            segment: self.standing_start(false, input.foot_m[0], stone, guess)?,
             seq: 0,
             done: false,
             failure: None,
             hold: true,
             landing: None,
             jumps: 0,
+            low_friction: false,
+            slip: SlipMonitor::default(),
         })
     }
 
@@ -545,6 +617,7 @@ impl Scheduler {
         let mut s = prev.clone();
         s.landing = None;
         s.hold = false;
+        let low = self.uses_low(s.low_friction);
         let seg = &mut s.segment;
         let p = Arc::clone(&seg.playback);
         let period = self.config.period_s;
@@ -569,6 +642,7 @@ impl Scheduler {
                 return Ok(s);
             }
             let (playback, origin_m, clamped) = self.place(
+                low,
                 GaitKind::Start,
                 input.foot_m[0],
                 Some(seg.stone + 1),
@@ -577,6 +651,7 @@ impl Scheduler {
             seg.playback = Arc::new(playback);
             seg.origin_m = origin_m;
             seg.clamped = clamped;
+            seg.low_friction = low;
             s.seq = s.seq.wrapping_add(1);
             return Ok(s);
         }
@@ -595,10 +670,11 @@ impl Scheduler {
                     // Straddling two stones (or with a foot in a gap) the next jump has no
                     // foothold: finish this landing as a stop and stand.
                     let (playback, origin_m, clamped) =
-                        self.place(GaitKind::Stop, input.foot_m[0], None, p.distance_m())?;
+                        self.place(low, GaitKind::Stop, input.foot_m[0], None, p.distance_m())?;
                     seg.playback = Arc::new(playback);
                     seg.origin_m = origin_m;
                     seg.clamped = clamped;
+                    seg.low_friction = low;
                     seg.ticks = 0;
                     seg.wait_ticks = 0;
                     s.failure = Some(Failure::RearMissedStone);
@@ -650,7 +726,7 @@ impl Scheduler {
                 // stops there rather than aim the next jump from a foothold it does not have.
                 if self.stones.stone_at(input.foot_m[0].x) != Some(stone) {
                     let (playback, origin_m, clamped) =
-                        self.place(GaitKind::Stop, input.foot_m[0], None, p.distance_m())?;
+                        self.place(low, GaitKind::Stop, input.foot_m[0], None, p.distance_m())?;
                     s.segment = Segment {
                         rear_down: playback.rear_landing_s().is_none(),
                         playback: Arc::new(playback),
@@ -661,6 +737,7 @@ impl Scheduler {
                         clamped,
                         takeoff_foothold_z_m: None,
                         restart: false,
+                        low_friction: low,
                     };
                     s.failure = Some(Failure::MissedStone);
                     s.seq = s.seq.wrapping_add(1);
@@ -679,7 +756,7 @@ impl Scheduler {
                     (GaitKind::Periodic, Some(stone + 1))
                 };
                 let (playback, origin_m, clamped) =
-                    self.place(kind, input.foot_m[0], target, p.distance_m())?;
+                    self.place(low, kind, input.foot_m[0], target, p.distance_m())?;
                 let rear_down = playback.rear_landing_s().is_none();
                 s.landing = self.stones.front_target_m(stone).map(|target| Landing {
                     stone,
@@ -698,6 +775,7 @@ impl Scheduler {
                     clamped,
                     takeoff_foothold_z_m,
                     restart,
+                    low_friction: low,
                 };
                 s.seq = s.seq.wrapping_add(1);
                 s.jumps += 1;
@@ -710,7 +788,7 @@ impl Scheduler {
         // collision.
         if s.failure.is_none() && self.trunk_too_low(&s, input) {
             let (playback, origin_m, clamped) =
-                self.place(GaitKind::Stop, input.foot_m[0], None, p.distance_m())?;
+                self.place(low, GaitKind::Stop, input.foot_m[0], None, p.distance_m())?;
             let end = self.ticks(playback.duration_s());
             s.segment = Segment {
                 playback: Arc::new(playback),
@@ -725,6 +803,7 @@ impl Scheduler {
                 clamped,
                 takeoff_foothold_z_m: None,
                 restart: false,
+                low_friction: low,
             };
             s.failure = Some(Failure::TrunkTooLow);
             s.seq = s.seq.wrapping_add(1);
@@ -738,7 +817,7 @@ impl Scheduler {
             if s.segment.restart && s.failure.is_none() {
                 // Recovered from a short landing: stand, then start again from here.
                 s.segment =
-                    self.standing_start(input.foot_m[0], s.segment.stone, p.distance_m())?;
+                    self.standing_start(low, input.foot_m[0], s.segment.stone, p.distance_m())?;
                 s.seq = s.seq.wrapping_add(1);
                 s.hold = true;
                 return Ok(s);

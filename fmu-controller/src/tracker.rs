@@ -61,6 +61,7 @@ use crate::impedance::{trunk_forces, TrunkError, TrunkImpedance};
 use crate::pd::{joint_pd, motor_commands, swing_pd, CartesianGains, JointGains, MotorCommands};
 use crate::reference::JointReference;
 use crate::schedule::{GaitCommand, ScheduleError, ScheduleInput, ScheduleState, Scheduler};
+use crate::slip::{SlipDetector, SlipSample};
 use crate::srb::LegForces;
 use crate::stones::{KnownStone, StoneMap};
 
@@ -164,6 +165,9 @@ pub struct TrackerConfig {
     /// The 1 kHz trunk impedance on the legs in contact ([`crate::impedance`]; `None`: the
     /// MPC's held correction alone, as in the paper).
     pub trunk_impedance: Option<TrunkImpedance>,
+    /// The slip detector that switches the scheduler to its low-friction library
+    /// ([`crate::slip`]; without such a library it never fires).
+    pub slip: SlipDetector,
 }
 
 impl Default for TrackerConfig {
@@ -186,6 +190,7 @@ impl Default for TrackerConfig {
             // Hard courses 413 → 463 of 800 in-process, nominal and 2 ms latency unchanged;
             // README, "Robust jumping".
             trunk_impedance: Some(TrunkImpedance::default()),
+            slip: SlipDetector::default(),
         }
     }
 }
@@ -255,6 +260,21 @@ impl StepClearance {
             -self.clearance_m / self.release_over_m,
         ))
     }
+}
+
+/// What the schedule depends on each sample: the robot's measurements, never the MPC's
+/// forces, so the Tracker → MPC → Tracker chain is not an algebraic loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sensed {
+    /// `q` (m, rad), world frame.
+    pub q: QVec,
+    /// `q̇` (m/s, rad/s).
+    pub qd: QVec,
+    /// Contact flags `[front, rear]`.
+    pub contact: [bool; 2],
+    /// Measured sagittal joint torques (N m, both motors of a pair; the motors' torque
+    /// estimates), for the slip detector. Zeros (not measured) never fire it.
+    pub joint_torque_n_m: JointVec,
 }
 
 /// What the tracker measures each sample.
@@ -422,18 +442,30 @@ impl Tracker {
         self.scheduler.initial(&self.schedule_input(q, contact))
     }
 
-    /// The schedule `samples` samples after `prev`. Depends on the plant's
-    /// state only (never on the MPC's forces), so the Tracker → MPC → Tracker
-    /// chain is not an algebraic loop.
+    /// The schedule `samples` samples after `prev`, given this sample's measurements; the
+    /// slip detector latches [`ScheduleState::low_friction`] for the segments placed later.
     pub fn advance(
         &self,
         prev: &ScheduleState,
-        q: &QVec,
-        contact: [bool; 2],
+        sensed: &Sensed,
         samples: i64,
     ) -> Result<ScheduleState, ScheduleError> {
-        self.scheduler
-            .advance(prev, &self.schedule_input(q, contact), samples)
+        let mut s = self.scheduler.advance(
+            prev,
+            &self.schedule_input(&sensed.q, sensed.contact),
+            samples,
+        )?;
+        if !s.low_friction && self.scheduler.low_friction_library().is_some() {
+            let sample = SlipSample {
+                q: &sensed.q,
+                qd: &sensed.qd,
+                contact: sensed.contact,
+                joint_torque_n_m: &sensed.joint_torque_n_m,
+                dt_s: samples as f64 * self.scheduler.config().period_s,
+            };
+            s.low_friction = s.slip.observe(&self.config.slip, &self.model, &sample);
+        }
+        Ok(s)
     }
 
     fn leg_modes(&self, s: &ScheduleState, t: f64, stance: [bool; 2]) -> [LegMode; 2] {

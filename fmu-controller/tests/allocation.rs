@@ -22,7 +22,7 @@ use closed_loop::{library, KnownCourse, RunConfig};
 use fmu_controller::gait_mpc::{GaitMpc, MeasuredRobot};
 use fmu_controller::schedule::Scheduler;
 use fmu_controller::srb::LegForces;
-use fmu_controller::tracker::{Tracker, TrackerInput};
+use fmu_controller::tracker::{Sensed, Tracker, TrackerInput};
 use fmu_plant::{InitialPose, MotorCommand, Plant, PlantConfig, Terrain};
 
 /// Counts allocations (and reallocations) of the whole process while `COUNTING` is set.
@@ -82,9 +82,14 @@ fn a_tick_without_a_schedule_event_allocates_nothing() {
         cfg.course.known(),
         cfg.scheduler,
     )
-    .expect("valid scheduler");
+    .expect("valid scheduler")
+    // With the slip detector running, as in the FMU.
+    .with_low_friction(closed_loop::low_friction_library())
+    .expect("the low-friction library matches");
     let tracker = Tracker::new(scheduler, cfg.tracker);
-    let mut mpc = GaitMpc::new(Arc::clone(&lib), cfg.mpc).expect("valid MPC");
+    let mut mpc = GaitMpc::new(Arc::clone(&lib), cfg.mpc)
+        .expect("valid MPC")
+        .with_low_friction(closed_loop::low_friction_library());
     let robot_params = a1_model::A1Params::nominal();
 
     let (mut force, mut reference) = (LegForces::zeros(), LegForces::zeros());
@@ -104,9 +109,16 @@ fn a_tick_without_a_schedule_event_allocates_nothing() {
                 qd[idx::JOINTS + k] = out.joint_rates_rad_s[k];
             }
             let contact = out.foot_contact;
+            let sensed = Sensed {
+                q,
+                qd,
+                contact,
+                joint_torque_n_m: a1_model::JointVec::from(out.applied_motor_torques_n_m)
+                    * a1_model::model::LEGS_PER_SAGITTAL_LEG,
+            };
             let s = match &state {
                 None => tracker.initial(&q, contact),
-                Some(prev) => tracker.advance(prev, &q, contact, 1),
+                Some(prev) => tracker.advance(prev, &sensed, 1),
             }
             .expect("schedule advances");
             let cmd = s.command(1e-3);

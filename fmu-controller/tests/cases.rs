@@ -354,3 +354,66 @@ fn a_short_landing_is_recovered_by_stopping_and_starting_again() {
     assert!(why.starts_with("collision"), "{shown}");
     assert_eq!(without.stones_landed, 3, "{shown}");
 }
+
+/// A hard course on slippery ground (in-process Monte Carlo seed 5, course 4: friction 0.505,
+/// 0.37 kg of payload, 2 ms of actuation latency, unknown heights from −5 to +8 cm). The gaits
+/// planned for 0.55 ask for more friction than the ground has: a stance foot slides, the
+/// tracker's slip detector switches to the low-friction library (and the MPC's cone to 0.5),
+/// and the robot lands the course. Without the low-friction library, a front knee meets a
+/// stone after the fifth landing.
+#[test]
+fn slippery_ground_is_noticed_and_jumped_with_the_low_friction_library() {
+    let lib = library();
+    let mut cfg = RunConfig::case(1);
+    cfg.course = a1_model::terrain::Course {
+        distances_m: vec![
+            0.6603812669743575,
+            0.6037892285572092,
+            0.7420349543471282,
+            0.7163871552265202,
+            0.7487031509272856,
+            0.9354523331615654,
+            0.7161682610509813,
+            0.559198671859602,
+            0.697523952419479,
+            0.8552623240426868,
+        ],
+        heights_m: vec![
+            -0.04826372918580491,
+            0.0653785565121298,
+            0.07820922866909973,
+            0.04611051077376761,
+            0.050209690257289205,
+            0.0584513833653109,
+            0.04940607707884663,
+            0.06585679761499848,
+            -0.022785602676405753,
+            0.04346147046273982,
+        ],
+        stone_length_m: 0.5,
+        end_length_m: 1.0,
+    };
+    cfg.payload_kg = 0.36585933219991384;
+    cfg.ground_mu = 0.505335801362566;
+    cfg.actuation_latency_ms = 2;
+    cfg.stop_time_s = 11.0;
+    assert!(cfg.low_friction.is_some(), "on by default");
+    let with = run(&cfg, &lib);
+    let shown = report("with the switch", &with);
+    assert!(with.success, "{shown}");
+    let at = with.slip_at_s.expect("the slip detector fires");
+    // It revealed the ground: the first slide's friction estimate is below the gate and
+    // within the estimate's bias (+0.06–0.08 on the hard courses) of the true 0.505.
+    let mu = with.slip_estimates[0];
+    assert!((0.45..0.7).contains(&mu), "estimate {mu}: {shown}");
+    cfg.low_friction = None;
+    let without = run(&cfg, &lib);
+    let shown = report("without", &without);
+    let (t, why) = without.failure.as_ref().expect(&shown);
+    assert!(why.starts_with("collision"), "{shown}");
+    assert!(
+        *t > at,
+        "the switch came before the failure it avoids: {at} s, {t} s"
+    );
+    assert_eq!(without.stones_landed, 5, "{shown}");
+}

@@ -110,6 +110,8 @@ struct FmuRun {
     final_q: [f64; 7],
     failure: Option<String>,
     mpc_solves: i32,
+    /// When the tracker's `gait_low_friction` first read true (s).
+    low_friction_from_s: Option<f64>,
 }
 
 /// What one millisecond of the loop observed.
@@ -119,6 +121,7 @@ struct Observation {
     foot_x: [f64; 2],
     base_x: f64,
     failed: bool,
+    low_friction: bool,
 }
 
 /// The three FMUs wired as the SSD system wires them, stepped together every 1 ms.
@@ -131,12 +134,16 @@ struct Loop {
     gait_reals: Vec<String>,
     /// The motor commands: torques and the joint PD's setpoints and gains.
     commands: Vec<String>,
+    /// The plant's motor torque estimates and the tracker's inputs they feed (slip detector).
+    applied: Vec<String>,
+    measured: Vec<String>,
     // The FMUs must outlive their instances.
     _fmus: [Fmu; 3],
 }
 
 impl Loop {
-    fn new(course: &Course, stop_time_s: f64) -> Self {
+    /// The loop on `course`, its ground's friction coefficient `mu`.
+    fn new(course: &Course, stop_time_s: f64, mu: f64) -> Self {
         let fmus = [
             Fmu::open(fmu_path("A1Plant")).expect("A1Plant"),
             Fmu::open(fmu_path("A1JumpTracker")).expect("A1JumpTracker"),
@@ -159,6 +166,7 @@ impl Loop {
         // Feet on their targets on stone 0 (the trunk origin midway between them).
         plant.set_bool("init_on_first_stone", false);
         plant.set_real("init_x", 0.0);
+        plant.set_real("friction_mu", mu);
         for s in [&mut plant, &mut tracker, &mut mpc] {
             s.inst
                 .setup_experiment(None, 0.0, Some(stop_time_s))
@@ -208,6 +216,12 @@ impl Loop {
                     ["front_hip", "front_knee", "rear_hip", "rear_knee"].map(|j| format!("{p}_{j}"))
                 })
                 .collect(),
+            applied: ["front_hip", "front_knee", "rear_hip", "rear_knee"]
+                .map(|j| format!("tau_applied_{j}"))
+                .to_vec(),
+            measured: ["front_hip", "front_knee", "rear_hip", "rear_knee"]
+                .map(|j| format!("tau_measured_{j}"))
+                .to_vec(),
             _fmus: fmus,
         }
     }
@@ -225,10 +239,13 @@ impl Loop {
         tracker.set_reals(&self.base, &state);
         tracker.set_bool("contact_front", contact[0]);
         tracker.set_bool("contact_rear", contact[1]);
+        let torques = self.plant.get_reals(&self.applied);
+        tracker.set_reals(&self.measured, &torques);
         let gait = tracker.get_reals(&self.gait_reals);
         let kind = tracker.get_int("gait_kind");
         let seq = tracker.get_int("gait_seq");
         let hold = tracker.get_bool("gait_hold");
+        let low_friction = tracker.get_bool("gait_low_friction");
         let mpc = &mut self.mpc;
         mpc.set_reals(&self.base, &state);
         mpc.set_bool("contact_front", contact[0]);
@@ -237,6 +254,7 @@ impl Loop {
         mpc.set_int("gait_kind", kind);
         mpc.set_int("gait_seq", seq);
         mpc.set_bool("gait_hold", hold);
+        mpc.set_bool("gait_low_friction", low_friction);
         let f = mpc.get_reals(&self.forces);
         self.tracker.set_reals(&self.forces, &f);
         let cmd = self.tracker.get_reals(&self.commands);
@@ -255,6 +273,7 @@ impl Loop {
             },
             base_x: state[0],
             failed: self.plant.get_bool("collision") || self.plant.get_bool("fallen"),
+            low_friction,
         };
         if !last {
             for s in [&mut self.plant, &mut self.tracker, &mut self.mpc] {
@@ -265,8 +284,8 @@ impl Loop {
     }
 }
 
-fn run_fmus(course: &Course, stop_time_s: f64) -> FmuRun {
-    let mut lp = Loop::new(course, stop_time_s);
+fn run_fmus(course: &Course, stop_time_s: f64, mu: f64) -> FmuRun {
+    let mut lp = Loop::new(course, stop_time_s, mu);
     let h = 1e-3;
     let steps = (stop_time_s / h).round() as u64;
     let mut out = FmuRun {
@@ -274,12 +293,16 @@ fn run_fmus(course: &Course, stop_time_s: f64) -> FmuRun {
         final_q: [0.0; 7],
         failure: None,
         mpc_solves: 0,
+        low_friction_from_s: None,
     };
     let (mut current, mut landed, mut errs) = (0usize, [false; 2], [f64::NAN; 2]);
     let mut prev_contact = [true, true];
     for i in 0..=steps {
         let t = i as f64 * h;
         let o = lp.step(t, h, i == steps);
+        if o.low_friction && out.low_friction_from_s.is_none() {
+            out.low_friction_from_s = Some(t);
+        }
         // The in-process harness's landing bookkeeping.
         if o.failed {
             out.failure = Some(format!("collision or fall at t = {t:.3} s"));
@@ -327,13 +350,17 @@ fn run_fmus(course: &Course, stop_time_s: f64) -> FmuRun {
 #[test]
 fn fmu_states_replay_the_closed_loop_bit_for_bit() {
     // Saved mid-jump (1.5 s: the second jump's stance), serialized and restored, the three
-    // FMUs retrace the next half second exactly: schedule, MPC clock and plant included.
+    // FMUs retrace the next half second exactly: schedule, MPC clock and plant included. On
+    // ground of μ = 0.5, so that the slip detector has switched to the low-friction library
+    // by then (its latch and the segment's library are part of the state).
     let course = Course::paper(false);
-    let mut lp = Loop::new(&course, 3.0);
+    let mut lp = Loop::new(&course, 3.0, 0.5);
     let h = 1e-3;
+    let mut low_friction = false;
     for i in 0..1500u32 {
-        lp.step(f64::from(i) * h, h, false);
+        low_friction = lp.step(f64::from(i) * h, h, false).low_friction;
     }
+    assert!(low_friction, "switched before the state is saved");
     let mut saved = Vec::new();
     for s in [&mut lp.plant, &mut lp.tracker, &mut lp.mpc] {
         let st = s.inst.get_fmu_state().expect("get state");
@@ -362,7 +389,7 @@ fn fmu_states_replay_the_closed_loop_bit_for_bit() {
 fn the_fmus_reproduce_the_in_process_loop_bit_for_bit_and_jump_case_i() {
     let course = Course::paper(false);
     let stop = 9.0;
-    let fmus = run_fmus(&course, stop);
+    let fmus = run_fmus(&course, stop, 0.8);
     assert_eq!(fmus.failure, None);
 
     let mut cfg = RunConfig::case(1);
@@ -388,5 +415,38 @@ fn the_fmus_reproduce_the_in_process_loop_bit_for_bit_and_jump_case_i() {
             front.abs() < 0.067 && rear.abs() < 0.067,
             "stone {stone}: {front:+.3} / {rear:+.3} m"
         );
+    }
+}
+
+#[test]
+fn on_slippery_ground_the_fmus_switch_to_the_low_friction_library_as_the_in_process_loop_does() {
+    // Case I on ground of μ = 0.5: a stance foot slides, the tracker switches its library
+    // and tells the MPC (`gait_low_friction`), which plays the same one; the packaged FMUs
+    // (both carrying resources/low_friction/) must do exactly what the in-process loop does.
+    let course = Course::paper(false);
+    let stop = 9.0;
+    let mu = 0.5;
+    let fmus = run_fmus(&course, stop, mu);
+    let mut cfg = RunConfig::case(1);
+    cfg.ground_mu = mu;
+    cfg.mpc_timing = MpcTiming::MillisecondGrid;
+    cfg.resolve_on_touchdown = false;
+    cfg.stop_time_s = stop;
+    let r = run(&cfg, &library());
+    let switched = r.slip_at_s.expect("the in-process tracker switches");
+    // The segment that plays the low-friction library begins at the next placement.
+    let from = fmus.low_friction_from_s.expect("the FMUs switch");
+    assert!(
+        from > switched && from < switched + 1.0,
+        "{switched} s, {from} s"
+    );
+    let expected: Vec<(usize, f64, f64)> = r
+        .landings
+        .iter()
+        .map(|l| (l.stone, l.front_error_m, l.rear_error_m))
+        .collect();
+    assert_eq!(fmus.landings, expected);
+    if r.failure.is_none() {
+        assert_eq!(fmus.final_q, r.final_q);
     }
 }

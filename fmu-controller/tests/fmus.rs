@@ -275,6 +275,10 @@ fn landing_parameters_out_of_range_are_refused_naming_the_parameter() {
         ("rear_knee_clearance", 0.6),
         ("rear_knee_step_down", f64::INFINITY),
         ("recover_short", -0.01),
+        ("slip_distance", 0.6),
+        ("slip_settle", -0.01),
+        ("slip_load", -1.0),
+        ("slip_max_friction", f64::NAN),
     ] {
         let (fmu, mut inst) = tracker_in_initialization();
         let text = match inst.set_real(&[vr(&fmu, name)], &[bad]) {

@@ -441,3 +441,64 @@ fn a_short_landing_on_the_last_stone_just_stops() {
     s = run_until(&sch, s, &stand, 3000, |s| s.done);
     assert!(s.finished());
 }
+
+#[test]
+fn after_a_slip_every_new_segment_comes_from_the_low_friction_library() {
+    let lib = library();
+    let low = closed_loop::low_friction_library();
+    let course = Course::paper(false);
+    let map = course.known();
+    let sch = scheduler(&lib, map.clone(), true)
+        .with_low_friction(Arc::clone(&low))
+        .expect("the libraries match");
+    let d = map.foot_spacing_m();
+    let stand = feet(
+        course.front_target(0),
+        course.rear_target(0),
+        0.0,
+        [true; 2],
+    );
+    let mut s = sch.initial(&stand).expect("initial");
+    s = run_until(&sch, s, &stand, 1000, |s| s.segment.ticks >= 0);
+    assert!(!s.segment.low_friction && !s.command(MS).low_friction);
+    // The tracker's slip detector latches the flag during the start gait's push-off; the
+    // segment playing keeps its gait, the next one is planned for low friction.
+    s.low_friction = true;
+    let air = feet(0.0, 0.0, 0.5, [false; 2]);
+    let t_pre = s.segment.playback.prelanding_s().expect("ends in flight");
+    s = run_until(&sch, s, &air, 2000, |s| {
+        s.gait_time_s(MS) >= t_pre - 0.05 + 1e-9
+    });
+    assert!(!s.command(MS).low_friction, "the start gait plays on");
+    let target = map.front_target_m(1).expect("stone 1");
+    s = sch
+        .advance(&s, &feet(target, target - d, 0.0, [true, false]), 1)
+        .expect("touchdown");
+    assert_eq!(s.segment.playback.kind(), GaitKind::Periodic);
+    assert!(s.segment.low_friction && s.command(MS).low_friction);
+    let dist = s.segment.playback.distance_m();
+    let from_low = sch
+        .playback(GaitKind::Periodic, dist, true)
+        .expect("low-friction gait");
+    let from_main = sch
+        .playback(GaitKind::Periodic, dist, false)
+        .expect("main gait");
+    let peak = |p: &fmu_controller::reference::GaitPlayback| {
+        (0..=300)
+            .map(|k| p.mean_force(k as f64 * MS, k as f64 * MS).abs().max())
+            .fold(0.0, f64::max)
+    };
+    assert_eq!(peak(&s.segment.playback), peak(&from_low));
+    assert_ne!(peak(&from_low), peak(&from_main), "the libraries differ");
+    // Aimed at the next target like any other segment.
+    let target2 = map.front_target_m(2).expect("stone 2");
+    assert!((planned_front_landing(&s) - target2).abs() < 1e-9);
+
+    // A scheduler without a low-friction library ignores the flag.
+    let plain = scheduler(&lib, map, true);
+    assert!(plain.low_friction_library().is_none());
+    let mut p = plain.initial(&stand).expect("initial");
+    p.low_friction = true;
+    p = run_until(&plain, p, &stand, 1000, |s| s.segment.ticks >= 0);
+    assert!(!p.segment.low_friction && !p.command(MS).low_friction);
+}

@@ -12,7 +12,10 @@
 //! made for other robot parameters (the message says how to regenerate it). The tracker tells
 //! it which gait is being played and where: `gait_kind`, `jump_distance`, `gait_time`,
 //! `gait_origin_x/z`, `gait_hold`, `gait_seq`. Any replacement MPC, in any language, gets the
-//! same references from the same files by the linear interpolation (3a)–(3b).
+//! same references from the same files by the linear interpolation (3a)–(3b). With
+//! `gait_low_friction` the gait comes from `resources/low_friction/` (the library planned for
+//! friction 0.5, which the tracker switches to when a stance foot slides) and the friction cone
+//! narrows to `friction_mu_low`.
 //!
 //! # Timing
 //!
@@ -57,7 +60,7 @@ pub use md::{vr, Inputs, Outputs, Parameters, MODEL_INFO, VARIABLES};
 /// `qp_status` of a gait command the library cannot serve.
 pub const STATUS_INVALID_COMMAND: i32 = -7;
 
-pub use fmu_controller::resources::load_library;
+pub use fmu_controller::resources::{load_library, load_low_friction_library};
 
 /// The MPC settings from the parameters; an error names the parameter.
 fn settings(p: &Parameters) -> Result<GaitMpcSettings, String> {
@@ -106,6 +109,7 @@ fn settings(p: &Parameters) -> Result<GaitMpcSettings, String> {
         },
         state_reference,
         start_weights: [start, start.scaled(p.terminal_weight_factor)],
+        low_friction_mu: p.friction_mu_low,
     })
 }
 
@@ -114,6 +118,7 @@ fn settings(p: &Parameters) -> Result<GaitMpcSettings, String> {
 /// `fmu_controller::solve`), so a rebuilt engine continues a trajectory bit for bit.
 struct Engine {
     library: Arc<Library>,
+    low_friction: Option<Arc<Library>>,
     settings: Option<GaitMpcSettings>,
     mpc: Option<GaitMpc>,
 }
@@ -123,7 +128,11 @@ impl Engine {
         if self.settings == Some(settings) && self.mpc.is_some() {
             return Ok(());
         }
-        let mpc = GaitMpc::new(Arc::clone(&self.library), settings).map_err(|e| e.to_string())?;
+        let mut mpc =
+            GaitMpc::new(Arc::clone(&self.library), settings).map_err(|e| e.to_string())?;
+        if let Some(low) = &self.low_friction {
+            mpc = mpc.with_low_friction(Arc::clone(low));
+        }
         self.settings = Some(settings);
         self.mpc = Some(mpc);
         Ok(())
@@ -134,6 +143,7 @@ impl Clone for Engine {
     fn clone(&self) -> Self {
         let mut e = Engine {
             library: Arc::clone(&self.library),
+            low_friction: self.low_friction.clone(),
             settings: None,
             mpc: None,
         };
@@ -216,6 +226,7 @@ impl A1JumpMpcFmu {
             origin_m: Vector2::new(i.gait_origin_x, i.gait_origin_z),
             hold: i.gait_hold,
             seq: u32::try_from(i.gait_seq).unwrap_or(0),
+            low_friction: i.gait_low_friction,
         })
     }
 
@@ -335,12 +346,14 @@ impl Model for A1JumpMpcFmu {
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
         let dir = ctx.resource_dir()?;
         let library = Arc::new(load_library(dir)?);
+        let low_friction = load_low_friction_library(dir)?.map(Arc::new);
         Ok(Self {
             params: Parameters::default(),
             inputs: Inputs::default(),
             logger: ctx.logger().clone(),
             engine: RefCell::new(Engine {
                 library,
+                low_friction,
                 settings: None,
                 mpc: None,
             }),

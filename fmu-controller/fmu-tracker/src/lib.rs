@@ -21,6 +21,11 @@
 //!   the MPC's forces; both are evaluated lazily, the schedule once per plant-input set, the
 //!   law once per input set, so a master may read the schedule, run the MPC, set its forces
 //!   and read the torques at the same communication point.
+//! * Slip: with `resources/low_friction/` (the library planned for friction 0.5) and the
+//!   measured motor torques connected (`tau_measured_*`, e.g. from the plant's
+//!   `tau_applied_*`), a stance foot that slides while it pushes switches every later gait to
+//!   that library for the rest of the run ([`fmu_controller::slip`]); `gait_low_friction` tells
+//!   the MPC, which plays the same library with its low-friction cone.
 //! * FMU states hold the schedule by value (the gait segment as kind, distance and origin; its
 //!   interpolated reference is rebuilt deterministically from the library).
 
@@ -38,9 +43,10 @@ use fmu_controller::pd::{CartesianGains, JointGains};
 use fmu_controller::schedule::{
     kind_from_code, kind_to_code, Failure, ScheduleState, Scheduler, SchedulerConfig, Segment,
 };
+use fmu_controller::slip::{SlipDetector, SlipMonitor};
 use fmu_controller::srb::LegForces;
 use fmu_controller::stones::{KnownStone, StoneMap};
-use fmu_controller::tracker::{Tracker, TrackerConfig, TrackerGains, TrackerInput};
+use fmu_controller::tracker::{Sensed, Tracker, TrackerConfig, TrackerGains, TrackerInput};
 use gaits::library::Library;
 use nalgebra::Vector2;
 
@@ -49,13 +55,20 @@ pub mod md {
 }
 pub use md::{vr, Inputs, Parameters, MODEL_INFO, VARIABLES};
 
-pub use fmu_controller::resources::load_library;
+pub use fmu_controller::resources::{load_library, load_low_friction_library};
 
 /// Largest `front_landing_lead` (s): the XML's `max`, about the pre-landing phase's length.
 const MAX_LANDING_LEAD_S: f64 = 0.2;
 
+/// The gait libraries of an instance: the main one and, if shipped, the low-friction one.
+#[derive(Clone)]
+struct Libraries {
+    main: Arc<Library>,
+    low_friction: Option<Arc<Library>>,
+}
+
 /// The tracker for these parameters; an error names the parameter.
-fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
+fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
     let count = usize::try_from(p.stone_count)
         .map_err(|_| format!("stone_count must be positive, got {}", p.stone_count))?;
     let known: Vec<KnownStone> = p
@@ -79,8 +92,30 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
         recentre_stop: p.recentre_stop,
         recover_short_m: p.recover_short,
     };
-    let scheduler = Scheduler::new(Arc::clone(library), PlanarModel::nominal(), stones, config)
-        .map_err(|e| e.to_string())?;
+    let mut scheduler = Scheduler::new(
+        Arc::clone(&libraries.main),
+        PlanarModel::nominal(),
+        stones,
+        config,
+    )
+    .map_err(|e| e.to_string())?;
+    if !(0.0..=0.5).contains(&p.slip_distance) {
+        return Err(format!(
+            "slip_distance must be in [0, 0.5] m, got {}",
+            p.slip_distance
+        ));
+    }
+    if !(0.0..=1.0).contains(&p.slip_settle) {
+        return Err(format!(
+            "slip_settle must be in [0, 1] s, got {}",
+            p.slip_settle
+        ));
+    }
+    if let (Some(low), true) = (&libraries.low_friction, p.slip_distance > 0.0) {
+        scheduler = scheduler
+            .with_low_friction(Arc::clone(low))
+            .map_err(|e| e.to_string())?;
+    }
     // Per motor (per foot) on the interface, per sagittal pair in the law.
     let pair = LEGS_PER_SAGITTAL_LEG;
     // `[kp hip, kp knee, kd hip, kd knee]` per motor.
@@ -128,6 +163,8 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
         ("rear_landing_edge_margin", p.rear_landing_edge_margin),
         ("rear_knee_step_down", p.rear_knee_step_down),
         ("recover_short", p.recover_short),
+        ("slip_load", p.slip_load),
+        ("slip_max_friction", p.slip_max_friction),
         ("trunk_kp_height", p.trunk_kp_height),
         ("trunk_kd_height", p.trunk_kd_height),
         ("trunk_max_force", p.trunk_max_force),
@@ -162,6 +199,12 @@ fn tracker(p: &Parameters, library: &Arc<Library>) -> Result<Tracker, String> {
             rear_landing_edge_margin_m: p.rear_landing_edge_margin,
             rear_knee_clearance_m: p.rear_knee_clearance,
             rear_knee_step_down_m: p.rear_knee_step_down,
+            slip: SlipDetector {
+                distance_m: p.slip_distance,
+                settle_s: p.slip_settle,
+                min_load_n: p.slip_load,
+                max_friction: p.slip_max_friction,
+            },
             ..TrackerConfig::default()
         },
     ))
@@ -212,6 +255,22 @@ impl Inputs {
     fn contact(&self) -> [bool; 2] {
         [self.contact_front, self.contact_rear]
     }
+
+    /// What the schedule reads: the plant's state and the measured torques, per sagittal
+    /// pair (the inputs are per motor).
+    fn sensed(&self) -> Sensed {
+        Sensed {
+            q: self.q(),
+            qd: self.qd(),
+            contact: self.contact(),
+            joint_torque_n_m: JointVec::from([
+                self.tau_measured_front_hip,
+                self.tau_measured_front_knee,
+                self.tau_measured_rear_hip,
+                self.tau_measured_rear_knee,
+            ]) * LEGS_PER_SAGITTAL_LEG,
+        }
+    }
 }
 
 /// The outputs of a sample, held until the next one.
@@ -240,6 +299,7 @@ struct ScheduleOutputs {
     failure_code: i32,
     clamped: bool,
     landing_error: f64,
+    low_friction: bool,
 }
 
 /// The schedule computed at the current communication point (not yet committed).
@@ -292,7 +352,7 @@ fn pd_index(r: u32) -> Option<(usize, usize)> {
 pub struct A1JumpTrackerFmu {
     params: Parameters,
     inputs: Inputs,
-    library: Arc<Library>,
+    libraries: Libraries,
     logger: Logger,
     tracker: Option<Tracker>,
     clock: SampleClock,
@@ -345,7 +405,7 @@ impl A1JumpTrackerFmu {
         let mut slot = self.provisional.borrow_mut();
         let tracker = match &mut *slot {
             Some(t) => t,
-            empty => empty.insert(tracker(&self.params, &self.library).map_err(|e| {
+            empty => empty.insert(tracker(&self.params, &self.libraries).map_err(|e| {
                 format!("in Initialization Mode, with the parameters set so far: {e}")
             })?),
         };
@@ -375,6 +435,7 @@ impl A1JumpTrackerFmu {
             failure_code: s.failure.map_or(0, |f| f.code()),
             clamped: s.segment.clamped,
             landing_error,
+            low_friction: cmd.low_friction,
         }
     }
 
@@ -393,15 +454,14 @@ impl A1JumpTrackerFmu {
         tracker: &Tracker,
         clock: &SampleClock,
     ) -> Result<PendingSchedule, String> {
-        let q = self.inputs.q();
-        let contact = self.inputs.contact();
+        let sensed = self.inputs.sensed();
         Ok(match clock.due(self.time) {
             Some((k, passed)) => {
                 let state = match &self.committed {
-                    None => tracker.initial(&q, contact),
+                    None => tracker.initial(&sensed.q, sensed.contact),
                     Some(prev) => {
                         let n = i64::try_from(passed).unwrap_or(i64::MAX);
-                        tracker.advance(prev, &q, contact, n)
+                        tracker.advance(prev, &sensed, n)
                     }
                 }
                 .map_err(|e| format!("t = {} s: {e}", self.time))?;
@@ -509,11 +569,14 @@ impl Model for A1JumpTrackerFmu {
 
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
         let dir = ctx.resource_dir()?;
-        let library = Arc::new(load_library(dir)?);
+        let libraries = Libraries {
+            main: Arc::new(load_library(dir)?),
+            low_friction: load_low_friction_library(dir)?.map(Arc::new),
+        };
         Ok(Self {
             params: Parameters::default(),
             inputs: Inputs::default(),
-            library,
+            libraries,
             logger: ctx.logger().clone(),
             tracker: None,
             clock: SampleClock::new(1.0, 0.0),
@@ -546,7 +609,13 @@ impl Model for A1JumpTrackerFmu {
     fn exit_initialization(&mut self) -> Result<(), String> {
         self.in_initialization = false;
         *self.provisional.get_mut() = None;
-        self.tracker = Some(tracker(&self.params, &self.library)?);
+        self.tracker = Some(tracker(&self.params, &self.libraries)?);
+        if self.libraries.low_friction.is_none() && self.params.slip_distance > 0.0 {
+            self.logger.warning(
+                "no low-friction gait library in resources/low_friction/: the slip detector \
+                 (slip_distance) has nothing to switch to and is off",
+            );
+        }
         self.clock = SampleClock::new(self.params.period, self.start_time);
         self.time = self.start_time;
         self.committed = None;
@@ -661,6 +730,7 @@ impl Model for A1JumpTrackerFmu {
             vr::DONE => Ok(self.schedule_only()?.done),
             vr::FAILED => Ok(self.schedule_only()?.failure_code != 0),
             vr::DISTANCE_CLAMPED => Ok(self.schedule_only()?.clamped),
+            vr::GAIT_LOW_FRICTION => Ok(self.schedule_only()?.low_friction),
             _ => Err(format!("no Boolean variable with value reference {r}")),
         }
     }
@@ -705,11 +775,24 @@ impl Model for A1JumpTrackerFmu {
                 out.bool(seg.takeoff_foothold_z_m.is_some());
                 out.f64(seg.takeoff_foothold_z_m.unwrap_or(0.0));
                 out.bool(seg.restart);
+                out.bool(seg.low_friction);
                 out.u32(s.seq);
                 out.bool(s.done);
                 out.i32(s.failure.map_or(0, |f| f.code()));
                 out.bool(s.hold);
                 out.u32(s.jumps);
+                out.bool(s.low_friction);
+                let m = &s.slip;
+                for v in m
+                    .contact_s
+                    .iter()
+                    .chain(&m.slide_m)
+                    .chain(m.work_n_m.iter().flatten())
+                {
+                    out.f64(*v);
+                }
+                out.bool(m.friction_estimate.is_some());
+                out.f64(m.friction_estimate.unwrap_or(0.0));
             }
         }
         let o = &self.held;
@@ -737,6 +820,7 @@ impl Model for A1JumpTrackerFmu {
         out.bool(s.done);
         out.i32(s.failure_code);
         out.bool(s.clamped);
+        out.bool(s.low_friction);
     }
 
     fn deserialize(&mut self, d: &mut Decoder<'_>) -> Result<(), DecodeError> {
@@ -750,7 +834,7 @@ impl Model for A1JumpTrackerFmu {
         let initialized = d.bool()?;
         let landing_error = d.f64()?;
         let tracker = if initialized {
-            Some(tracker(&p, &self.library).map_err(|e| d.error(e))?)
+            Some(tracker(&p, &self.libraries).map_err(|e| d.error(e))?)
         } else {
             None
         };
@@ -766,18 +850,30 @@ impl Model for A1JumpTrackerFmu {
             let has_takeoff = d.bool()?;
             let takeoff_z = d.f64()?;
             let restart = d.bool()?;
+            let segment_low_friction = d.bool()?;
             let seq = d.u32()?;
             let done = d.bool()?;
             let failure = Failure::from_code(d.i32()?);
             let hold = d.bool()?;
             let jumps = d.u32()?;
+            let low_friction = d.bool()?;
+            let slip = SlipMonitor {
+                contact_s: [d.f64()?, d.f64()?],
+                slide_m: [d.f64()?, d.f64()?],
+                work_n_m: [[d.f64()?, d.f64()?], [d.f64()?, d.f64()?]],
+                friction_estimate: {
+                    let has = d.bool()?;
+                    let mu = d.f64()?;
+                    has.then_some(mu)
+                },
+            };
             let kind = kind_from_code(code).ok_or_else(|| d.error("unknown gait kind"))?;
             let t = tracker
                 .as_ref()
                 .ok_or_else(|| d.error("a schedule without an initialized tracker"))?;
             let playback = t
                 .scheduler()
-                .playback(kind, distance)
+                .playback(kind, distance, segment_low_friction)
                 .map_err(|e| d.error(e.to_string()))?;
             Some(ScheduleState {
                 segment: Segment {
@@ -790,6 +886,7 @@ impl Model for A1JumpTrackerFmu {
                     clamped,
                     takeoff_foothold_z_m: has_takeoff.then_some(takeoff_z),
                     restart,
+                    low_friction: segment_low_friction,
                 },
                 seq,
                 done,
@@ -797,6 +894,8 @@ impl Model for A1JumpTrackerFmu {
                 hold,
                 landing: None,
                 jumps,
+                low_friction,
+                slip,
             })
         } else {
             None
@@ -820,6 +919,7 @@ impl Model for A1JumpTrackerFmu {
         s.done = d.bool()?;
         s.failure_code = d.i32()?;
         s.clamped = d.bool()?;
+        s.low_friction = d.bool()?;
         let mut clock = SampleClock::new(period, start_time);
         if has_last {
             clock.mark(last);

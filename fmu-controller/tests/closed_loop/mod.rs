@@ -23,7 +23,7 @@ use fmu_controller::gait_mpc::{GaitMpc, GaitMpcSettings, MeasuredRobot};
 use fmu_controller::schedule::{ScheduleState, Scheduler, SchedulerConfig};
 use fmu_controller::srb::{LegForces, SrbState};
 use fmu_controller::stones::StoneMap;
-use fmu_controller::tracker::{Tracker, TrackerConfig, TrackerInput};
+use fmu_controller::tracker::{Sensed, Tracker, TrackerConfig, TrackerInput};
 use fmu_controller::Stage;
 use fmu_plant::{InitialPose, MotorCommand, Plant, PlantConfig, Terrain};
 use gaits::library::Library;
@@ -89,6 +89,12 @@ pub struct RunConfig {
     pub motor_pd: bool,
     /// Noise on the plant's sensor outputs.
     pub sensor_noise: fmu_plant::SensorNoise,
+    /// The low-friction library the slip detector switches to (`None`: no switch), as the
+    /// controller FMUs load it from `resources/low_friction/`.
+    pub low_friction: Option<Arc<Library>>,
+    /// The slip detector reads the plant's measured motor torques (the FMUs'
+    /// `tau_applied_*` → `tau_measured_*` connections); off, it reads zeros and never fires.
+    pub measured_torques: bool,
 }
 
 impl RunConfig {
@@ -112,6 +118,8 @@ impl RunConfig {
             sensing_latency_ms: 0,
             motor_pd: true,
             sensor_noise: fmu_plant::SensorNoise::default(),
+            low_friction: Some(low_friction_library()),
+            measured_torques: true,
         }
     }
 }
@@ -151,8 +159,11 @@ pub struct TakeoffError {
 
 #[derive(Clone, Debug, Default)]
 pub struct RunResult {
-    /// When the slip switch ([`SlipSwitch`]) fired, if it did.
+    /// When the tracker's slip detector switched to the low-friction library, if it did.
     pub slip_at_s: Option<f64>,
+    /// The friction coefficient each slide past the detector's distance revealed (fired or
+    /// not), in order.
+    pub slip_estimates: Vec<f64>,
     pub takeoffs: Vec<TakeoffError>,
     pub success: bool,
     pub failure: Option<(f64, String)>,
@@ -186,42 +197,17 @@ pub struct RunResult {
     pub tracker_jumps: u32,
 }
 
-/// An experiment (README, "Robust jumping"), not the controller: at the first stance foot
-/// that slides, switch to a gait library planned for lower friction and lower the MPC's cone,
-/// for the rest of the run. A foot "slides" when its contact point (the calf's material point
-/// under the foot sphere, at rest while the foot rolls) has moved more than `distance_m`
-/// along x since it was both `settle_ms` into its contact and loaded with more than
-/// `min_fz_n`. The load is the plant's true normal force, or with `estimated_load` what a
-/// controller can know: the force that balances the motors' applied torques in the leg's
-/// statics, `f = −J⁻ᵀ τ`. `SLIP_LIB=DIR [SLIP_DIST=0.02] [SLIP_SETTLE=30] [SLIP_FZ=50]
-/// [SLIP_CONE=0.5] [SLIP_EST=1]`.
-pub struct SlipSwitch {
-    pub library: Arc<Library>,
-    pub cone_mu: f64,
-    pub settle_ms: u32,
-    pub min_fz_n: f64,
-    pub distance_m: f64,
-    pub estimated_load: bool,
-}
-
-fn slip_switch() -> Option<&'static SlipSwitch> {
-    static S: std::sync::OnceLock<Option<SlipSwitch>> = std::sync::OnceLock::new();
-    S.get_or_init(|| {
-        let dir = std::env::var("SLIP_LIB").ok()?;
-        let library = Arc::new(
-            Library::load_dir(std::path::Path::new(&dir), &a1_model::A1Params::nominal())
-                .expect("SLIP_LIB loads"),
-        );
-        Some(SlipSwitch {
-            library,
-            cone_mu: env_f64("SLIP_CONE").unwrap_or(0.5),
-            settle_ms: env_f64("SLIP_SETTLE").unwrap_or(30.0) as u32,
-            min_fz_n: env_f64("SLIP_FZ").unwrap_or(50.0),
-            distance_m: env_f64("SLIP_DIST").unwrap_or(0.02),
-            estimated_load: env_flag("SLIP_EST"),
-        })
-    })
-    .as_ref()
+/// The low-friction library the slip detector switches to (`gaits/library/low_friction`, as
+/// the controller FMUs ship it).
+pub fn low_friction_library() -> Arc<Library> {
+    static L: std::sync::OnceLock<Arc<Library>> = std::sync::OnceLock::new();
+    Arc::clone(L.get_or_init(|| {
+        Arc::new(
+            fmu_controller::resources::load_low_friction_library(&Library::default_dir())
+                .expect("the low-friction library loads")
+                .expect("gaits/library/low_friction exists"),
+        )
+    }))
 }
 
 pub fn library() -> Arc<Library> {
@@ -259,20 +245,22 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
     };
     let mut plant = Plant::new(pc).expect("valid plant");
 
-    let scheduler = Scheduler::new(
+    let mut scheduler = Scheduler::new(
         Arc::clone(library),
         PlanarModel::nominal(),
         course.known(),
         cfg.scheduler,
     )
     .expect("valid scheduler");
-    let mut tracker = Tracker::new(scheduler, cfg.tracker);
     let mut mpc = GaitMpc::new(Arc::clone(library), cfg.mpc).expect("valid MPC");
+    if let Some(low) = &cfg.low_friction {
+        scheduler = scheduler
+            .with_low_friction(Arc::clone(low))
+            .expect("the low-friction library matches");
+        mpc = mpc.with_low_friction(Arc::clone(low));
+    }
+    let tracker = Tracker::new(scheduler, cfg.tracker);
     let model = PlanarModel::nominal();
-    let slip = slip_switch();
-    let mut slipped = false;
-    let mut in_contact_ms = [0u32; 2];
-    let mut slide_m = [0.0f64; 2];
 
     let mut res = RunResult::default();
     let period_ms = 1e-3;
@@ -292,7 +280,7 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
     let last_stone = stones.len() - 1;
     // Delay lines: what the controllers sense, what the plant is actuated with, and the
     // MPC's outputs as the tracker sees them (the sensing latency applies to every input).
-    let mut sensed: VecDeque<MeasuredRobot> = VecDeque::new();
+    let mut sensed: VecDeque<(MeasuredRobot, a1_model::JointVec)> = VecDeque::new();
     let mut actuated: VecDeque<([f64; 4], fmu_controller::tracker::JointPdCommand)> =
         VecDeque::new();
     let mut mpc_seen: VecDeque<(LegForces, LegForces)> = VecDeque::new();
@@ -308,74 +296,52 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
             q_out[idx::JOINTS + k] = out.joint_angles_rad[k];
             qd_out[idx::JOINTS + k] = out.joint_rates_rad_s[k];
         }
-        sensed.push_back(MeasuredRobot {
-            q: q_out,
-            qd: qd_out,
-            contact: contact_true,
-        });
+        // The motors' torque estimates, per sagittal pair.
+        let tau_measured = if cfg.measured_torques {
+            a1_model::JointVec::from(out.applied_motor_torques_n_m)
+                * a1_model::model::LEGS_PER_SAGITTAL_LEG
+        } else {
+            a1_model::JointVec::zeros()
+        };
+        sensed.push_back((
+            MeasuredRobot {
+                q: q_out,
+                qd: qd_out,
+                contact: contact_true,
+            },
+            tau_measured,
+        ));
         while sensed.len() > cfg.sensing_latency_ms + 1 {
             sensed.pop_front();
         }
-        let robot = sensed[0];
+        let (robot, joint_torque_n_m) = sensed[0];
         let (q, qd, contact) = (robot.q, robot.qd, robot.contact);
 
-        if let (Some(sw), false) = (slip.as_ref(), slipped) {
-            let poses = Poses::new(&model, &q);
-            let twists = Twists::new(&model, &poses, &qd);
-            let r = model.geometry.foot_radius_m;
-            for l in 0..2 {
-                in_contact_ms[l] = if contact[l] { in_contact_ms[l] + 1 } else { 0 };
-            }
-            for leg in a1_model::Leg::ALL {
-                let l = leg.index();
-                let fz = if sw.estimated_load {
-                    // Statics of the leg: the ground force that balances the motors' torques
-                    // (both motors of the sagittal pair), f = −J⁻ᵀ τ.
-                    let j = poses.point_jacobian(&model, leg.calf_body(), poses.foot(&model, leg));
-                    let jl = nalgebra::Matrix2::new(
-                        j[(0, idx::JOINTS + 2 * l)],
-                        j[(0, idx::JOINTS + 2 * l + 1)],
-                        j[(1, idx::JOINTS + 2 * l)],
-                        j[(1, idx::JOINTS + 2 * l + 1)],
-                    );
-                    let tau = nalgebra::Vector2::new(
-                        2.0 * out.applied_motor_torques_n_m[2 * l],
-                        2.0 * out.applied_motor_torques_n_m[2 * l + 1],
-                    );
-                    jl.transpose().lu().solve(&(-tau)).map_or(0.0, |f| f.y)
-                } else {
-                    out.foot_forces_n[l][1]
-                };
-                if in_contact_ms[l] > sw.settle_ms && fz > sw.min_fz_n {
-                    let p = poses.foot(&model, leg) - nalgebra::Vector2::new(0.0, r);
-                    slide_m[l] += twists.point_velocity(&poses, leg.calf_body(), p).x * 1e-3;
-                } else {
-                    slide_m[l] = 0.0;
-                }
-            }
-            if slide_m.iter().any(|d| d.abs() > sw.distance_m) {
-                slipped = true;
-                res.slip_at_s = Some(t);
-                let scheduler = Scheduler::new(
-                    Arc::clone(&sw.library),
-                    PlanarModel::nominal(),
-                    course.known(),
-                    cfg.scheduler,
-                )
-                .expect("valid scheduler");
-                tracker = Tracker::new(scheduler, cfg.tracker);
-                let mut m = cfg.mpc;
-                m.plan.limits.friction_coefficient = sw.cone_mu;
-                mpc = GaitMpc::new(Arc::clone(&sw.library), m).expect("valid MPC");
-            }
-        }
         // Tracker schedule at t (depends on the plant only).
         let clock = Instant::now();
         let s = match &state {
             None => tracker.initial(&q, contact),
-            Some(prev) => tracker.advance(prev, &q, contact, 1),
+            Some(prev) => tracker.advance(
+                prev,
+                &Sensed {
+                    q,
+                    qd,
+                    contact,
+                    joint_torque_n_m,
+                },
+                1,
+            ),
         }
         .expect("schedule advances");
+        if s.low_friction && res.slip_at_s.is_none() {
+            res.slip_at_s = Some(t);
+        }
+        let previous = state.as_ref().and_then(|p| p.slip.friction_estimate);
+        if let (Some(mu), true) = (s.slip.friction_estimate, state.is_some()) {
+            if previous.map(f64::to_bits) != Some(mu.to_bits()) {
+                res.slip_estimates.push(mu);
+            }
+        }
         let cmd = s.command(1e-3);
         res.wall_tracker_s += clock.elapsed().as_secs_f64();
         let clock = Instant::now();
@@ -742,6 +708,14 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     if env_flag("MPC_OFF") {
         cfg.tracker.mpc_enabled = false;
     }
+    if env_flag("NO_SLIP") {
+        cfg.low_friction = None;
+    }
+    set("SLIP_DIST", &mut cfg.tracker.slip.distance_m);
+    set("SLIP_SETTLE", &mut cfg.tracker.slip.settle_s);
+    set("SLIP_FZ", &mut cfg.tracker.slip.min_load_n);
+    set("SLIP_MU", &mut cfg.tracker.slip.max_friction);
+    set("SLIP_CONE", &mut cfg.mpc.low_friction_mu);
     if env_flag("NO_STEP_CLEAR") {
         cfg.tracker.step_clearance = None;
     }
