@@ -329,7 +329,7 @@
     <!-- 57 -->
     <ScalarVariable name="friction_mu_low" valueReference="56" causality="parameter" variability="fixed"
                     description="Friction coefficient of the cone (7c) while a gait of the low-friction library plays (gait_low_friction), what that library was planned for; never wider than friction_mu">
-      <Real unit="1" start="0.5" min="1e-6"/>
+      <Real start="0.5" min="1e-6"/>
     </ScalarVariable>
     <!-- 58 -->
     <ScalarVariable name="gait_low_friction" valueReference="57" causality="input" variability="discrete"

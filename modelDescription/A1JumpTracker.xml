@@ -904,7 +904,7 @@
     <!-- 171 -->
     <ScalarVariable name="slip_max_friction" valueReference="170" causality="parameter" variability="fixed"
                     description="Slip detector: a slide fires only if the friction coefficient it reveals (the ratio of tangential to normal force from the measured torques over the slide; a sliding contact carries |fx| = mu fz) is below this; it reads 0.06-0.08 high">
-      <Real unit="1" start="0.7" min="0.0"/>
+      <Real start="0.7" min="0.0"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -180,3 +180,46 @@ fn survives_ten_thousand_mutations() {
         }
     }
 }
+
+/// Every unit our own modelDescriptions use is a `<Unit>` of their `<UnitDefinitions>` (FMI
+/// 2.0, 2.2.3): FMPy refuses a file whose variable names an undefined unit, so one slip here
+/// stops the FMU loading in FMPy at all.
+#[test]
+fn every_unit_our_fmus_use_is_defined() {
+    fn used<'a>(e: &'a model_description::xml::Element, out: &mut Vec<(&'a str, usize)>) {
+        if e.name != "Unit" && e.name != "BaseUnit" && e.name != "DisplayUnit" {
+            if let Some(u) = e.attr("unit") {
+                out.push((u, e.line));
+            }
+        }
+        for c in &e.children {
+            used(c, out);
+        }
+    }
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut checked = 0;
+    for entry in std::fs::read_dir(dir).expect("modelDescription/") {
+        let path = entry.expect("entry").path();
+        if path.extension().is_none_or(|x| x != "xml") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).expect("readable");
+        let root = model_description::xml::read_tree(&text).expect("well-formed");
+        let defined: Vec<&str> = root
+            .children_named("UnitDefinitions")
+            .flat_map(|u| u.children_named("Unit"))
+            .filter_map(|u| u.attr("name"))
+            .collect();
+        let mut units = Vec::new();
+        used(&root, &mut units);
+        for (u, line) in units {
+            assert!(
+                defined.contains(&u),
+                "{}:{line}: unit '{u}' is not in <UnitDefinitions>",
+                path.display()
+            );
+        }
+        checked += 1;
+    }
+    assert!(checked >= 4, "the FMUs' files were found");
+}
