@@ -863,7 +863,7 @@
     </ScalarVariable>
     <!-- 163 -->
     <ScalarVariable name="slip_distance" valueReference="162" causality="parameter" variability="fixed"
-                    description="Slip detector: a stance foot whose contact point slides this far while it pushes (longer than slip_settle in contact, more than slip_load of normal force from the measured motor torques) switches every later gait to the low-friction library in resources/low_friction/ and the MPC to its low-friction cone, for the rest of the run (0: never)">
+                    description="Slip detector: a stance foot whose contact point slides this far while it pushes (longer than slip_settle in contact, more than slip_load of normal force from the measured motor torques) switches the gait playing (at the same gait time) and every later one to the low-friction library in resources/low_friction/, and the MPC to its low-friction cone, for the rest of the run (0: never)">
       <Real unit="m" start="0.02" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- 164 -->
@@ -905,6 +905,11 @@
     <ScalarVariable name="slip_max_friction" valueReference="170" causality="parameter" variability="fixed"
                     description="Slip detector: a slide fires only if the friction coefficient it reveals (the ratio of tangential to normal force from the measured torques over the slide; a sliding contact carries |fx| = mu fz) is below this; it reads 0.06-0.08 high">
       <Real start="0.7" min="0.0"/>
+    </ScalarVariable>
+    <!-- 172 -->
+    <ScalarVariable name="slip_memory" valueReference="171" causality="parameter" variability="fixed"
+                    description="Slip detector: time constant with which a foot's slide is forgotten, so that a slow creep through a long push does not add up to slip_distance">
+      <Real unit="s" start="0.2" min="0.001"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -460,6 +460,26 @@ impl Scheduler {
         self.low_friction.as_ref()
     }
 
+    /// Switches the segment playing to the low-friction library's gait of the same kind and
+    /// distance, at the same gait time and origin (the two gaits share their boundary
+    /// conditions; their references differ by millimetres in posture and by the forces), so
+    /// that the push-off under way already respects the lower cone. No-op without a
+    /// low-friction library or when the segment already comes from it.
+    pub fn switch_segment_to_low_friction(
+        &self,
+        s: &mut ScheduleState,
+    ) -> Result<(), ScheduleError> {
+        if s.segment.low_friction || self.low_friction.is_none() {
+            return Ok(());
+        }
+        let p = &s.segment.playback;
+        let playback = self.playback(p.kind(), p.distance_m(), true)?;
+        s.segment.playback = Arc::new(playback);
+        s.segment.low_friction = true;
+        s.seq = s.seq.wrapping_add(1);
+        Ok(())
+    }
+
     /// Whether a segment placed with the low-friction flag `want` comes from the
     /// low-friction library.
     fn uses_low(&self, want: bool) -> bool {
@@ -571,6 +591,7 @@ impl Scheduler {
         stone: usize,
         guess_m: f64,
     ) -> Result<Segment, ScheduleError> {
+        let low = low || (std::env::var("START_LOW").is_ok() && self.low_friction.is_some());
         let (playback, origin_m, clamped) =
             self.place(low, GaitKind::Start, front_m, Some(stone + 1), guess_m)?;
         Ok(Segment {
@@ -641,6 +662,7 @@ impl Scheduler {
                 s.hold = true;
                 return Ok(s);
             }
+            let low = low || (std::env::var("START_LOW").is_ok() && self.low_friction.is_some());
             let (playback, origin_m, clamped) = self.place(
                 low,
                 GaitKind::Start,

@@ -18,11 +18,13 @@
 //! asks more than its μ; such a slide reveals a high μ and is ignored
 //! ([`SlipDetector::max_friction`]).
 //!
-//! When the slide of one foot, accumulated while it pushes, exceeds
+//! When the slide of one foot, accumulated while it pushes (and forgotten with a time
+//! constant of [`SlipDetector::memory_s`], so that a slow creep does not add up), exceeds
 //! [`SlipDetector::distance_m`] and reveals a μ below [`SlipDetector::max_friction`], the
 //! detector fires and the scheduler latches
-//! [`crate::schedule::ScheduleState::low_friction`]: every later segment comes from the
-//! low-friction library (planned for μ = 0.5) and the MPC narrows its friction cone to match.
+//! [`crate::schedule::ScheduleState::low_friction`]: the gait playing is switched at once to
+//! the low-friction library's gait of the same kind and distance (planned for μ = 0.5), every
+//! later segment comes from that library, and the MPC narrows its friction cone to match.
 //! Speed thresholds do not work: landing feet skid and unloading feet roll, so 0.1–0.2 m/s for
 //! 5–15 ms fires on almost every course (measured, README).
 
@@ -45,6 +47,12 @@ pub struct SlipDetector {
     /// μ 0.5–0.6, 0.74 on 0.6–0.7, 0.82 on 0.7–0.8), so 0.7 switches for ground below about
     /// 0.63, where the low-friction library lands more.
     pub max_friction: f64,
+    /// Time constant with which a slide is forgotten (s; `f64::INFINITY`: never): 0.2. A
+    /// foot sliding on slippery ground goes 2 cm in 40–100 ms; a foot on good ground that
+    /// creeps at 0.1 m/s through a long push (the plant's stick–slip contact under a demand
+    /// near its μ, after a short landing) would sum 2 cm over 200 ms and fire, falsely. With
+    /// the memory such a creep settles at `v τ` = 2 cm and does not.
+    pub memory_s: f64,
 }
 
 impl Default for SlipDetector {
@@ -56,6 +64,7 @@ impl Default for SlipDetector {
             settle_s: 0.03,
             min_load_n: 50.0,
             max_friction: 0.7,
+            memory_s: 0.2,
         }
     }
 }
@@ -74,7 +83,8 @@ pub struct SlipMonitor {
     pub contact_s: [f64; 2],
     /// Slide of each foot's contact point along x since it began to push (m).
     pub slide_m: [f64; 2],
-    /// `Σ |f_x| |Δx|` and `Σ f_z |Δx|` over that slide (N m), from the measured torques.
+    /// `Σ |f_x| |Δx|` and `Σ f_z |Δx|` over that slide (N m), from the measured torques, with
+    /// the same memory as the slide.
     pub work_n_m: [[f64; 2]; 2],
     /// The friction coefficient the last slide past the threshold revealed, `Σ |f_x| |Δx| /
     /// Σ f_z |Δx|`: a sliding contact carries `|f_x| = μ f_z` (Coulomb), so this estimates
@@ -91,6 +101,10 @@ pub struct SlipSample<'a> {
     pub qd: &'a QVec,
     /// Contact flags `[front, rear]`.
     pub contact: [bool; 2],
+    /// Each foot's centre is over a stone's top, at least a foot radius inside its edges
+    /// (from the stone map's x extents): a foot on an edge touches the corner, not the point
+    /// under its sphere, and rolls over it without sliding.
+    pub on_top: [bool; 2],
     /// Measured sagittal joint torques (N m, both motors of a pair), a1-model joint order.
     pub joint_torque_n_m: &'a JointVec,
     /// Time since the previous sample (s).
@@ -143,13 +157,14 @@ impl SlipMonitor {
             // sample periods).
             let settled = self.contact_s[l] > detector.settle_s + 1e-9;
             let f = force_from_torques(model, &poses, leg, sample.joint_torque_n_m);
-            if settled && f.y > detector.min_load_n {
+            if settled && sample.on_top[l] && f.y > detector.min_load_n {
                 let point = poses.foot(model, leg) - lowered;
                 let v = twists.point_velocity(&poses, leg.calf_body(), point);
                 let dx = v.x * sample.dt_s;
-                self.slide_m[l] += dx;
-                self.work_n_m[l][0] += f.x.abs() * dx.abs();
-                self.work_n_m[l][1] += f.y * dx.abs();
+                let keep = (-sample.dt_s / detector.memory_s).exp();
+                self.slide_m[l] = keep * self.slide_m[l] + dx;
+                self.work_n_m[l][0] = keep * self.work_n_m[l][0] + f.x.abs() * dx.abs();
+                self.work_n_m[l][1] = keep * self.work_n_m[l][1] + f.y * dx.abs();
                 if self.slide_m[l].abs() > detector.distance_m {
                     let [t, n] = self.work_n_m[l];
                     let mu = t / n;
@@ -233,6 +248,7 @@ mod tests {
                 q: &q,
                 qd: &qd,
                 contact: [true, true],
+                on_top: [true, true],
                 joint_torque_n_m: &tau,
                 dt_s: 1e-3,
             };
@@ -248,9 +264,28 @@ mod tests {
     fn a_pushing_foot_that_slides_fires_after_the_settle_time_and_the_distance() {
         let d = SlipDetector::default();
         // 0.45 m/s: samples 0–29 settle (30 ms in contact at the end of sample 29), then
-        // 0.45 mm per sample from sample 30 on: past 2 cm at the 45th, sample 74.
-        let k = slide(&d, 100.0, 0.45, 200).expect("fires");
-        assert_eq!(k, 74);
+        // 0.45 mm per sample from sample 30 on, forgotten at 0.2 s: after n samples the slide
+        // is 0.45 mm (1 − e^(−n/200)) / (1 − e^(−1/200)), past 2 cm at n = 51, sample 80
+        // (without the memory at the 45th, sample 74).
+        assert_eq!(slide(&d, 100.0, 0.45, 200), Some(80));
+        let sum = SlipDetector {
+            memory_s: f64::INFINITY,
+            ..d
+        };
+        assert_eq!(slide(&sum, 100.0, 0.45, 200), Some(74));
+    }
+
+    #[test]
+    fn a_slow_creep_does_not_add_up() {
+        // 0.09 m/s settles at 0.09 m/s × 0.2 s = 1.8 cm of remembered slide: never 2 cm. Summed
+        // without the memory it would pass 2 cm after 0.22 s.
+        let d = SlipDetector::default();
+        assert_eq!(slide(&d, 150.0, 0.09, 3000), None);
+        let sum = SlipDetector {
+            memory_s: f64::INFINITY,
+            ..d
+        };
+        assert!(slide(&sum, 150.0, 0.09, 3000).is_some());
     }
 
     #[test]
@@ -265,7 +300,7 @@ mod tests {
         assert!(m.slide_m[0].abs() <= d.distance_m);
         // At 0.6 f_z it fires, as soon as the slide passes 2 cm, with the estimate 0.6.
         let (fired, m) = slide_with(&d, Vector2::new(60.0, 100.0), -0.45, 500);
-        assert_eq!(fired, Some(74));
+        assert_eq!(fired, Some(80));
         assert!((m.friction_estimate.expect("measured") - 0.6).abs() < 1e-9);
         // Without the gate any slide fires.
         let any = SlipDetector {
@@ -274,7 +309,7 @@ mod tests {
         };
         assert_eq!(
             slide_with(&any, Vector2::new(80.0, 100.0), -0.45, 500).0,
-            Some(74)
+            Some(80)
         );
     }
 
@@ -286,6 +321,23 @@ mod tests {
         assert_eq!(slide(&d, 0.0, 0.5, 500), None);
         // Loaded but at rest.
         assert_eq!(slide(&d, 150.0, 0.0, 500), None);
+        // Sliding, loaded, but on a stone's edge (rolling over the corner).
+        let (model, mut q, tau) = standing(150.0);
+        let mut qd = QVec::zeros();
+        qd[idx::X] = 0.45;
+        let mut m = SlipMonitor::default();
+        for _ in 0..500 {
+            let s = SlipSample {
+                q: &q,
+                qd: &qd,
+                contact: [true, true],
+                on_top: [false, false],
+                joint_torque_n_m: &tau,
+                dt_s: 1e-3,
+            };
+            assert!(!m.observe(&d, &model, &s));
+            q[idx::X] += 0.45e-3;
+        }
         // Off.
         let off = SlipDetector {
             distance_m: 0.0,
@@ -321,6 +373,7 @@ mod tests {
                 q: &q,
                 qd: &qd,
                 contact: [true, false],
+                on_top: [true, true],
                 joint_torque_n_m: &tau,
                 dt_s: 1e-3,
             };

@@ -168,6 +168,13 @@ impl StoneMap {
             .position(|s| s.x_start_m <= x_m && x_m <= s.x_end_m())
     }
 
+    /// Whether `x_m` lies on a stone at least `margin_m` inside both of its edges.
+    pub fn inside(&self, x_m: f64, margin_m: f64) -> bool {
+        self.stones
+            .iter()
+            .any(|s| s.x_start_m + margin_m <= x_m && x_m <= s.x_end_m() - margin_m)
+    }
+
     /// The stone nearest to `x_m` along x (distance 0 inside a stone).
     pub fn nearest_stone(&self, x_m: f64) -> usize {
         let gap = |s: &KnownStone| (s.x_start_m - x_m).max(x_m - s.x_end_m()).max(0.0);

@@ -442,8 +442,10 @@ impl Tracker {
         self.scheduler.initial(&self.schedule_input(q, contact))
     }
 
-    /// The schedule `samples` samples after `prev`, given this sample's measurements; the
-    /// slip detector latches [`ScheduleState::low_friction`] for the segments placed later.
+    /// The schedule `samples` samples after `prev`, given this sample's measurements. When the
+    /// slip detector fires it latches [`ScheduleState::low_friction`] and switches the segment
+    /// playing to the low-friction library ([`Scheduler::switch_segment_to_low_friction`]);
+    /// every later segment comes from that library too.
     pub fn advance(
         &self,
         prev: &ScheduleState,
@@ -456,14 +458,24 @@ impl Tracker {
             samples,
         )?;
         if !s.low_friction && self.scheduler.low_friction_library().is_some() {
+            let feet = foot_centres(&self.model, &sensed.q);
+            let stones = self.scheduler.stones();
+            let r = self.model.geometry.foot_radius_m;
             let sample = SlipSample {
                 q: &sensed.q,
                 qd: &sensed.qd,
                 contact: sensed.contact,
+                on_top: feet.map(|f| stones.inside(f.x, r)),
                 joint_torque_n_m: &sensed.joint_torque_n_m,
                 dt_s: samples as f64 * self.scheduler.config().period_s,
             };
             s.low_friction = s.slip.observe(&self.config.slip, &self.model, &sample);
+            if s.low_friction {
+                // At once, not at the next touchdown: the slide is found 60–100 ms into a
+                // push-off, and the rest of that push-off decides the landing (hard courses,
+                // in-process: 632 → 646 of 800; README, "Robust jumping").
+                self.scheduler.switch_segment_to_low_friction(&mut s)?;
+            }
         }
         Ok(s)
     }

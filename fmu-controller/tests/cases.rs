@@ -417,3 +417,55 @@ fn slippery_ground_is_noticed_and_jumped_with_the_low_friction_library() {
     );
     assert_eq!(without.stones_landed, 5, "{shown}");
 }
+
+/// A course of `latency.toml` (course 174: μ 0.8, 0.52 kg, 2 ms of latency) whose third jump
+/// lands 18 cm short on a stone 10 cm higher than the one it left. Pushing back from that
+/// landing, the front foot creeps about 1.2 cm back over 0.2 s, with a force ratio of 0.65:
+/// good ground near its μ, not slippery ground. Summed over the whole push that creep passed
+/// 2 cm, the detector switched to the low-friction library, and a front knee met the next
+/// stone; with the slide's 0.2 s memory it does not fire and the robot lands all ten stones.
+#[test]
+fn a_slow_creep_on_good_ground_is_not_taken_for_slippery_ground() {
+    let lib = library();
+    let mut cfg = RunConfig::case(1);
+    cfg.course = a1_model::terrain::Course {
+        distances_m: vec![
+            0.7749446776966316,
+            0.7615148842354715,
+            0.851673741545645,
+            0.8519159140964425,
+            0.6654598890513652,
+            0.7011089732018079,
+            0.828174178935826,
+            0.7150821426919268,
+            0.7261808378104605,
+            0.7359738186824918,
+        ],
+        heights_m: vec![
+            0.053598047769958246,
+            -0.04996715132926017,
+            0.05479348065016988,
+            0.03158771739544594,
+            -0.05961187291760481,
+            0.0099757513140602,
+            -0.01911128781804089,
+            0.03048477204385773,
+            0.024087363705740217,
+            0.025719408690695347,
+        ],
+        stone_length_m: 0.5,
+        end_length_m: 1.0,
+    };
+    cfg.payload_kg = 0.5202230079610881;
+    cfg.actuation_latency_ms = 2;
+    cfg.stop_time_s = 15.0;
+    let with = run(&cfg, &lib);
+    let shown = report("with the memory", &with);
+    assert!(with.success, "{shown}");
+    assert_eq!(with.slip_at_s, None, "{shown}");
+    cfg.tracker.slip.memory_s = f64::INFINITY;
+    let summed = run(&cfg, &lib);
+    let shown = report("summed", &summed);
+    assert!(summed.slip_at_s.is_some(), "{shown}");
+    assert!(!summed.success, "{shown}");
+}

@@ -434,12 +434,9 @@ fn on_slippery_ground_the_fmus_switch_to_the_low_friction_library_as_the_in_proc
     cfg.stop_time_s = stop;
     let r = run(&cfg, &library());
     let switched = r.slip_at_s.expect("the in-process tracker switches");
-    // The segment that plays the low-friction library begins at the next placement.
+    // The gait playing switches at the sample the detector fires.
     let from = fmus.low_friction_from_s.expect("the FMUs switch");
-    assert!(
-        from > switched && from < switched + 1.0,
-        "{switched} s, {from} s"
-    );
+    assert_eq!(from, switched);
     let expected: Vec<(usize, f64, f64)> = r
         .landings
         .iter()

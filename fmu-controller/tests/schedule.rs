@@ -494,8 +494,36 @@ fn after_a_slip_every_new_segment_comes_from_the_low_friction_library() {
     let target2 = map.front_target_m(2).expect("stone 2");
     assert!((planned_front_landing(&s) - target2).abs() < 1e-9);
 
+    // What the tracker does when its detector fires mid-segment: the gait playing is
+    // switched at once, at the same time and origin, and the MPC is told (a new `seq`).
+    let plain = scheduler(&lib, map.clone(), true);
+    let mut p = plain.initial(&stand).expect("initial");
+    p = run_until(&plain, p, &stand, 1000, |s| s.segment.ticks >= 50);
+    let with_low = sch.clone();
+    let (ticks, origin, seq, dist) = (
+        p.segment.ticks,
+        p.segment.origin_m,
+        p.seq,
+        p.segment.playback.distance_m(),
+    );
+    with_low
+        .switch_segment_to_low_friction(&mut p)
+        .expect("switches");
+    assert!(p.segment.low_friction && p.command(MS).low_friction);
+    assert_eq!(p.segment.playback.kind(), GaitKind::Start);
+    assert_eq!(p.segment.playback.distance_m(), dist);
+    assert_eq!((p.segment.ticks, p.segment.origin_m), (ticks, origin));
+    assert_eq!(p.seq, seq + 1);
+    let low_start = with_low
+        .playback(GaitKind::Start, dist, true)
+        .expect("low-friction start");
+    assert_eq!(peak(&p.segment.playback), peak(&low_start));
+    with_low
+        .switch_segment_to_low_friction(&mut p)
+        .expect("no-op");
+    assert_eq!(p.seq, seq + 1, "switching twice changes nothing");
+
     // A scheduler without a low-friction library ignores the flag.
-    let plain = scheduler(&lib, map, true);
     assert!(plain.low_friction_library().is_none());
     let mut p = plain.initial(&stand).expect("initial");
     p.low_friction = true;

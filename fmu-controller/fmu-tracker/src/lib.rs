@@ -23,9 +23,10 @@
 //!   and read the torques at the same communication point.
 //! * Slip: with `resources/low_friction/` (the library planned for friction 0.5) and the
 //!   measured motor torques connected (`tau_measured_*`, e.g. from the plant's
-//!   `tau_applied_*`), a stance foot that slides while it pushes switches every later gait to
-//!   that library for the rest of the run ([`fmu_controller::slip`]); `gait_low_friction` tells
-//!   the MPC, which plays the same library with its low-friction cone.
+//!   `tau_applied_*`), a stance foot that slides while it pushes switches the gait playing, and
+//!   every later one, to that library for the rest of the run ([`fmu_controller::slip`]);
+//!   `gait_low_friction` tells the MPC, which plays the same library with its low-friction
+//!   cone.
 //! * FMU states hold the schedule by value (the gait segment as kind, distance and origin; its
 //!   interpolated reference is rebuilt deterministically from the library).
 
@@ -103,6 +104,12 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
         return Err(format!(
             "slip_distance must be in [0, 0.5] m, got {}",
             p.slip_distance
+        ));
+    }
+    if !(p.slip_memory.is_finite() && p.slip_memory > 0.0) {
+        return Err(format!(
+            "slip_memory must be a positive number of seconds, got {}",
+            p.slip_memory
         ));
     }
     if !(0.0..=1.0).contains(&p.slip_settle) {
@@ -204,6 +211,7 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
                 settle_s: p.slip_settle,
                 min_load_n: p.slip_load,
                 max_friction: p.slip_max_friction,
+                memory_s: p.slip_memory,
             },
             ..TrackerConfig::default()
         },

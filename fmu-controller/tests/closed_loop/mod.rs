@@ -715,6 +715,7 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     set("SLIP_SETTLE", &mut cfg.tracker.slip.settle_s);
     set("SLIP_FZ", &mut cfg.tracker.slip.min_load_n);
     set("SLIP_MU", &mut cfg.tracker.slip.max_friction);
+    set("SLIP_MEMORY", &mut cfg.tracker.slip.memory_s);
     set("SLIP_CONE", &mut cfg.mpc.low_friction_mu);
     if env_flag("NO_STEP_CLEAR") {
         cfg.tracker.step_clearance = None;
