@@ -229,15 +229,17 @@ mod tests {
     /// Runs `ms` samples of 1 ms with the trunk moving at `vx` (every point of the robot
     /// then slides at `vx`) and both feet in contact; returns the sample that fired.
     fn slide(detector: &SlipDetector, load_n: f64, vx: f64, ms: usize) -> Option<usize> {
-        slide_with(detector, Vector2::new(0.0, load_n), vx, ms).0
+        slide_with(detector, Vector2::new(0.0, load_n), vx, ms, true).0
     }
 
-    /// [`slide`] with the ground force `f` on each foot; also the monitor at the end.
+    /// [`slide`] with the ground force `f` on each foot, the feet over a stone's top or on
+    /// its edge; also the monitor at the end.
     fn slide_with(
         detector: &SlipDetector,
         f: Vector2<f64>,
         vx: f64,
         ms: usize,
+        on_top: bool,
     ) -> (Option<usize>, SlipMonitor) {
         let (model, mut q, tau) = standing_with(f);
         let mut qd = QVec::zeros();
@@ -248,7 +250,7 @@ mod tests {
                 q: &q,
                 qd: &qd,
                 contact: [true, true],
-                on_top: [true, true],
+                on_top: [on_top; 2],
                 joint_torque_n_m: &tau,
                 dt_s: 1e-3,
             };
@@ -293,13 +295,13 @@ mod tests {
         let d = SlipDetector::default();
         // Sliding backwards under a forward push of 0.8 f_z (ground of μ = 0.8 giving way):
         // the estimate reads 0.8, above the 0.7 threshold; the slide starts over each time.
-        let (fired, m) = slide_with(&d, Vector2::new(80.0, 100.0), -0.45, 500);
+        let (fired, m) = slide_with(&d, Vector2::new(80.0, 100.0), -0.45, 500, true);
         assert_eq!(fired, None);
         let mu = m.friction_estimate.expect("slides were measured");
         assert!((mu - 0.8).abs() < 1e-9, "{mu}");
         assert!(m.slide_m[0].abs() <= d.distance_m);
         // At 0.6 f_z it fires, as soon as the slide passes 2 cm, with the estimate 0.6.
-        let (fired, m) = slide_with(&d, Vector2::new(60.0, 100.0), -0.45, 500);
+        let (fired, m) = slide_with(&d, Vector2::new(60.0, 100.0), -0.45, 500, true);
         assert_eq!(fired, Some(80));
         assert!((m.friction_estimate.expect("measured") - 0.6).abs() < 1e-9);
         // Without the gate any slide fires.
@@ -308,7 +310,7 @@ mod tests {
             ..d
         };
         assert_eq!(
-            slide_with(&any, Vector2::new(80.0, 100.0), -0.45, 500).0,
+            slide_with(&any, Vector2::new(80.0, 100.0), -0.45, 500, true).0,
             Some(80)
         );
     }
@@ -322,22 +324,9 @@ mod tests {
         // Loaded but at rest.
         assert_eq!(slide(&d, 150.0, 0.0, 500), None);
         // Sliding, loaded, but on a stone's edge (rolling over the corner).
-        let (model, mut q, tau) = standing(150.0);
-        let mut qd = QVec::zeros();
-        qd[idx::X] = 0.45;
-        let mut m = SlipMonitor::default();
-        for _ in 0..500 {
-            let s = SlipSample {
-                q: &q,
-                qd: &qd,
-                contact: [true, true],
-                on_top: [false, false],
-                joint_torque_n_m: &tau,
-                dt_s: 1e-3,
-            };
-            assert!(!m.observe(&d, &model, &s));
-            q[idx::X] += 0.45e-3;
-        }
+        let f = Vector2::new(0.0, 150.0);
+        assert_eq!(slide_with(&d, f, 0.45, 500, false).0, None);
+        assert!(slide_with(&d, f, 0.45, 500, true).0.is_some());
         // Off.
         let off = SlipDetector {
             distance_m: 0.0,

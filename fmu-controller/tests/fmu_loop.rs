@@ -284,6 +284,25 @@ impl Loop {
     }
 }
 
+/// Case I in process with the FMUs' timing (every 1 ms, the MPC FMU's default of no re-solve
+/// between samples), on ground of friction `mu`.
+fn in_process(mu: f64, stop_time_s: f64) -> closed_loop::RunResult {
+    let mut cfg = RunConfig::case(1);
+    cfg.ground_mu = mu;
+    cfg.mpc_timing = MpcTiming::MillisecondGrid;
+    cfg.resolve_on_touchdown = false;
+    cfg.stop_time_s = stop_time_s;
+    run(&cfg, &library())
+}
+
+/// `(stone, front error, rear error)` per landing, as [`FmuRun::landings`].
+fn landings(r: &closed_loop::RunResult) -> Vec<(usize, f64, f64)> {
+    r.landings
+        .iter()
+        .map(|l| (l.stone, l.front_error_m, l.rear_error_m))
+        .collect()
+}
+
 fn run_fmus(course: &Course, stop_time_s: f64, mu: f64) -> FmuRun {
     let mut lp = Loop::new(course, stop_time_s, mu);
     let h = 1e-3;
@@ -392,20 +411,9 @@ fn the_fmus_reproduce_the_in_process_loop_bit_for_bit_and_jump_case_i() {
     let fmus = run_fmus(&course, stop, 0.8);
     assert_eq!(fmus.failure, None);
 
-    let mut cfg = RunConfig::case(1);
-    cfg.mpc_timing = MpcTiming::MillisecondGrid;
-    // The MPC FMU's default: no re-solve between samples.
-    cfg.resolve_on_touchdown = false;
-    cfg.stop_time_s = stop;
-    let lib = library();
-    let r = run(&cfg, &lib);
+    let r = in_process(0.8, stop);
     assert!(r.success, "{:?}", r.failure);
-    let expected: Vec<(usize, f64, f64)> = r
-        .landings
-        .iter()
-        .map(|l| (l.stone, l.front_error_m, l.rear_error_m))
-        .collect();
-    assert_eq!(fmus.landings, expected);
+    assert_eq!(fmus.landings, landings(&r));
     assert_eq!(fmus.final_q, r.final_q);
     // 30 Hz over 9 s: 271 samples, 0 included, and nothing else.
     assert_eq!(fmus.mpc_solves, 271, "{} solves", fmus.mpc_solves);
@@ -427,22 +435,12 @@ fn on_slippery_ground_the_fmus_switch_to_the_low_friction_library_as_the_in_proc
     let stop = 9.0;
     let mu = 0.5;
     let fmus = run_fmus(&course, stop, mu);
-    let mut cfg = RunConfig::case(1);
-    cfg.ground_mu = mu;
-    cfg.mpc_timing = MpcTiming::MillisecondGrid;
-    cfg.resolve_on_touchdown = false;
-    cfg.stop_time_s = stop;
-    let r = run(&cfg, &library());
+    let r = in_process(mu, stop);
     let switched = r.slip_at_s.expect("the in-process tracker switches");
     // The gait playing switches at the sample the detector fires.
     let from = fmus.low_friction_from_s.expect("the FMUs switch");
     assert_eq!(from, switched);
-    let expected: Vec<(usize, f64, f64)> = r
-        .landings
-        .iter()
-        .map(|l| (l.stone, l.front_error_m, l.rear_error_m))
-        .collect();
-    assert_eq!(fmus.landings, expected);
+    assert_eq!(fmus.landings, landings(&r));
     if r.failure.is_none() {
         assert_eq!(fmus.final_q, r.final_q);
     }

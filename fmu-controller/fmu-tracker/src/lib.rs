@@ -100,22 +100,10 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
         config,
     )
     .map_err(|e| e.to_string())?;
-    if !(0.0..=0.5).contains(&p.slip_distance) {
-        return Err(format!(
-            "slip_distance must be in [0, 0.5] m, got {}",
-            p.slip_distance
-        ));
-    }
     if !(p.slip_memory.is_finite() && p.slip_memory > 0.0) {
         return Err(format!(
             "slip_memory must be a positive number of seconds, got {}",
             p.slip_memory
-        ));
-    }
-    if !(0.0..=1.0).contains(&p.slip_settle) {
-        return Err(format!(
-            "slip_settle must be in [0, 1] s, got {}",
-            p.slip_settle
         ));
     }
     if let (Some(low), true) = (&libraries.low_friction, p.slip_distance > 0.0) {
@@ -149,22 +137,24 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
         },
     };
     let lead = p.front_landing_lead;
-    if !(0.0..=MAX_LANDING_LEAD_S).contains(&lead) {
-        return Err(format!(
-            "front_landing_lead must be in [0, {MAX_LANDING_LEAD_S}] s, got {lead}"
-        ));
-    }
-    if !(0.0..=1.0).contains(&p.rear_landing_follow) {
-        return Err(format!(
-            "rear_landing_follow must be in [0, 1], got {}",
-            p.rear_landing_follow
-        ));
-    }
-    if !(0.0..=0.5).contains(&p.rear_knee_clearance) {
-        return Err(format!(
-            "rear_knee_clearance must be in [0, 0.5] m, got {}",
-            p.rear_knee_clearance
-        ));
+    // `(name, value, [min, max], unit)`: the XML's bounds, which a master may not check.
+    let bounded = [
+        ("front_landing_lead", lead, [0.0, MAX_LANDING_LEAD_S], " s"),
+        ("rear_landing_follow", p.rear_landing_follow, [0.0, 1.0], ""),
+        (
+            "rear_knee_clearance",
+            p.rear_knee_clearance,
+            [0.0, 0.5],
+            " m",
+        ),
+        ("slip_distance", p.slip_distance, [0.0, 0.5], " m"),
+        ("slip_settle", p.slip_settle, [0.0, 1.0], " s"),
+    ];
+    if let Some((name, v, [lo, hi], unit)) = bounded
+        .iter()
+        .find(|(_, v, [lo, hi], _)| !(lo..=hi).contains(&v))
+    {
+        return Err(format!("{name} must be in [{lo}, {hi}]{unit}, got {v}"));
     }
     let non_negative = [
         ("rear_landing_edge_margin", p.rear_landing_edge_margin),
