@@ -66,6 +66,14 @@
 //! keeps the paper's structure (gait library, interpolation, MPC, tracking); each restart
 //! costs about 0.8 s. Measured in the README, "Robust jumping".
 //!
+//! # Slippery ground (a departure from the paper)
+//!
+//! With a second library planned for lower friction ([`Scheduler::with_low_friction`]), the
+//! tracker's slip detector ([`crate::slip`]) can set [`ScheduleState::low_friction`]: the
+//! segment playing switches to that library's gait of the same kind and distance, and every
+//! later segment is placed from it. [`GaitCommand::low_friction`] tells the MPC which library
+//! the gait comes from.
+//!
 //! With `retime` off only the front touchdown is handled (the segment chain
 //! needs it) and the reference otherwise runs on its own clock: the baseline
 //! the touchdown handling is measured against.
@@ -324,8 +332,10 @@ pub struct ScheduleState {
     pub landing: Option<Landing>,
     /// Jumps whose front touchdown has happened.
     pub jumps: u32,
-    /// A stance foot slid ([`crate::slip`]): every segment placed from now on comes from the
-    /// low-friction library, if the scheduler has one. Latched for the rest of the run.
+    /// A stance foot slid ([`crate::slip`]): the segment playing was switched to the
+    /// low-friction library ([`Scheduler::switch_segment_to_low_friction`]) and every segment
+    /// placed from now on comes from it, if the scheduler has one. Latched for the rest of
+    /// the run.
     pub low_friction: bool,
     /// The slip detector's accumulators.
     pub slip: SlipMonitor,
@@ -461,9 +471,9 @@ impl Scheduler {
     }
 
     /// Switches the segment playing to the low-friction library's gait of the same kind and
-    /// distance, at the same gait time and origin (the two gaits share their boundary
-    /// conditions; their references differ by millimetres in posture and by the forces), so
-    /// that the push-off under way already respects the lower cone. No-op without a
+    /// distance, at the same gait time and origin (the two gaits solve the same problem but
+    /// for the friction cone (2k), so they share their boundary conditions and differ mostly
+    /// in the forces), so that the push-off under way already respects the lower cone. No-op without a
     /// low-friction library or when the segment already comes from it.
     pub fn switch_segment_to_low_friction(
         &self,
