@@ -452,20 +452,16 @@ impl Tracker {
         sensed: &Sensed,
         samples: i64,
     ) -> Result<ScheduleState, ScheduleError> {
-        let mut s = self.scheduler.advance(
-            prev,
-            &self.schedule_input(&sensed.q, sensed.contact),
-            samples,
-        )?;
+        let input = self.schedule_input(&sensed.q, sensed.contact);
+        let mut s = self.scheduler.advance(prev, &input, samples)?;
         if !s.low_friction && self.scheduler.low_friction_library().is_some() {
-            let feet = foot_centres(&self.model, &sensed.q);
             let stones = self.scheduler.stones();
             let r = self.model.geometry.foot_radius_m;
             let sample = SlipSample {
                 q: &sensed.q,
                 qd: &sensed.qd,
                 contact: sensed.contact,
-                on_top: feet.map(|f| stones.inside(f.x, r)),
+                on_top: input.foot_m.map(|f| stones.inside(f.x, r)),
                 joint_torque_n_m: &sensed.joint_torque_n_m,
                 dt_s: samples as f64 * self.scheduler.config().period_s,
             };
