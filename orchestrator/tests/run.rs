@@ -450,7 +450,8 @@ fn the_shipped_scenarios_load_and_validate_reports_what_is_missing() {
             .map(|c| c.period.as_ref().unwrap().0.to_string())
             .collect();
         assert_eq!(periods, ["0.001", "0.001", "1/30"]);
-        assert_eq!(spec.connections.len(), 67);
+        // The loop's 67, and for the slip detector the four measured torques and gait_low_friction.
+        assert_eq!(spec.connections.len(), 72);
         let scenario_text = fs::read_to_string(&path).unwrap();
         let sections = a1_jump::sections::read(&ScenarioSource {
             file: &path,
