@@ -95,6 +95,9 @@ pub struct RunConfig {
     /// The slip detector reads the plant's measured motor torques (the FMUs'
     /// `tau_applied_*` → `tau_measured_*` connections); off, it reads zeros and never fires.
     pub measured_torques: bool,
+    /// Standard deviation of white noise on each measured motor torque (N m, per motor; a
+    /// real `tauEst` comes from the motor current), seeded by the course: deterministic.
+    pub torque_noise_n_m: f64,
 }
 
 impl RunConfig {
@@ -120,6 +123,7 @@ impl RunConfig {
             sensor_noise: fmu_plant::SensorNoise::default(),
             low_friction: Some(low_friction_library()),
             measured_torques: true,
+            torque_noise_n_m: 0.0,
         }
     }
 }
@@ -281,6 +285,14 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
     // Delay lines: what the controllers sense, what the plant is actuated with, and the
     // MPC's outputs as the tracker sees them (the sensing latency applies to every input).
     let mut sensed: VecDeque<(MeasuredRobot, a1_model::JointVec)> = VecDeque::new();
+    let mut noise = Gaussian::seeded(
+        course
+            .distances_m
+            .iter()
+            .fold(0x9e37_79b9_7f4a_7c15, |h: u64, d| {
+                h.rotate_left(7) ^ d.to_bits()
+            }),
+    );
     let mut actuated: VecDeque<([f64; 4], fmu_controller::tracker::JointPdCommand)> =
         VecDeque::new();
     let mut mpc_seen: VecDeque<(LegForces, LegForces)> = VecDeque::new();
@@ -298,8 +310,13 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
         }
         // The motors' torque estimates, per sagittal pair.
         let tau_measured = if cfg.measured_torques {
-            a1_model::JointVec::from(out.applied_motor_torques_n_m)
-                * a1_model::model::LEGS_PER_SAGITTAL_LEG
+            let mut tau = a1_model::JointVec::from(out.applied_motor_torques_n_m);
+            if cfg.torque_noise_n_m > 0.0 {
+                for t in tau.iter_mut() {
+                    *t += cfg.torque_noise_n_m * noise.normal();
+                }
+            }
+            tau * a1_model::model::LEGS_PER_SAGITTAL_LEG
         } else {
             a1_model::JointVec::zeros()
         };
@@ -583,6 +600,29 @@ pub fn run(cfg: &RunConfig, library: &Arc<Library>) -> RunResult {
     res
 }
 
+/// Standard normal draws from a seeded xorshift64* generator (Box–Muller), for the
+/// harness's torque-noise experiment.
+struct Gaussian(u64);
+
+impl Gaussian {
+    fn seeded(seed: u64) -> Self {
+        Self(seed.max(1))
+    }
+
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        // 53 random bits in (0, 1].
+        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 + 1.0) / (1u64 << 53) as f64
+    }
+
+    fn normal(&mut self) -> f64 {
+        let (u, v) = (self.uniform(), self.uniform());
+        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+    }
+}
+
 /// Which non-foot contact points are (nearly) touching the terrain: a description for a
 /// failure message.
 fn colliding(plant: &Plant) -> String {
@@ -716,6 +756,7 @@ pub fn env_overrides(cfg: &mut RunConfig) {
     set("SLIP_FZ", &mut cfg.tracker.slip.min_load_n);
     set("SLIP_MU", &mut cfg.tracker.slip.max_friction);
     set("SLIP_MEMORY", &mut cfg.tracker.slip.memory_s);
+    set("TAU_NOISE", &mut cfg.torque_noise_n_m);
     set("SLIP_CONE", &mut cfg.mpc.low_friction_mu);
     if env_flag("NO_STEP_CLEAR") {
         cfg.tracker.step_clearance = None;
