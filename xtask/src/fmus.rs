@@ -24,6 +24,9 @@ pub struct FmuSpec {
     pub xml: &'static str,
     /// Folder copied into the FMU's `resources/`, relative to the workspace root.
     pub resources: Option<&'static str>,
+    /// The FMU links libmujoco: it carries the library beside its own in `binaries/linux64/`
+    /// (found through the `$ORIGIN` run path) and MuJoCo's licences in `documentation/`.
+    pub mujoco: bool,
 }
 
 /// Every FMU of the workspace. Test FMUs are packaged too: the import and FMPy tests load them.
@@ -32,46 +35,61 @@ pub const FMUS: &[FmuSpec] = &[
         package: "fmu-plant",
         xml: "modelDescription/A1Plant.xml",
         resources: None,
+        mujoco: false,
+    },
+    FmuSpec {
+        package: "fmu-plant-3d",
+        xml: "modelDescription/A1Plant3D.xml",
+        resources: Some("fmu-plant/fmu-plant-3d/resources"),
+        mujoco: true,
     },
     FmuSpec {
         package: "fmu-bridge",
         xml: "modelDescription/A1Bridge.xml",
         resources: None,
+        mujoco: false,
     },
     FmuSpec {
         package: "fmu-tracker",
         xml: "modelDescription/A1JumpTracker.xml",
         resources: Some("gaits/library"),
+        mujoco: false,
     },
     FmuSpec {
         package: "fmu-mpc",
         xml: "modelDescription/A1JumpMPC.xml",
         resources: Some("gaits/library"),
+        mujoco: false,
     },
     FmuSpec {
         package: "fmu-first-order",
         xml: "tests/fmu-first-order/modelDescription.xml",
         resources: None,
+        mujoco: false,
     },
     FmuSpec {
         package: "fmu-stair",
         xml: "tests/fmu-stair/modelDescription.xml",
         resources: None,
+        mujoco: false,
     },
     FmuSpec {
         package: "fmu-feedthrough",
         xml: "tests/fmu-feedthrough/modelDescription.xml",
         resources: None,
+        mujoco: false,
     },
     FmuSpec {
         package: "fmu-resource",
         xml: "tests/fmu-resource/modelDescription.xml",
         resources: Some("tests/fmu-resource/resources"),
+        mujoco: false,
     },
     FmuSpec {
         package: "fmu-bouncing-ball",
         xml: "tests/fmu-bouncing-ball/modelDescription.xml",
         resources: None,
+        mujoco: false,
     },
 ];
 
@@ -83,6 +101,7 @@ pub fn target_dir(root: &Path) -> PathBuf {
 
 /// Builds and packages every FMU; returns the paths of the archives.
 pub fn package_all(root: &Path) -> Result<Vec<PathBuf>> {
+    crate::mujoco::ensure(root)?;
     let mut build = cargo();
     build
         .current_dir(root)
@@ -133,6 +152,20 @@ fn package(root: &Path, target: &Path, out_dir: &Path, spec: &FmuSpec) -> Result
             0o644,
         ),
     ];
+    if spec.mujoco {
+        let mj = crate::mujoco::dir(root);
+        let lib = crate::mujoco::library_name();
+        let path = mj.join("lib").join(&lib);
+        let bytes = fs::read(&path).with_context(|| format!("cannot read {}", path.display()))?;
+        entries.push((format!("binaries/linux64/{lib}"), bytes, 0o755));
+        let licences = mj.join("licenses");
+        for name in ["LICENSE", "LICENSES_THIRD_PARTY.md"] {
+            let path = licences.join(name);
+            let bytes =
+                fs::read(&path).with_context(|| format!("cannot read {}", path.display()))?;
+            entries.push((format!("documentation/mujoco/{name}"), bytes, 0o644));
+        }
+    }
     if let Some(res) = spec.resources {
         let dir = root.join(res);
         collect_dir(&dir, &dir, &mut entries)?;

@@ -1,6 +1,8 @@
 //! `cargo xtask`: the project's build chores, in Rust so they need nothing but cargo.
 //!
 //! - `cargo xtask fmus`  builds every FMU in release mode and packages `target/fmu/<Model>.fmu`;
+//! - `cargo xtask mujoco` unpacks libmujoco (PyPI's `mujoco` wheel) into `target/mujoco`, which
+//!   the 3D plant links against; every task that builds runs it first;
 //! - `cargo xtask venv`  creates `target/venv`, the Python environment with FMPy and Pinocchio
 //!   that the tests use as external oracles;
 //! - `cargo xtask test`  the whole test suite (venv, headless Chromium for the report's
@@ -13,6 +15,7 @@
 mod bridge;
 mod browser;
 mod fmus;
+mod mujoco;
 mod run;
 mod venv;
 
@@ -21,10 +24,12 @@ use std::process::{Command, ExitCode};
 
 use anyhow::{bail, Context, Result};
 
-const USAGE: &str = "usage: cargo xtask <fmus|venv|test|run|bridge|help>
+const USAGE: &str = "usage: cargo xtask <fmus|venv|mujoco|test|run|bridge|help>
 
   fmus   build every FMU (release) and package target/fmu/<Model>.fmu
   venv   create target/venv with the Python packages in tests/python/requirements.txt
+  mujoco unpack libmujoco and its headers from PyPI's mujoco wheel into target/mujoco
+         (every other task does this first; a plain cargo build needs it once)
   test   run the whole test suite (what CI runs)
   run    build everything and run the main job
   bridge Case I through A1Bridge.fmu and a1-emulator over loopback in real time
@@ -35,6 +40,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("fmus") => fmus::package_all(&workspace_root()).map(|_| ()),
         Some("venv") => venv::ensure(&workspace_root()).map(|_| ()),
+        Some("mujoco") => mujoco::ensure(&workspace_root()).map(|_| ()),
         Some("test") => run::test(&workspace_root()),
         Some("run") => run::main_job(&workspace_root(), &args[1..]),
         Some("bridge") => bridge::bridge(&workspace_root(), &args[1..]),

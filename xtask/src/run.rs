@@ -6,11 +6,12 @@ use std::process::Command;
 use anyhow::{bail, Result};
 
 use crate::fmus::{package_all, target_dir};
-use crate::{browser, cargo, run_cmd, venv};
+use crate::{browser, cargo, mujoco, run_cmd, venv};
 
 /// `cargo xtask test`: everything CI checks, in one command.
 pub fn test(root: &Path) -> Result<()> {
-    // Style first: it is the cheapest failure.
+    // Style first: it is the cheapest failure. MuJoCo before anything compiles the 3D plant.
+    mujoco::ensure(root)?;
     run_cmd(cargo().current_dir(root).args(["fmt", "--all", "--check"]))?;
     run_cmd(suite_cargo().current_dir(root).args([
         "clippy",
