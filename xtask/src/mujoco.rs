@@ -55,7 +55,7 @@ pub fn ensure(root: &Path) -> Result<PathBuf> {
     }
     fs::create_dir_all(&download)
         .with_context(|| format!("cannot create {}", download.display()))?;
-    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    let python = pip_python(&base)?;
     println!("xtask: fetching MuJoCo {VERSION} (PyPI wheel) into {}", base.display());
     run_cmd(
         Command::new(&python)
@@ -89,6 +89,30 @@ pub fn ensure(root: &Path) -> Result<PathBuf> {
     fs::remove_dir_all(&download).ok();
     fs::write(&stamp, VERSION).with_context(|| format!("cannot write {}", stamp.display()))?;
     Ok(lib)
+}
+
+/// A Python whose `-m pip` works: the host's (`$PYTHON` or `python3`) if it has pip, else a
+/// small venv of its own under `target/mujoco/` (Debian's python3 ships pip only in the venv
+/// module's ensurepip, not system-wide).
+fn pip_python(base: &Path) -> Result<PathBuf> {
+    let host = PathBuf::from(std::env::var("PYTHON").unwrap_or_else(|_| "python3".into()));
+    let has_pip = |python: &Path| {
+        Command::new(python)
+            .args(["-m", "pip", "--version"])
+            .output()
+            .is_ok_and(|o| o.status.success())
+    };
+    if has_pip(&host) {
+        return Ok(host);
+    }
+    let venv = base.join("pip-venv");
+    let python = venv.join("bin").join("python");
+    if !has_pip(&python) {
+        run_cmd(Command::new(&host).args(["-m", "venv"]).arg(&venv)).context(
+            "creating a venv for pip (is python3 with the venv module installed?)",
+        )?;
+    }
+    Ok(python)
 }
 
 /// Copies the library, the headers and the licences out of the wheel (a zip archive).
