@@ -601,7 +601,6 @@ impl Scheduler {
         stone: usize,
         guess_m: f64,
     ) -> Result<Segment, ScheduleError> {
-        let low = low || (std::env::var("START_LOW").is_ok() && self.low_friction.is_some());
         let (playback, origin_m, clamped) =
             self.place(low, GaitKind::Start, front_m, Some(stone + 1), guess_m)?;
         Ok(Segment {
@@ -672,7 +671,6 @@ impl Scheduler {
                 s.hold = true;
                 return Ok(s);
             }
-            let low = low || (std::env::var("START_LOW").is_ok() && self.low_friction.is_some());
             let (playback, origin_m, clamped) = self.place(
                 low,
                 GaitKind::Start,
