@@ -311,15 +311,25 @@ fn resolve_signals(
             ));
         };
         let first = observed.len() + vars.len();
+        let mut found = Vec::with_capacity(group.variables.len());
         for name in &group.variables {
-            let v = bound.variable(c, name).ok_or_else(|| {
-                format!(
-                    "evaluation skipped: {} has no variable {name:?}",
-                    bound.components[c].name
-                )
-            })?;
-            vars.push((c, v));
+            match bound.variable(c, name) {
+                Some(v) => found.push((c, v)),
+                // An optional group is all or nothing: a component without one of its
+                // variables is not the kind of component it is for.
+                None if group.optional => break,
+                None => {
+                    return Err(format!(
+                        "evaluation skipped: {} has no variable {name:?}",
+                        bound.components[c].name
+                    ))
+                }
+            }
         }
+        if found.len() < group.variables.len() {
+            continue;
+        }
+        vars.extend(found);
         groups.push((g, c, first, group.variables.len()));
     }
     observed.extend(vars);
@@ -851,4 +861,89 @@ pub fn execute(
         warnings,
         terminated_by,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::task::SignalGroup;
+
+    /// An evaluator that only asks.
+    struct Asks(Vec<SignalGroup>);
+
+    impl Evaluator for Asks {
+        fn signals(&self) -> Vec<SignalGroup> {
+            self.0.clone()
+        }
+        fn sample(&mut self, _: usize, _: f64, _: &[f64]) {}
+        fn finish(self: Box<Self>, _: f64, _: f64) -> Report {
+            Report {
+                success: true,
+                text: String::new(),
+                json: String::new(),
+                detail: Box::new(()),
+            }
+        }
+    }
+
+    /// One component `C` with outputs `a` and `b`, bound without its FMU file.
+    fn bound() -> Bound {
+        let dir = tempfile::tempdir().unwrap();
+        let sys = dir.path().join("sys");
+        fs::create_dir(&sys).unwrap();
+        fs::write(
+            sys.join("SystemStructure.ssd"),
+            r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription name="t" version="1.0"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription">
+  <ssd:System name="t"><ssd:Elements><ssd:Component name="C" source="c.fmu"/></ssd:Elements></ssd:System>
+</ssd:SystemStructureDescription>"#,
+        )
+        .unwrap();
+        let loaded = load(&sys, &Overrides::default(), &[]).unwrap();
+        let md = model_description::parse(
+            r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="c" guid="{g}">
+  <CoSimulation modelIdentifier="c"/>
+  <DefaultExperiment stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="a" valueReference="0" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="b" valueReference="1" causality="output"><Real/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="1"/><Unknown index="2"/></Outputs></ModelStructure>
+</fmiModelDescription>"#,
+        )
+        .unwrap();
+        let (bound, problems) = bind::bind(&loaded.spec, &[Some(&md)]);
+        bound.unwrap_or_else(|| panic!("{:?}", problems.errors))
+    }
+
+    fn group(variables: &[&str], optional: bool) -> SignalGroup {
+        SignalGroup {
+            component: "C".into(),
+            variables: variables.iter().map(|v| v.to_string()).collect(),
+            optional,
+        }
+    }
+
+    #[test]
+    fn an_optional_group_missing_a_variable_is_skipped_and_a_required_one_is_not() {
+        let b = bound();
+        let mut observed = Vec::new();
+        let asks = Asks(vec![
+            group(&["a", "no_such"], true),
+            group(&["b", "a"], false),
+            group(&["b"], true),
+        ]);
+        let r = resolve_signals(&asks, &b, &mut observed).unwrap();
+        // Group 0 is left out whole: nothing of it is observed, the others keep their places.
+        assert_eq!(r.groups, vec![(1, 0, 0, 2), (2, 0, 2, 1)]);
+        let names: Vec<&str> = observed.iter().map(|(_, v)| v.name.as_str()).collect();
+        assert_eq!(names, ["b", "a", "b"]);
+
+        let mut observed = Vec::new();
+        let asks = Asks(vec![group(&["a", "no_such"], false)]);
+        let e = resolve_signals(&asks, &b, &mut observed).err().unwrap();
+        assert!(e.contains("C has no variable \"no_such\""), "{e}");
+    }
 }

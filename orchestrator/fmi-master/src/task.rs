@@ -150,7 +150,9 @@ pub struct SignalGroup {
     pub component: String,
     /// Its variables, in the order [`Evaluator::sample`] receives them.
     pub variables: Vec<String>,
-    /// When the system has no such component, skip this group (instead of the evaluation).
+    /// When the system has no such component, or the component lacks any of these
+    /// variables, skip this group (instead of the evaluation): the evaluator then gets no
+    /// samples of it, which is how it learns what kind of component it has.
     pub optional: bool,
 }
 
