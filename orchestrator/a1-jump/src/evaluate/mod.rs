@@ -1,50 +1,64 @@
 //! Judging a jumping run: did the robot land on every stone, and how well.
 //!
-//! The evaluator is fed the plant's signals at every plant tick ([`PlantSample`]) and the
-//! MPC's at every MPC tick ([`MpcSample`]), and produces a [`Summary`] (summary.json and a
-//! few sentences). Rules:
+//! The evaluator is fed the plant's signals at every plant tick ([`PlantSample`], or
+//! [`PlantSample3D`] from a 3D plant) and the MPC's at every MPC tick ([`MpcSample`]), and
+//! produces a [`Summary`] (summary.json and a few sentences). A planar run has two feet,
+//! front and rear (A1Plant's sagittal legs); a 3D run has four, FR, FL (the front pair) and
+//! RR, RL (the rear pair), each judged on its own. Rules:
 //!
 //! - the robot starts on stone 0; a foot's touchdown (contact rising edge) on stone `s`
-//!   counts as a landing on `s` when `s` is the next stone; when both feet have landed on
+//!   counts as a landing on `s` when `s` is the next stone; when every foot has landed on
 //!   it, the stone is landed;
 //! - a touchdown with stone index -1 (ground, a side face, the gap) or on a stone other than
 //!   the current or the next one is a failure ("missed stone"), and so is a foot coming back
-//!   down on the current stone after a flight (both feet off the ground for at least
+//!   down on the current stone after a flight (every foot off the ground for at least
 //!   [`MIN_FLIGHT`]: a jump too short, the paper's Fig. 10b); a touchdown on the current
 //!   stone without a flight is a re-touch (contact chatter, a foot repositioned);
+//! - 3D only: a touchdown whose foot centre is beyond a stone's side (|y| > stone_width / 2,
+//!   the stones being centred on y = 0) while its x is within a stone's x extent is a
+//!   failure "off stone k sideways" ([`FailureKind::OffStoneSideways`]), wherever in the
+//!   run it happens (a landing, a re-touch, a step off the last stone);
 //! - every foot's first touchdown after a flight is recorded with its error to its target
 //!   on the next stone ([`Touchdown`]), also when it missed;
 //! - once every stone is landed there is no next target: a foot coming down after a flight,
 //!   or on another stone, is a hop after the last stone (a failure), with no landing error;
-//! - a collision flag or the fallen flag ends the run as a failure at its first sample;
-//! - success: every stone landed by both feet, no collision, no fall, and at the end both
-//!   feet in contact on the last stone with |v| < [`STILL_SPEED`] and |pitch rate| <
-//!   [`STILL_PITCH_RATE`];
+//! - a collision flag (non-foot contact) or the fallen flag ends the run as a failure at its
+//!   first sample;
+//! - success: every stone landed by every foot, no collision, no fall, and at the end every
+//!   foot in contact on the last stone with |v| < [`STILL_SPEED`] and each angular rate
+//!   (pitch; in 3D also roll and yaw) below [`STILL_PITCH_RATE`];
 //! - the landing error of jump `j` is a foot's x at its touchdown on stone `j` minus its
-//!   target (the course's `front_target(j)`, and `foot_spacing` behind it for the rear);
+//!   target (the course's `front_target(j)`, and `foot_spacing` behind it for the rear); in
+//!   3D a [`Landing`]'s front and rear errors are each pair's mean, its feet are in
+//!   [`Landing::feet`];
 //! - blocks split stones for the plant ([`Course::plant_stones`]); the plant's stone
 //!   indices are mapped back to the course's;
 //! - |Fx/Fz| is taken over MPC ticks where Fz > [`MIN_FZ`] (a foot without load has no
 //!   friction ratio).
 
+mod describe;
 pub mod signals;
+mod three_d;
 
 use serde::Serialize;
 
-use crate::course::Course;
+use crate::course::{Course, Stone};
 use fmi_master::Spread;
+
+pub use three_d::{Foot3D, Motion3D, PlantSample3D, FEET_3D};
 
 /// Trunk speed below which the robot counts as standing still (m/s).
 pub const STILL_SPEED: f64 = 0.05;
-/// Pitch rate below which the robot counts as standing still (rad/s).
+/// Angular rate below which the robot counts as standing still (rad/s): the pitch rate, and
+/// in 3D the roll and yaw rates too.
 pub const STILL_PITCH_RATE: f64 = 0.2;
 /// Normal force above which a foot's friction ratio is counted (N).
 pub const MIN_FZ: f64 = 1.0;
-/// Time with both feet off the ground that makes a flight (s): longer than contact chatter
+/// Time with every foot off the ground that makes a flight (s): longer than contact chatter
 /// at lift-off (a few ms), far shorter than a jump's flight (0.3 s).
 pub const MIN_FLIGHT: f64 = 0.03;
 
-/// The plant's signals at one of its ticks (per foot: `[front, rear]`).
+/// The planar plant's signals at one of its ticks (per foot: `[front, rear]`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlantSample {
     /// Simulated time (s).
@@ -82,12 +96,14 @@ pub struct MpcSample {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FailureKind {
-    /// A knee, hip or the trunk touched the terrain.
+    /// A knee, hip or the trunk touched the terrain (in 3D: any non-foot contact).
     Collision,
     /// The plant's fall flag.
     Fell,
     /// A foot touched down in a gap, on the floor or a stone's side.
     OffTheStones,
+    /// 3D: a foot came down beyond a stone's side (|y| > stone_width / 2).
+    OffStoneSideways,
     /// A foot came back down on the stone it jumped from (a jump too short).
     CameBackDown,
     /// A foot landed on a stone other than the next one.
@@ -102,10 +118,11 @@ pub enum FailureKind {
 
 impl FailureKind {
     /// Every kind, in the order reports list them.
-    pub const ALL: [FailureKind; 8] = [
+    pub const ALL: [FailureKind; 9] = [
         FailureKind::Collision,
         FailureKind::Fell,
         FailureKind::OffTheStones,
+        FailureKind::OffStoneSideways,
         FailureKind::CameBackDown,
         FailureKind::WrongStone,
         FailureKind::Unfinished,
@@ -119,6 +136,7 @@ impl FailureKind {
             FailureKind::Collision => "collision",
             FailureKind::Fell => "fell",
             FailureKind::OffTheStones => "off_the_stones",
+            FailureKind::OffStoneSideways => "off_stone_sideways",
             FailureKind::CameBackDown => "came_back_down",
             FailureKind::WrongStone => "wrong_stone",
             FailureKind::Unfinished => "unfinished",
@@ -139,17 +157,33 @@ pub struct Failure {
     pub time_s: f64,
 }
 
-/// A stone landed by both feet.
+/// A stone landed by every foot.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Landing {
     /// The course stone.
     pub stone: usize,
-    /// Time of the front foot's touchdown.
+    /// Time of the front foot's touchdown (3D: the front pair's first).
     pub time_s: f64,
-    /// Front foot x at touchdown minus its target (m).
+    /// Front foot x at touchdown minus its target (m); 3D: the front pair's mean.
     pub front_error_m: f64,
-    /// Rear foot x at touchdown minus its target (m).
+    /// Rear foot x at touchdown minus its target (m); 3D: the rear pair's mean.
     pub rear_error_m: f64,
+    /// 3D only: each foot's touchdown on the stone, FR, FL, RR, RL.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feet: Option<Vec<FootLanding>>,
+}
+
+/// One foot's touchdown on a landed stone (3D).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FootLanding {
+    /// `"FR"`, `"FL"`, `"RR"` or `"RL"`.
+    pub foot: &'static str,
+    /// Simulated time (s).
+    pub time_s: f64,
+    /// Its x minus its target (m).
+    pub x_error_m: f64,
+    /// Its y in the world (m); the stones are centred on y = 0.
+    pub y_m: f64,
 }
 
 /// A foot's first touchdown after a flight, wherever it came down.
@@ -157,7 +191,7 @@ pub struct Landing {
 pub struct Touchdown {
     /// The jump (= the stone it should land on).
     pub jump: usize,
-    /// `"front"` or `"rear"`.
+    /// `"front"` or `"rear"`; 3D: `"FR"`, `"FL"`, `"RR"` or `"RL"`.
     pub foot: &'static str,
     /// Simulated time (s).
     pub time_s: f64,
@@ -165,6 +199,12 @@ pub struct Touchdown {
     pub stone: i32,
     /// Its x minus its target on stone `jump` (m).
     pub error_m: f64,
+    /// 3D only: its x in the world (m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub x_m: Option<f64>,
+    /// 3D only: its y in the world (m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub y_m: Option<f64>,
 }
 
 /// The verdict on a jumping run (summary.json).
@@ -174,7 +214,7 @@ pub struct Summary {
     pub success: bool,
     /// Landing stones of the course.
     pub stones_total: usize,
-    /// Stones landed by both feet, in order.
+    /// Stones landed by every foot, in order.
     pub stones_landed: usize,
     /// The first failure, if any.
     pub failure: Option<Failure>,
@@ -188,7 +228,7 @@ pub struct Summary {
     pub max_abs_fx_over_fz: Option<f64>,
     /// The MPC's solve times (wall clock, ms).
     pub mpc_solve_time_ms: Option<Spread>,
-    /// Both feet on the last stone, at rest, at the end.
+    /// Every foot on the last stone, at rest, at the end.
     pub standing_still_at_end: bool,
     /// Simulated time of the run (s).
     pub simulated_time_s: f64,
@@ -196,29 +236,55 @@ pub struct Summary {
     pub wall_time_s: f64,
     /// Simulated over wall time.
     pub real_time_factor: f64,
+    /// 3D runs only: lateral drift, yaw, roll, non-foot contact.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub three_d: Option<Motion3D>,
+}
+
+/// One plant tick as the rules see it: the first `feet` entries of the per-foot arrays
+/// are used (2 planar, 4 in 3D), stones already mapped to the course's.
+#[derive(Clone, Copy, Debug)]
+struct Tick {
+    time: f64,
+    feet: usize,
+    contact: [bool; 4],
+    x: [f64; 4],
+    /// 3D only.
+    y: Option<[f64; 4]>,
+    stone: [i32; 4],
+    collision: bool,
+    fallen: bool,
+    /// |v| of the trunk (m/s).
+    speed: f64,
+    /// Largest |angular rate| of the trunk (rad/s).
+    rate: f64,
 }
 
 /// The rules of the module docs, applied sample by sample.
 pub struct Evaluator {
     course: Course,
+    /// The course's stones, for the x extent a sideways foot is beside.
+    stones: Vec<Stone>,
     /// Course stone of each plant stone (blocks split stones for the plant).
     course_stone: Vec<usize>,
     current: usize,
     /// Which feet have landed on the next stone.
-    landed: [bool; 2],
-    /// Since when both feet are off the ground.
+    landed: [bool; 4],
+    /// Since when every foot is off the ground.
     air_since: Option<f64>,
     /// A flight happened since the last landed stone.
     flown: bool,
-    /// Time and error of each foot's landing on the next stone.
-    pending: [Option<(f64, f64)>; 2],
-    previous: Option<PlantSample>,
+    /// Time, x error and y of each foot's landing on the next stone.
+    pending: [Option<(f64, f64, f64)>; 4],
+    previous: Option<Tick>,
     failure: Option<Failure>,
     landings: Vec<Landing>,
     touchdowns: Vec<Touchdown>,
     max_torque: [f64; 4],
     max_ratio: Option<f64>,
     solve_times: Vec<f64>,
+    /// 3D runs: the stone half-width (m) and the run's lateral statistics.
+    motion: Option<three_d::MotionStats>,
 }
 
 impl Evaluator {
@@ -226,12 +292,13 @@ impl Evaluator {
     pub fn new(course: &Course) -> Evaluator {
         Evaluator {
             course: course.clone(),
+            stones: course.stones(),
             course_stone: course.plant_stones().1,
             current: 0,
-            landed: [false; 2],
+            landed: [false; 4],
             air_since: None,
             flown: false,
-            pending: [None, None],
+            pending: [None; 4],
             previous: None,
             failure: None,
             landings: Vec::new(),
@@ -239,6 +306,7 @@ impl Evaluator {
             max_torque: [0.0; 4],
             max_ratio: None,
             solve_times: Vec::new(),
+            motion: None,
         }
     }
 
@@ -260,51 +328,140 @@ impl Evaluator {
             .map_or(-1, |&c| c as i32)
     }
 
-    /// One plant tick.
-    pub fn plant(&mut self, s: &PlantSample) {
-        let s = &PlantSample {
-            stone: s.stone.map(|p| self.course_stone(p)),
-            ..*s
-        };
-        for (m, t) in self.max_torque.iter_mut().zip(s.torque) {
+    fn track_torque(&mut self, torque: [f64; 4]) {
+        for (m, t) in self.max_torque.iter_mut().zip(torque) {
             if t.abs() > *m || t.is_nan() {
                 *m = t.abs();
             }
         }
+    }
+
+    /// One plant tick of a planar plant. A run is planar or 3D: its first sample decides.
+    pub fn plant(&mut self, s: &PlantSample) {
+        if self.previous.is_some_and(|p| p.feet != 2) {
+            return;
+        }
+        self.track_torque(s.torque);
+        let stone = s.stone.map(|p| self.course_stone(p));
+        self.judge(Tick {
+            time: s.time,
+            feet: 2,
+            contact: [s.contact[0], s.contact[1], false, false],
+            x: [s.foot_x[0], s.foot_x[1], f64::NAN, f64::NAN],
+            y: None,
+            stone: [stone[0], stone[1], -1, -1],
+            collision: s.collision,
+            fallen: s.fallen,
+            speed: s.base_v[0].hypot(s.base_v[1]),
+            rate: s.pitch_rate.abs(),
+        });
+    }
+
+    /// One plant tick of a 3D plant (four feet judged on their own; see the module docs).
+    pub fn plant_3d(&mut self, s: &PlantSample3D) {
+        if self.previous.is_some_and(|p| p.feet != 4) {
+            return;
+        }
+        let p = &s.planar;
+        self.track_torque(p.torque);
+        self.motion
+            .get_or_insert_with(|| three_d::MotionStats::new(s.stone_width))
+            .add(s);
+        let [vx, vz] = p.base_v;
+        self.judge(Tick {
+            time: p.time,
+            feet: 4,
+            contact: s.feet.map(|f| f.contact),
+            x: s.feet.map(|f| f.x),
+            y: Some(s.feet.map(|f| f.y)),
+            stone: s.feet.map(|f| self.course_stone(f.stone)),
+            collision: p.collision,
+            fallen: p.fallen,
+            speed: (vx * vx + s.base_vy * s.base_vy + vz * vz).sqrt(),
+            rate: three_d::largest_abs([p.pitch_rate, s.roll_rate, s.yaw_rate]),
+        });
+    }
+
+    /// The foot's name in reasons and touchdowns.
+    fn foot_name(feet: usize, foot: usize) -> &'static str {
+        if feet == 4 {
+            FEET_3D[foot]
+        } else {
+            signals::FEET[foot]
+        }
+    }
+
+    /// The foot's pair: 0 front, 1 rear.
+    fn pair(feet: usize, foot: usize) -> usize {
+        if feet == 4 {
+            foot / 2
+        } else {
+            foot
+        }
+    }
+
+    /// 3D: the reason a touchdown of `foot` is off a stone sideways, if it is: beyond the
+    /// stones' half-width while within a stone's x extent (beyond it as well, the foot
+    /// missed in x, which the planar rules name).
+    fn off_sideways(&self, s: &Tick, foot: usize) -> Option<String> {
+        let y = s.y?[foot];
+        let half = self.motion.as_ref()?.half_width_m();
+        // A NaN y is no evidence of a foot off the side.
+        (y.abs() > half).then_some(())?;
+        let x = s.x[foot];
+        let k = self
+            .stones
+            .iter()
+            .position(|st| x >= st.x_start_m && x <= st.x_end_m())?;
+        Some(format!(
+            "{} foot off stone {k} sideways (y = {y:.3} m, stone half-width {half:.3} m)",
+            Self::foot_name(s.feet, foot)
+        ))
+    }
+
+    fn judge(&mut self, s: Tick) {
+        let n = s.feet;
         if s.collision {
-            self.fail(
-                s.time,
-                FailureKind::Collision,
-                "collision: a knee, hip or the trunk touched the terrain".into(),
-            );
+            let reason = if n == 4 {
+                "non-foot contact: the trunk, a hip, thigh or calf touched the terrain"
+            } else {
+                "collision: a knee, hip or the trunk touched the terrain"
+            };
+            self.fail(s.time, FailureKind::Collision, reason.into());
         }
         if s.fallen {
             self.fail(s.time, FailureKind::Fell, "the robot fell".into());
         }
         let last = self.course.jumps();
-        let previous = self.previous.replace(*s);
+        let previous = self.previous.replace(s);
         let Some(prev) = previous else {
             return;
         };
         // After a failure only the touchdowns of the jump in flight are still recorded (a
-        // missed jump's other foot).
+        // missed jump's other feet).
         if self.failure.is_some() && !self.flown {
             return;
         }
-        if s.contact == [false, false] {
+        if s.contact[..n].iter().all(|c| !c) {
             let since = *self.air_since.get_or_insert(s.time);
             self.flown |= s.time - since >= MIN_FLIGHT;
         } else {
             self.air_since = None;
         }
-        for foot in 0..2 {
+        for foot in 0..n {
             if !s.contact[foot] || prev.contact[foot] {
                 continue;
             }
             let stone = s.stone[foot];
-            let name = signals::FEET[foot];
+            let name = Self::foot_name(n, foot);
             let next = self.current + 1;
             if next > last {
+                if self.failure.is_none() {
+                    if let Some(reason) = self.off_sideways(&s, foot) {
+                        self.fail(s.time, FailureKind::OffStoneSideways, reason);
+                        continue;
+                    }
+                }
                 // Every stone is landed: there is no next target, so no landing error; a
                 // flight now is a hop on (or off) the last stone, not a missed stone.
                 if self.failure.is_none() && (self.flown || stone != self.current as i32) {
@@ -325,12 +482,13 @@ impl Evaluator {
                 continue;
             }
             let target = self.course.front_target(next).unwrap_or(f64::NAN)
-                - if foot == 0 {
+                - if Self::pair(n, foot) == 0 {
                     0.0
                 } else {
                     self.course.foot_spacing
                 };
-            let error = s.foot_x[foot] - target;
+            let error = s.x[foot] - target;
+            let y = s.y.map(|y| y[foot]);
             let landing = self.flown && !self.landed[foot];
             if landing {
                 self.touchdowns.push(Touchdown {
@@ -339,11 +497,18 @@ impl Evaluator {
                     time_s: s.time,
                     stone,
                     error_m: error,
+                    x_m: y.map(|_| s.x[foot]),
+                    y_m: y,
                 });
             }
             if self.failure.is_some() {
                 self.landed[foot] = true;
                 continue;
+            }
+            if let Some(reason) = self.off_sideways(&s, foot) {
+                self.landed[foot] |= landing;
+                self.fail(s.time, FailureKind::OffStoneSideways, reason);
+                return;
             }
             if stone < 0 {
                 self.fail(
@@ -378,22 +543,56 @@ impl Evaluator {
                 return;
             }
             self.landed[foot] = true;
-            self.pending[foot] = Some((s.time, error));
+            self.pending[foot] = Some((s.time, error, y.unwrap_or(f64::NAN)));
         }
-        if self.failure.is_none() && self.landed == [true, true] {
-            let stone = self.current + 1;
-            let [front, rear] = std::mem::take(&mut self.pending);
-            let (time, front_error) = front.unwrap_or((s.time, f64::NAN));
-            self.landings.push(Landing {
-                stone,
-                time_s: time,
-                front_error_m: front_error,
-                rear_error_m: rear.map_or(f64::NAN, |(_, e)| e),
-            });
-            self.current = stone;
-            self.landed = [false, false];
-            self.flown = false;
+        if self.failure.is_none() && self.landed[..n].iter().all(|l| *l) {
+            self.land(&s);
         }
+    }
+
+    /// Every foot is on the next stone: record the landing and make it the current stone.
+    fn land(&mut self, s: &Tick) {
+        let n = s.feet;
+        let stone = self.current + 1;
+        let pending = std::mem::take(&mut self.pending);
+        // A pair's feet: planar, one foot each, whose values are taken as they are.
+        let pair = |p: usize| -> Vec<(f64, f64, f64)> {
+            (0..n)
+                .filter(|&f| Self::pair(n, f) == p)
+                .map(|f| pending[f].unwrap_or((s.time, f64::NAN, f64::NAN)))
+                .collect()
+        };
+        let mean = |v: &[(f64, f64, f64)]| match v {
+            [] => f64::NAN,
+            [one] => one.1,
+            [first, rest @ ..] => rest.iter().fold(first.1, |a, b| a + b.1) / v.len() as f64,
+        };
+        let (front, rear) = (pair(0), pair(1));
+        let time = front.iter().map(|f| f.0).fold(f64::INFINITY, f64::min);
+        let feet = (n == 4).then(|| {
+            (0..n)
+                .map(|f| {
+                    let (time_s, x_error_m, y_m) =
+                        pending[f].unwrap_or((s.time, f64::NAN, f64::NAN));
+                    FootLanding {
+                        foot: FEET_3D[f],
+                        time_s,
+                        x_error_m,
+                        y_m,
+                    }
+                })
+                .collect()
+        });
+        self.landings.push(Landing {
+            stone,
+            time_s: time,
+            front_error_m: mean(&front),
+            rear_error_m: mean(&rear),
+            feet,
+        });
+        self.current = stone;
+        self.landed = [false; 4];
+        self.flown = false;
     }
 
     /// One MPC tick.
@@ -413,10 +612,11 @@ impl Evaluator {
     pub fn finish(mut self, simulated_time_s: f64, wall_time_s: f64) -> Summary {
         let total = self.course.jumps();
         let still = self.previous.is_some_and(|s| {
-            s.contact == [true, true]
-                && s.stone == [total as i32, total as i32]
-                && s.base_v[0].hypot(s.base_v[1]) < STILL_SPEED
-                && s.pitch_rate.abs() < STILL_PITCH_RATE
+            let n = s.feet;
+            s.contact[..n].iter().all(|c| *c)
+                && s.stone[..n].iter().all(|&st| st == total as i32)
+                && s.speed < STILL_SPEED
+                && s.rate < STILL_PITCH_RATE
         });
         let end = self.previous.map_or(simulated_time_s, |s| s.time);
         if self.failure.is_none() {
@@ -434,6 +634,7 @@ impl Evaluator {
                 );
             }
         }
+        let three_d = self.motion.map(|m| m.finish(&self.touchdowns));
         Summary {
             success: self.failure.is_none(),
             stones_total: total,
@@ -452,379 +653,12 @@ impl Evaluator {
             } else {
                 f64::INFINITY
             },
+            three_d,
         }
-    }
-}
-
-impl Summary {
-    /// The summary in a few sentences.
-    pub fn describe(&self) -> String {
-        let mut s = String::new();
-        if self.success {
-            s.push_str(&format!(
-                "Success: the robot landed on all {} stones with both feet, with no collision \
-                 and no fall, and stands still on the last stone.\n",
-                self.stones_total
-            ));
-        } else if let Some(f) = &self.failure {
-            s.push_str(&format!(
-                "Failure at t = {:.3} s: {}. Stones landed: {} of {}.\n",
-                f.time_s, f.reason, self.stones_landed, self.stones_total
-            ));
-        }
-        if !self.landings.is_empty() {
-            let errs: Vec<String> = self
-                .landings
-                .iter()
-                .map(|l| format!("{:+.3}", l.front_error_m))
-                .collect();
-            s.push_str(&format!(
-                "Front-foot landing error per jump (m): {}.\n",
-                errs.join(", ")
-            ));
-            let errs: Vec<String> = self
-                .landings
-                .iter()
-                .map(|l| format!("{:+.3}", l.rear_error_m))
-                .collect();
-            s.push_str(&format!(
-                "Rear-foot landing error per jump (m): {}.\n",
-                errs.join(", ")
-            ));
-        }
-        // Where the feet of an unfinished jump came down.
-        let unfinished: Vec<String> = self
-            .touchdowns
-            .iter()
-            .filter(|t| t.jump > self.stones_landed)
-            .map(|t| {
-                let on = if t.stone < 0 {
-                    "off the stones".to_string()
-                } else {
-                    format!("on stone {}", t.stone)
-                };
-                format!(
-                    "{} foot {on} at t = {:.3} s, {:+.3} m from its target on stone {}",
-                    t.foot, t.time_s, t.error_m, t.jump
-                )
-            })
-            .collect();
-        if !unfinished.is_empty() {
-            s.push_str(&format!(
-                "Touchdowns of the unfinished jump: {}.\n",
-                unfinished.join("; ")
-            ));
-        }
-        s.push_str(&format!(
-            "Max |torque| per motor (N m): front hip {:.1}, front knee {:.1}, rear hip {:.1}, \
-             rear knee {:.1}.\n",
-            self.max_abs_torque_n_m[0],
-            self.max_abs_torque_n_m[1],
-            self.max_abs_torque_n_m[2],
-            self.max_abs_torque_n_m[3]
-        ));
-        if let Some(r) = self.max_abs_fx_over_fz {
-            s.push_str(&format!("Max |Fx/Fz| of the MPC forces: {r:.3}.\n"));
-        }
-        if let Some(t) = &self.mpc_solve_time_ms {
-            s.push_str(&format!(
-                "MPC solve time: median {:.3} ms, p99 {:.3} ms, max {:.3} ms.\n",
-                t.median, t.p99, t.max
-            ));
-        }
-        s.push_str(&format!(
-            "Simulated {:.3} s in {:.3} s of wall time ({:.1}x real time).\n",
-            self.simulated_time_s, self.wall_time_s, self.real_time_factor
-        ));
-        s
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::course;
-
-    fn course(jumps: usize) -> Course {
-        Course {
-            distances: vec![0.7; jumps],
-            heights: vec![],
-            stone_length: course::STONE_LENGTH,
-            first_stone_length: 1.0,
-            last_stone_length: 1.0,
-            foot_spacing: course::FOOT_SPACING,
-            blocks: vec![],
-        }
-    }
-
-    /// A synthetic log: standing on stone 0, then each jump: flight, front lands
-    /// (with `errors[j]`), rear lands; then standing still.
-    fn log(c: &Course, errors: &[f64]) -> Vec<PlantSample> {
-        let mut out = Vec::new();
-        let mut t = 0.0;
-        let mut push = |s: PlantSample| {
-            out.push(PlantSample { time: t, ..s });
-            t += 0.001;
-        };
-        let stand = |stone: usize| PlantSample {
-            contact: [true, true],
-            stone: [stone as i32; 2],
-            foot_x: [
-                c.front_target(stone).unwrap(),
-                c.front_target(stone).unwrap() - c.foot_spacing,
-            ],
-            torque: [5.0, -10.0, 5.0, -10.0],
-            ..PlantSample::default()
-        };
-        push(stand(0));
-        for (j, e) in errors.iter().enumerate() {
-            let stone = j + 1;
-            let mut flight = stand(j);
-            flight.contact = [false, false];
-            flight.stone = [-1, -1];
-            flight.base_v = [1.5, 0.5];
-            flight.torque[1] = -30.0;
-            // 50 ms of flight.
-            for _ in 0..50 {
-                push(flight);
-            }
-            let mut front = flight;
-            front.contact = [true, false];
-            front.stone = [stone as i32, -1];
-            front.foot_x[0] = c.front_target(stone).unwrap() + e;
-            push(front);
-            let mut both = stand(stone);
-            both.foot_x[0] = front.foot_x[0];
-            both.foot_x[1] -= 0.5 * e;
-            push(both);
-        }
-        push(stand(errors.len()));
-        out
-    }
-
-    fn run(c: &Course, samples: &[PlantSample]) -> Summary {
-        let mut e = Evaluator::new(c);
-        for s in samples {
-            e.plant(s);
-        }
-        e.mpc(&MpcSample {
-            time: 0.0,
-            force: [[10.0, 100.0], [-30.0, 60.0]],
-            solve_time_ms: 0.2,
-        });
-        // A foot without load does not count towards the friction ratio.
-        e.mpc(&MpcSample {
-            time: 1.0 / 30.0,
-            force: [[5.0, 0.5], [0.0, 50.0]],
-            solve_time_ms: 0.4,
-        });
-        e.finish(1.0, 0.1)
-    }
-
-    #[test]
-    fn a_clean_run_succeeds_with_its_landing_errors() {
-        let c = course(3);
-        let s = run(&c, &log(&c, &[0.01, -0.02, 0.005]));
-        assert!(s.success, "{s:?}");
-        assert_eq!((s.stones_landed, s.stones_total), (3, 3));
-        let errs: Vec<f64> = s.landings.iter().map(|l| l.front_error_m).collect();
-        for (a, b) in errs.iter().zip([0.01, -0.02, 0.005]) {
-            assert!((a - b).abs() < 1e-12, "{errs:?}");
-        }
-        let rear: Vec<f64> = s.landings.iter().map(|l| l.rear_error_m).collect();
-        for (a, b) in rear.iter().zip([-0.005, 0.01, -0.0025]) {
-            assert!((a - b).abs() < 1e-12, "{rear:?}");
-        }
-        // Every landing foot's touchdown, front first.
-        assert_eq!(s.touchdowns.len(), 6);
-        assert_eq!((s.touchdowns[2].jump, s.touchdowns[2].foot), (2, "front"));
-        assert_eq!(s.touchdowns[3].stone, 2);
-        assert_eq!(s.max_abs_torque_n_m, [5.0, 30.0, 5.0, 10.0]);
-        assert_eq!(s.max_abs_fx_over_fz, Some(0.5));
-        let t = s.mpc_solve_time_ms.unwrap();
-        assert_eq!((t.median, t.max), (0.2, 0.4));
-        assert!((s.real_time_factor - 10.0).abs() < 1e-12);
-        assert!(s.describe().starts_with("Success"));
-    }
-
-    #[test]
-    fn a_foot_in_the_gap_is_a_missed_stone() {
-        let c = course(3);
-        let mut samples = log(&c, &[0.0, 0.0, 0.0]);
-        // Jump 2's front touchdown is on nothing.
-        let i = samples
-            .iter()
-            .position(|s| s.contact == [true, false] && s.stone[0] == 2)
-            .unwrap();
-        samples[i].stone[0] = -1;
-        samples.truncate(i + 1);
-        let s = run(&c, &samples);
-        assert!(!s.success);
-        assert_eq!(s.stones_landed, 1);
-        let f = s.failure.unwrap();
-        assert!(f.reason.contains("missed stone 2"), "{}", f.reason);
-        assert_eq!(f.time_s, samples[i].time);
-    }
-
-    #[test]
-    fn collision_fall_and_early_end_are_failures() {
-        let c = course(2);
-        let mut samples = log(&c, &[0.0, 0.0]);
-        samples[3].collision = true;
-        let s = run(&c, &samples);
-        assert!(s.failure.unwrap().reason.starts_with("collision"));
-
-        let mut samples = log(&c, &[0.0, 0.0]);
-        let last = samples.len() - 1;
-        samples[last].fallen = true;
-        assert!(run(&c, &samples).failure.unwrap().reason.contains("fell"));
-
-        let samples = log(&c, &[0.0, 0.0]);
-        // Standing, 50 ms of flight, front, both: jump 1 ends at sample 52.
-        let s = run(&c, &samples[..54]);
-        assert!(s.failure.unwrap().reason.contains("after 1 of 2"));
-
-        // Landing everywhere but still moving at the end.
-        let mut samples = log(&c, &[0.0, 0.0]);
-        let last = samples.len() - 1;
-        samples[last].base_v = [0.3, 0.0];
-        let s = run(&c, &samples);
-        assert_eq!(s.stones_landed, 2);
-        assert!(!s.standing_still_at_end);
-        assert!(s.failure.unwrap().reason.contains("standing still"));
-    }
-
-    #[test]
-    fn a_short_jump_back_onto_the_same_stone_is_a_miss_with_both_errors() {
-        let c = course(1);
-        let mut samples = log(&c, &[-0.05]);
-        // The rear feet come back down on stone 0, 0.3 m short of their target.
-        let i = samples
-            .iter()
-            .position(|s| s.contact == [true, true] && s.stone == [1, 1])
-            .unwrap();
-        samples[i].stone[1] = 0;
-        samples[i].foot_x[1] -= 0.3;
-        samples.truncate(i + 1);
-        let s = run(&c, &samples);
-        let f = s.failure.clone().unwrap();
-        assert_eq!(f.time_s, samples[i].time);
-        assert!(
-            f.reason
-                .contains("missed stone 1: the rear foot came back down on stone 0"),
-            "{}",
-            f.reason
-        );
-        assert_eq!(s.stones_landed, 0);
-        assert_eq!(s.touchdowns.len(), 2);
-        assert!((s.touchdowns[0].error_m - -0.05).abs() < 1e-12);
-        assert!((s.touchdowns[1].error_m - (0.025 - 0.3)).abs() < 1e-12);
-        let text = s.describe();
-        assert!(text.contains("rear foot on stone 0"), "{text}");
-        // The rear feet first (the run fails there): the front feet's touchdown that follows
-        // is still recorded.
-        let mut samples = log(&c, &[-0.05]);
-        let i = samples
-            .iter()
-            .position(|s| s.contact == [true, false] && s.stone[0] == 1)
-            .unwrap();
-        samples[i].contact = [false, true];
-        samples[i].stone = [-1, 0];
-        samples[i].foot_x[1] -= 0.3;
-        samples[i + 1].stone[1] = 0;
-        let s = run(&c, &samples);
-        assert!(s
-            .failure
-            .unwrap()
-            .reason
-            .contains("rear foot came back down"));
-        let feet: Vec<_> = s.touchdowns.iter().map(|t| (t.foot, t.stone)).collect();
-        assert_eq!(feet, [("rear", 0), ("front", 1)]);
-        assert!(s.landings.is_empty());
-        assert_eq!(s.stones_landed, 0);
-        assert!((s.touchdowns[1].error_m - -0.05).abs() < 1e-12);
-        // Without a flight (a foot lifted and put back while the other stands) it is a
-        // re-touch.
-        let mut samples = log(&c, &[0.0]);
-        let mut lifted = samples[0];
-        lifted.contact = [true, false];
-        lifted.stone = [0, -1];
-        samples.insert(1, lifted);
-        for (k, s) in samples.iter_mut().enumerate() {
-            s.time = k as f64 * 0.001;
-        }
-        assert!(run(&c, &samples).success);
-    }
-
-    #[test]
-    fn block_pieces_count_as_their_stone() {
-        let mut c = course(1);
-        // A box under the front feet on stone 0: plant stones 0 (ground), 1 (box), 2 (stone 1).
-        c.blocks = vec![course::Block {
-            x: 0.1,
-            length: 0.15,
-            height: 0.05,
-        }];
-        let mut samples = log(&c, &[0.0]);
-        for s in &mut samples {
-            s.stone = s.stone.map(|p| match p {
-                0 => 1,
-                1 => 2,
-                other => other,
-            });
-        }
-        let s = run(&c, &samples);
-        assert!(s.success, "{s:?}");
-        assert_eq!(s.landings[0].stone, 1);
-    }
-
-    /// Issue 11's false report: a run that landed every stone and then hopped on the last one
-    /// was "missed stone 11 ... NaN m from its target". It is a hop, named as one, no NaN.
-    #[test]
-    fn a_hop_after_the_last_stone_is_named_without_nan() {
-        let c = course(2);
-        let mut samples = log(&c, &[0.0, 0.0]);
-        let standing = *samples.last().unwrap();
-        let mut t = standing.time;
-        let mut push = |s: PlantSample, samples: &mut Vec<PlantSample>| {
-            t += 0.001;
-            samples.push(PlantSample { time: t, ..s });
-        };
-        let mut flight = standing;
-        flight.contact = [false, false];
-        flight.stone = [-1, -1];
-        for _ in 0..50 {
-            push(flight, &mut samples);
-        }
-        push(standing, &mut samples);
-        let s = run(&c, &samples);
-        assert_eq!(s.stones_landed, 2);
-        let f = s.failure.clone().unwrap();
-        assert_eq!(f.kind, FailureKind::HopAfterLast, "{}", f.reason);
-        assert!(
-            f.reason.contains("after landing all 2 stones"),
-            "{}",
-            f.reason
-        );
-        let text = s.describe();
-        assert!(!text.contains("NaN"), "{text}");
-        assert!(s.touchdowns.iter().all(|t| t.error_m.is_finite()));
-    }
-
-    #[test]
-    fn skipping_a_stone_is_named() {
-        let c = course(3);
-        let mut samples = log(&c, &[0.0, 0.0, 0.0]);
-        let i = samples
-            .iter()
-            .position(|s| s.contact == [true, false] && s.stone[0] == 1)
-            .unwrap();
-        samples[i].stone[0] = 2;
-        let s = run(&c, &samples);
-        assert!(s
-            .failure
-            .unwrap()
-            .reason
-            .contains("landed on stone 2, expected stone 1"));
-    }
-}
+mod tests;
+#[cfg(test)]
+mod tests_3d;

@@ -32,6 +32,33 @@ pub mod plant {
     ];
 }
 
+/// A1Plant3D's outputs beyond A1Plant's (which it has too, as sagittal projections), and
+/// the parameter the sideways rule needs. Their presence is what makes a run 3D.
+pub mod plant_3d {
+    /// Per foot, FR, FL, RR, RL (`evaluate::FEET_3D`): in contact (Boolean).
+    pub const CONTACT: [&str; 4] = ["contact_FR", "contact_FL", "contact_RR", "contact_RL"];
+    /// Foot centre x in the world (Real, m).
+    pub const FOOT_X: [&str; 4] = ["foot_FR_x", "foot_FL_x", "foot_RR_x", "foot_RL_x"];
+    /// Foot centre y in the world (Real, m).
+    pub const FOOT_Y: [&str; 4] = ["foot_FR_y", "foot_FL_y", "foot_RR_y", "foot_RL_y"];
+    /// Index of the stone each foot stands on, -1 if none (Integer).
+    pub const STONE: [&str; 4] = ["stone_FR", "stone_FL", "stone_RR", "stone_RL"];
+    /// Trunk y (Real, m).
+    pub const BASE_Y: &str = "base_y";
+    /// Trunk lateral velocity (Real, m/s).
+    pub const BASE_VY: &str = "base_vy";
+    /// Trunk roll, ZYX Euler (Real, rad).
+    pub const ROLL: &str = "base_roll";
+    /// Trunk yaw, ZYX Euler (Real, rad).
+    pub const YAW: &str = "base_yaw";
+    /// Roll rate (Real, rad/s).
+    pub const ROLL_RATE: &str = "base_roll_rate";
+    /// Yaw rate (Real, rad/s).
+    pub const YAW_RATE: &str = "base_yaw_rate";
+    /// Width of every stone across y (Real parameter, m), the stones centred on y = 0.
+    pub const STONE_WIDTH: &str = "stone_width";
+}
+
 /// A1JumpMPC outputs.
 pub mod mpc {
     /// f*_MPC per foot, world frame (Real, N): `[(Fx, Fz) front, (Fx, Fz) rear]`.
