@@ -1,7 +1,8 @@
 //! The jumping sections of a run's report: the evaluation (summary.json), the paper's
 //! figures (CoM and pitch with contact phases, Figs. 5, 6, 9; ground-reaction forces,
 //! Figs. 7, 8; torques against the motor limit; the friction cone; MPC solve times) and an
-//! animation of the planar robot over the stones. The sweep report is [`sweep`].
+//! animation of the planar robot over the stones; for a 3D run also a top view and the
+//! lateral drift, yaw and roll ([`three_d`]). The sweep report is [`sweep`].
 //!
 //! Every plot reads its columns from results.csv by name; a column the scenario did not log
 //! leaves its line out and says so on the page (the report never invents a signal).
@@ -10,6 +11,7 @@ mod animation;
 mod figures;
 pub mod reference;
 pub mod sweep;
+pub mod three_d;
 
 use std::path::Path;
 
@@ -40,6 +42,8 @@ pub struct JumpSummary {
     pub max_abs_fx_over_fz: Option<f64>,
     /// Solve-time spread.
     pub mpc_solve_time_ms: Option<Spread>,
+    /// A 3D run's lateral verdict and where its feet came down; `None` for a planar run.
+    pub three_d: Option<three_d::Summary3D>,
 }
 
 impl JumpSummary {
@@ -119,6 +123,7 @@ impl JumpSummary {
                     max: s.get("max")?.as_f64()?,
                 })
             }),
+            three_d: three_d::Summary3D::read(&v),
         })
     }
 }
@@ -143,6 +148,7 @@ pub fn page(run: &mut Run) -> Result<Page, ReportError> {
     let mut page = run_report::generic::base_page(run);
     figures::add_summary(run, &summary, &mut page);
     animation::add(run, &mut page);
+    three_d::add(run, &summary, &mut page);
     figures::add_paper_figures(run, &summary, &mut page);
     run_report::generic::add_time_plots(run, &mut page, true);
     run_report::generic::add_provenance(run, &mut page);
