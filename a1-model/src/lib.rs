@@ -16,6 +16,8 @@
 //! * [`centroidal`]: CoM, momentum, energy;
 //! * [`linalg`]: fixed-size Cholesky for `M(q)`;
 //! * [`actuation`]: per-motor ↔ sagittal torques;
+//! * [`motors`]: the twelve motors (SDK order), their command and the planar ↔ 12-motor
+//!   mapping the bridge and the 3D plant share;
 //! * [`terrain`]: the stepping-stone type shared by the course, the plant's
 //!   terrain and the controller's map, and the paper's course geometry.
 //!
@@ -44,6 +46,7 @@ pub mod kinematics;
 pub mod linalg;
 pub mod menagerie;
 pub mod model;
+pub mod motors;
 pub mod params;
 pub mod planar;
 pub mod terrain;
