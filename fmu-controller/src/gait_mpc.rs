@@ -30,11 +30,10 @@
 //!   predicts for the reference itself; the optimum then depends on the
 //!   measured deviation `x_t − x_d(t)` only (zero deviation, zero correction),
 //!   which is exactly an MPC of the error dynamics linearised along the gait.
-//!   Which one lands better is measured, not assumed: with the first library
-//!   (backward-Euler gaits) the rollout did, with the current one
+//!   Which one lands better depends on the library: with the current one
 //!   (central-difference gaits with acceleration and force-rate
-//!   regularization, whose SRB mismatch is smaller) the gait's `X_d` does —
-//!   see [`GaitMpcSettings::default`].
+//!   regularization, whose SRB mismatch is small) the gait's `X_d` does, and
+//!   is the default ([`GaitMpcSettings::default`]).
 
 use std::sync::Arc;
 
@@ -115,17 +114,14 @@ impl Default for GaitMpcSettings {
     /// pitch, 0.1 m/s, 1.4 rad/s and 72 N of force deviation, three times heavier on the last
     /// stage; `μ = 0.6`, `0 ≤ f_z ≤ 700 N` per sagittal foot pair (about 6 body weights, the
     /// gait optimizer's bound (2j)); the gait's own states as `X_d`. The weights were tuned
-    /// in closed loop with the plant (`examples/course.rs --sweep`, 36 runs of Cases I–III
-    /// under friction 0.7–1.0, +0.3 kg of payload and ±2 cm of start position): velocity
-    /// errors at take-off decide where a jump lands, so they dominate; a loose pitch weight
-    /// lets the MPC trade a little pitch for the CoM velocity rather than saturate the legs
-    /// fighting both. With the current library, `X_d` completes 31 of the 36 runs, the
-    /// rollout 24 (it completed 33 with the first library). The pitch-rate weight was then
-    /// loosened from 0.5 to 1.4 rad/s for the periodic and stop gaits, in the same spirit,
-    /// on the Monte Carlo courses of the robustness issue (figures in the README, "Robust
-    /// jumping"); the start gait keeps 0.5 rad/s: it takes off from the standing pose, whose
-    /// pitch error it must remove (the box experiment starts 7.8° nose-up; with 1.4 rad/s its
-    /// rear feet land 8.8 cm short instead of 4.9 cm).
+    /// in closed loop with the plant (`examples/course.rs --sweep`: Cases I–III under varied
+    /// friction, payload and start position): velocity errors at take-off decide where a
+    /// jump lands, so they dominate; a loose pitch weight lets the MPC trade a little pitch
+    /// for the CoM velocity rather than saturate the legs fighting both. In the same spirit
+    /// the pitch-rate weight is 1.4 rad/s for the periodic and stop gaits (tuned on the Monte
+    /// Carlo courses, `docs/controller.md`); the start gait keeps 0.5 rad/s: it takes off from
+    /// the standing pose, whose pitch error it must remove (the box experiment starts 7.8°
+    /// nose-up, and its rear feet land short with the looser weight).
     fn default() -> Self {
         let w = StageWeights::bryson(0.02, 0.2, 0.1, 1.4, 72.0);
         let start = StageWeights::bryson(0.02, 0.2, 0.1, START_SIGMA_PITCH_RATE, 72.0);
@@ -147,7 +143,7 @@ impl Default for GaitMpcSettings {
 }
 
 /// The friction coefficient the low-friction library is planned for, and the MPC's cone
-/// while it plays (`gaitgen all --mu 0.5`; README, "Robust jumping").
+/// while it plays (`gaitgen all --mu 0.5`; `docs/controller.md`).
 pub const LOW_FRICTION_MU: f64 = 0.5;
 
 /// What the MPC measures (world frame).

@@ -15,8 +15,8 @@
 //! front force).
 //!
 //! The height term only ever pushes up: pulling the trunk down towards a lower reference
-//! would unload feet the MPC has just loaded (measured: two-sided, the hard courses lose
-//! 9 points in-process). The forces become joint torques as the MPC's do, through (10)'s
+//! would unload feet the MPC has just loaded (a two-sided term lands fewer courses). The
+//! forces become joint torques as the MPC's do, through (10)'s
 //! `−J_jᵀ f` ([`crate::feedforward::joint_torques_for_reaction`]). Only measured quantities
 //! enter: the estimated trunk state and the reference; no stone height, payload or friction.
 
@@ -40,9 +40,9 @@ pub struct TrunkImpedance {
 }
 
 impl Default for TrunkImpedance {
-    /// Measured in-process on 800 hard courses (README, "Robust jumping"): 4000 N/m and
-    /// 300 N s/m stop a trunk 3 cm low and 0.35 m/s fast with about 220 N (twice its weight)
-    /// within the 400 N bound; the pitch gains are the best of 100–600 N m/rad.
+    /// 4000 N/m and 300 N s/m stop a trunk 3 cm low and 0.35 m/s fast with about 220 N
+    /// (twice its weight) within the 400 N bound; the pitch term is small (at most 40 N per
+    /// foot). Chosen on the hard Monte Carlo courses (docs/controller.md).
     fn default() -> Self {
         Self {
             kp_height_n_per_m: 4000.0,

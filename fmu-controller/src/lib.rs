@@ -54,10 +54,10 @@
 //! correction `f*_MPC − f_d` the MPC chose for its stage (10), whatever the
 //! MPC's own stage sampling.
 //!
-//! # Design decisions (measured in `examples/course.rs`)
+//! # Design decisions
 //!
-//! The counts below were measured with the controller of issue 6 (joint PD closed by the
-//! tracker); the robustness figures of the current one are in the README ("Robust jumping").
+//! Each is described with its measured effect in `docs/controller.md`; the measurements
+//! themselves are logged in `docs/experiments/`.
 //!
 //! * **Joint PD in the motors** — the tracker sends the PD (12) as per-motor setpoints and
 //!   gains ([`tracker::JointPdCommand`]) and the motors close it at their own rate, as the
@@ -67,13 +67,10 @@
 //!   (legs are 40 % of the mass), so the SRB model of (5) fed `F_d` drifts off
 //!   `X_d`. Two references are implemented ([`gait_mpc::StateReference`]):
 //!   the paper's `X_d`, and the SRB rollout of the gait's forces from the
-//!   gait's state now (zero deviation, zero correction). Which lands better
-//!   was measured on the sweep of `examples/course.rs --sweep` (36 runs of
-//!   Cases I–III under varied friction, payload and start): with the current
-//!   library (central-difference gaits, `gaits` format 2) `X_d` completes 31,
-//!   the rollout 24 and fails nominal Case II; with the first library
-//!   (backward-Euler gaits) the rollout completed 33 and `X_d` 3. `X_d` is the
-//!   default.
+//!   gait's state now (zero deviation, zero correction). `X_d` is the default:
+//!   with the current library (central-difference gaits, `gaits` format 2),
+//!   whose SRB mismatch is small, it lands more of the closed-loop runs of
+//!   `examples/course.rs --sweep` than the rollout.
 //! * **Anchoring** — each gait is placed at the measured foothold (x and z), so
 //!   an unknown stone height is learned at touchdown; each jump is aimed from
 //!   there at the next target, so landing errors do not accumulate.
@@ -83,10 +80,9 @@
 //!   most 30 ms) and increments `gait_seq`; the MPC sees the contact change and
 //!   the re-timed reference at its next tick. The MPC FMU can also re-solve
 //!   at once on a new `gait_seq` when the master steps it faster than its
-//!   period (`resolve_on_event`); measured with the MPC stepped every 1 ms, it
-//!   does not help: Case I ends in a knee collision at jump 8 with it
-//!   (`course -- 1 --ms-grid --resolve`), succeeds without it (front landing
-//!   errors within 3.1 cm), so it is off by default.
+//!   period (`resolve_on_event`). It is off by default: with the MPC stepped
+//!   every 1 ms the extra solve does not help Case I
+//!   (`course -- 1 --ms-grid --resolve`).
 //! * **Landing legs** — Cartesian PD to the target along x on the gait's own
 //!   foot trajectory shifted onto the target; along z the reference posture on
 //!   the measured trunk (a world-z target would retract the leg above a lower

@@ -64,7 +64,7 @@
 //! front one on the stone: the next push-off would start cramped and fall short again, or
 //! put a knee on a stone edge. The stop and start gaits are the library's own, so this
 //! keeps the paper's structure (gait library, interpolation, MPC, tracking); each restart
-//! costs about 0.8 s. Measured in the README, "Robust jumping".
+//! costs about 0.8 s. Its measured effect is in `docs/controller.md`.
 //!
 //! # Slippery ground (a departure from the paper)
 //!
@@ -98,10 +98,8 @@ use crate::stones::StoneMap;
 /// Bound on the placement fixed point of [`Scheduler`] (it converges in 3–5 passes).
 const MAX_PLACEMENT_PASSES: usize = 12;
 
-/// Default [`SchedulerConfig::recover_short_m`] (m). In-process, 800 hard courses (seeds
-/// 5–12): 508 landed without the restart, 603 / 600 / 586 / 554 with 3 / 4 / 6 / 9 cm; 2–5 cm
-/// are alike on 200 of them (144–145), so the larger of the flat optimum's values, which
-/// pauses least.
+/// Default [`SchedulerConfig::recover_short_m`] (m). Thresholds of 2–5 cm land alike; 4 cm is
+/// the largest of them, which pauses least.
 pub const RECOVER_SHORT_M: f64 = 0.04;
 
 /// Default [`SchedulerConfig::fall_drop_m`] (m): see [`SchedulerConfig::default`].

@@ -1,5 +1,6 @@
 //! Slip detection: the tracker's evidence that the ground is more slippery than the gait
-//! library was planned for (a departure from the paper, README "Robust jumping").
+//! library was planned for (a departure from the paper; its measured effect is in
+//! `docs/controller.md`).
 //!
 //! The controller never sees the ground's friction coefficient. What it can see is a stance
 //! foot that slides while it pushes: the foot's contact point (the calf's material point under
@@ -25,8 +26,8 @@
 //! [`crate::schedule::ScheduleState::low_friction`]: the gait playing is switched at once to
 //! the low-friction library's gait of the same kind and distance (planned for μ = 0.5), every
 //! later segment comes from that library, and the MPC narrows its friction cone to match.
-//! Speed thresholds do not work: landing feet skid and unloading feet roll, so 0.1–0.2 m/s for
-//! 5–15 ms fires on almost every course (measured, README).
+//! Speed thresholds do not work: landing feet skid and unloading feet roll on any ground, so a
+//! speed threshold fires on good ground as well as on slippery ground.
 
 use a1_model::{idx, JointVec, Leg, PlanarModel, Poses, QVec, Twists};
 use nalgebra::{Matrix2, Vector2};
@@ -43,9 +44,8 @@ pub struct SlipDetector {
     pub min_load_n: f64,
     /// A slide fires only if the friction it reveals is below this (see
     /// [`SlipMonitor::friction_estimate`]; `f64::INFINITY`: any slide): 0.7. The estimate
-    /// reads 0.06–0.08 high (the first slide's mean on the hard courses: 0.58 on ground of
-    /// μ 0.5–0.6, 0.74 on 0.6–0.7, 0.82 on 0.7–0.8), so 0.7 switches for ground below about
-    /// 0.63, where the low-friction library lands more.
+    /// reads high (the statics leave out the legs' inertia and the creep), so 0.7 switches
+    /// for ground below about 0.63, where the low-friction library lands more.
     pub max_friction: f64,
     /// Time constant with which a slide is forgotten (s; `f64::INFINITY`: never): 0.2. A
     /// foot sliding on slippery ground goes 2 cm in 40–100 ms; a foot on good ground that
@@ -56,8 +56,7 @@ pub struct SlipDetector {
 }
 
 impl Default for SlipDetector {
-    /// The thresholds measured in-process on the hard Monte Carlo courses (README, "Robust
-    /// jumping").
+    /// The thresholds chosen on the hard Monte Carlo courses (docs/controller.md).
     fn default() -> Self {
         Self {
             distance_m: 0.02,

@@ -80,21 +80,18 @@ impl Default for TrackerGains {
     /// Per sagittal joint (twice the per-motor values): stance `K_p = 100 N m/rad`,
     /// `K_d = 12 N m s/rad`; swing `K_p = 120 N m/rad`, `K_d = 9 N m s/rad`; Cartesian
     /// `K_p = 3000 N/m`, `K_d = 30 N s/m` per sagittal foot pair. Tuned in closed loop with
-    /// the plant (`examples/course.rs --sweep`): the stance stiffness is a compromise
-    /// between tracking the gait's joint trajectory (softer legs let the landing impact
-    /// push the body off the reference) and complying when the body is off it (a stiffer leg
-    /// drives a foot off the ground after an early touchdown); the swing damping keeps the
-    /// retracted legs from ringing in flight, which disturbs the trunk pitch. The stance
-    /// gains were re-tuned for motor-side PD ([`JointPdCommand`]) on random courses with
-    /// unknown heights (`examples/montecarlo.rs`, 40 courses, heights ±6 cm, 2 ms actuation
-    /// latency): `K_p 150 / K_d 4` landed 48 %, `100 / 12` 85 %; the damping absorbs the
-    /// landing on a stone lower than planned, the lower stiffness lets the legs comply.
-    /// The Cartesian gains were then raised from `2000 / 20` to `3000 / 30` on the same kind of
-    /// sweep (60 courses, heights ±6 cm, payload 0–2 kg, 2 ms latency): 85 % → 98 % landed;
-    /// the stiffer landing leg keeps its foot on the target and its knee off a stone edge
-    /// when the stone is higher or lower than planned.
-    /// Damping that high is only possible with the PD closed by the motor drivers: closed by
-    /// the tracker across a 1 ms actuation delay, even the old `K_d` destabilizes the legs.
+    /// the plant (`examples/course.rs --sweep`, then `examples/montecarlo.rs` on random
+    /// courses with unknown heights, payload and actuation latency): the stance stiffness is
+    /// a compromise between tracking the gait's joint trajectory (softer legs let the landing
+    /// impact push the body off the reference) and complying when the body is off it (a
+    /// stiffer leg drives a foot off the ground after an early touchdown); the high stance
+    /// damping absorbs a landing on a stone lower than planned; the swing damping keeps the
+    /// retracted legs from ringing in flight, which disturbs the trunk pitch; the stiff
+    /// Cartesian PD keeps a landing foot on its target and its knee off a stone edge when the
+    /// stone is higher or lower than planned.
+    /// Damping that high is only possible with the PD closed by the motor drivers
+    /// ([`JointPdCommand`]): closed by the tracker across a 1 ms actuation delay, even a
+    /// third of it (the former `K_d = 4`) destabilizes the legs.
     fn default() -> Self {
         Self {
             stance: JointGains {
@@ -157,7 +154,7 @@ pub struct TrackerConfig {
     /// landing comes down at least this far (m) past the front edge of the stone it took off
     /// from (0: off). The A1's rear knee trails its foot, by 16–20 cm in a landing
     /// compressed by payload; with a narrow gap it then meets the front corner of a higher
-    /// take-off stone, the largest failure at μ ≥ 0.6 on the hard courses.
+    /// take-off stone.
     pub rear_knee_clearance_m: f64,
     /// Step down (m, take-off foothold minus landing foothold, both measured) from which
     /// [`TrackerConfig::rear_knee_clearance_m`] applies.
@@ -176,19 +173,17 @@ impl Default for TrackerConfig {
             gains: TrackerGains::default(),
             mpc_enabled: true,
             step_clearance: Some(StepClearance::default()),
-            // 30 ms: the nominal sweep's front landing RMS 4.7 → 2.9 cm (README, "Robust
-            // jumping"); 40 ms lands a little less (386 against 395 of 400 in-process).
+            // 30 ms: longer leads land the front feet more accurately but lose courses
+            // (docs/controller.md).
             front_landing_lead_s: 0.03,
-            // Halfway, 5 cm: gaps U(0.55, 0.95) (the rest nominal) 84 → 98 of 100 and the
-            // hard courses 218 → 271 of 500 in-process; README, "Robust jumping".
+            // Halfway, no nearer than 5 cm to the stone's rear edge: following fully or
+            // three quarters lands the same, and the margin keeps the rear foot on the stone.
             rear_landing_follow: 0.5,
             rear_landing_edge_margin_m: 0.05,
-            // 22 cm past the edge from 7 cm of step down: hard courses 463 → 488 of 800
-            // in-process, nominal unchanged; README, "Robust jumping".
+            // 22 cm past the edge, from 7 cm of step down: clears the trailing knee of a
+            // compressed landing without moving landings that step down less.
             rear_knee_clearance_m: 0.22,
             rear_knee_step_down_m: 0.07,
-            // Hard courses 413 → 463 of 800 in-process, nominal and 2 ms latency unchanged;
-            // README, "Robust jumping".
             trunk_impedance: Some(TrunkImpedance::default()),
             slip: SlipDetector::default(),
         }
@@ -210,7 +205,7 @@ impl Default for TrackerConfig {
 /// lower stone. The floor is released early on purpose: held until the foot nears its
 /// target, a contact on a higher stone is delayed towards the planned touchdown instant,
 /// when the trunk is on its level-planned descent and the retracted leg's knee, below its
-/// foot, meets the stone top (measured in the README, "Robust jumping").
+/// foot, meets the stone top (docs/controller.md).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepClearance {
     /// Height of the floor above the planned landing foot height (m).
@@ -229,10 +224,8 @@ pub struct StepClearance {
 impl Default for StepClearance {
     /// 16 cm above the take-off foothold's foot centre (the foot sphere clears the edge of a
     /// stone up to 16 cm higher, the largest step between stones of U(−8, 8) cm), released
-    /// from the near edge over 7 cm: on 600 in-process courses with heights ±8 cm (seeds 5, 6,
-    /// 7) 486 landed against 474 without the floor; five neighbours (14–18 cm, released from
-    /// 2 cm before to 1 cm past the edge) landed 472–490, so the gain is about 2 points. The
-    /// rear foot's 2 cm: 497 of the same 600 (4 cm 494, 8 cm 485, none 486).
+    /// from the near edge over 7 cm; the rear foot's floor 2 cm. Neighbouring heights and
+    /// release points land about as many courses: the floor is not finely tuned.
     fn default() -> Self {
         Self {
             clearance_m: 0.16,
@@ -468,8 +461,7 @@ impl Tracker {
             s.low_friction = s.slip.observe(&self.config.slip, &self.model, &sample);
             if s.low_friction {
                 // At once, not at the next touchdown: the slide is found 60–100 ms into a
-                // push-off, and the rest of that push-off decides the landing (hard courses,
-                // in-process: 632 → 646 of 800; README, "Robust jumping").
+                // push-off, and the rest of that push-off decides the landing.
                 self.scheduler.switch_segment_to_low_friction(&mut s)?;
             }
         }

@@ -26,9 +26,10 @@
 //! instant); between samples the outputs are held. With `resolve_on_event`, a communication
 //! point between samples at which `gait_seq` differs from the last solve's also solves — the
 //! paper's re-solve at touchdown, effective when the master steps the MPC faster than its
-//! period. It is off by default: with it, Case I stepped every 1 ms ends in a knee collision
-//! at jump 8, without it the three cases succeed (`fmu-controller` crate docs); off, a 1 ms
-//! master and the SSD system's 1/30 s MPC solve at the same 30 Hz samples. Outputs are evaluated lazily (once per communication point and input set).
+//! period. It is off by default (it does not help Case I stepped every 1 ms; see the
+//! `fmu-controller` crate docs); off, a 1 ms master and the SSD system's 1/30 s MPC solve at
+//! the same 30 Hz samples. Outputs are evaluated lazily (once per communication point and
+//! input set).
 //!
 //! # Failures
 //!
