@@ -251,6 +251,12 @@ mod tests {
         assert_eq!(g.len(), 3);
         assert!(g[PLANT_3D].optional && !g[PLANT].optional && g[MPC].optional);
         assert_eq!(g[PLANT_3D].component, "Plant");
+        // What the sweep checks a plant for is what the observer asks for.
+        let mut asked = g[PLANT_3D].variables.clone();
+        let mut all: Vec<String> = signals::plant_3d::ALL.map(String::from).to_vec();
+        asked.sort();
+        all.sort();
+        assert_eq!(asked, all);
         for name in [
             "contact_FL",
             "foot_RR_y",

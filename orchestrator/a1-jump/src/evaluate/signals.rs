@@ -57,6 +57,33 @@ pub mod plant_3d {
     pub const YAW_RATE: &str = "base_yaw_rate";
     /// Width of every stone across y (Real parameter, m), the stones centred on y = 0.
     pub const STONE_WIDTH: &str = "stone_width";
+
+    /// Every name above: a plant with all of them is judged in 3D.
+    pub const ALL: [&str; 23] = [
+        CONTACT[0],
+        CONTACT[1],
+        CONTACT[2],
+        CONTACT[3],
+        FOOT_X[0],
+        FOOT_X[1],
+        FOOT_X[2],
+        FOOT_X[3],
+        FOOT_Y[0],
+        FOOT_Y[1],
+        FOOT_Y[2],
+        FOOT_Y[3],
+        STONE[0],
+        STONE[1],
+        STONE[2],
+        STONE[3],
+        BASE_Y,
+        BASE_VY,
+        ROLL,
+        YAW,
+        ROLL_RATE,
+        YAW_RATE,
+        STONE_WIDTH,
+    ];
 }
 
 /// A1JumpMPC outputs.

@@ -1,6 +1,8 @@
 //! The sweep report: success rate with its interval, success against gap and payload
 //! (binned), the gap × payload map of outcomes, landing errors, failure reasons, and per
-//! failed course a link to its run report with the commands that write it.
+//! failed course a link to its run report with the commands that write it. A 3D sweep's
+//! report adds each course's lateral drift against its yaw and the feet that came down off
+//! their stone.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -12,7 +14,7 @@ use run_report::plot::{esc, short, BarChart, Point, Scatter};
 use run_report::{FmuCache, Page, ReportError, Run, Section};
 use serde_json::Value;
 
-use crate::sweep::table::{split, HEADER};
+use crate::sweep::table::{split, Layout};
 
 /// Bins of the binned success plots.
 const BINS: usize = 6;
@@ -32,6 +34,21 @@ pub struct CourseRow {
     pub failure: String,
     /// Failure reason.
     pub reason: String,
+    /// 3D sweeps: the course's lateral results, when it has them.
+    pub three_d: Option<Row3D>,
+}
+
+/// A course's 3D columns.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row3D {
+    /// Largest |trunk y| (m).
+    pub max_abs_base_y_m: f64,
+    /// Largest |yaw| (rad).
+    pub max_abs_yaw_rad: f64,
+    /// First non-foot contact (s).
+    pub first_non_foot_contact_s: Option<f64>,
+    /// Feet of the failed jump off their stone (`FL@4`).
+    pub feet_off: Vec<String>,
 }
 
 /// Reads sweep.csv; a malformed row names its line and column.
@@ -43,13 +60,12 @@ pub fn read_rows(path: &Path) -> Result<Vec<CourseRow>, ReportError> {
         column,
         what,
     };
-    let header: Vec<&str> = HEADER.split(',').collect();
-    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or(usize::MAX);
     let mut lines = text.lines();
-    match lines.next() {
-        Some(h) if h.trim() == HEADER => {}
-        _ => return Err(bad(1, 1, "not a sweep.csv header".into())),
-    }
+    let Some(layout) = lines.next().and_then(Layout::of_header) else {
+        return Err(bad(1, 1, "not a sweep.csv header".into()));
+    };
+    let header: Vec<&str> = layout.header().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or(usize::MAX);
     let mut rows = Vec::new();
     for (i, line) in lines.enumerate() {
         let n = i + 2;
@@ -89,6 +105,32 @@ pub fn read_rows(path: &Path) -> Result<Vec<CourseRow>, ReportError> {
             "false" => false,
             s => return Err(bad(n, col("success") + 1, format!("success {s:?}"))),
         };
+        let real = |name: &str| -> Result<Option<f64>, ReportError> {
+            match get(name) {
+                "" => Ok(None),
+                s => s
+                    .parse()
+                    .map(Some)
+                    .map_err(|_| bad(n, col(name) + 1, format!("{name} {s:?}"))),
+            }
+        };
+        let three_d = if layout == Layout::Extended {
+            match (real("max_abs_base_y_m")?, real("max_abs_yaw_rad")?) {
+                (Some(y), Some(yaw)) => Some(Row3D {
+                    max_abs_base_y_m: y,
+                    max_abs_yaw_rad: yaw,
+                    first_non_foot_contact_s: real("first_non_foot_contact_s")?,
+                    feet_off: get("feet_off")
+                        .split(';')
+                        .filter(|s| !s.is_empty())
+                        .map(str::to_string)
+                        .collect(),
+                }),
+                _ => None,
+            }
+        } else {
+            None
+        };
         rows.push(CourseRow {
             course,
             gaps_m,
@@ -96,6 +138,7 @@ pub fn read_rows(path: &Path) -> Result<Vec<CourseRow>, ReportError> {
             success,
             failure: get("failure").to_string(),
             reason: get("reason").to_string(),
+            three_d,
         });
     }
     Ok(rows)
@@ -286,6 +329,10 @@ pub fn page(dir: &Path) -> Result<Page, ReportError> {
         );
     }
     page.sections.push(sec);
+    if rows.iter().any(|r| r.three_d.is_some()) {
+        let sec = three_d_section(&rows, &mut page);
+        page.sections.push(sec);
+    }
 
     let mut sec = Section::new("failures", "Failures");
     let mut kinds: BTreeMap<&str, usize> = BTreeMap::new();
@@ -299,26 +346,41 @@ pub fn page(dir: &Path) -> Result<Page, ReportError> {
     sec.html
         .push_str(&table(&["failure", "courses"], &kind_rows));
     let shown = dir.display().to_string();
+    let with_3d = rows.iter().any(|r| r.three_d.is_some());
     let failed: Vec<Vec<String>> = rows
         .iter()
         .filter(|r| !r.success)
         .map(|r| {
             let course = format!("{shown}/courses/{:05}", r.course);
-            vec![
+            let mut row = vec![
                 format!(r#"<a href="{}">{}</a>"#, esc(&course_report(r.course)), r.course),
                 esc(&r.failure),
                 esc(&r.reason),
-                format!(
-                    "<code>orchestrator report {c}</code><br><code>orchestrator run {c}/scenario.toml --output {c} --report</code>",
-                    c = esc(&course)
-                ),
-            ]
+            ];
+            if with_3d {
+                let t = r.three_d.as_ref();
+                row.extend([
+                    t.map_or("–".into(), |t| short(t.max_abs_base_y_m)),
+                    t.map_or("–".into(), |t| short(t.max_abs_yaw_rad)),
+                    t.map_or(String::new(), |t| esc(&t.feet_off.join(" "))),
+                ]);
+            }
+            row.push(format!(
+                "<code>orchestrator report {c}</code><br><code>orchestrator run {c}/scenario.toml --output {c} --report</code>",
+                c = esc(&course)
+            ));
+            row
         })
         .collect();
+    let mut header = vec!["course", "failure", "reason"];
+    if with_3d {
+        header.extend(["max |y| (m)", "max |yaw| (rad)", "feet off their stone"]);
+    }
+    header.push("commands");
     let _ = write!(
         sec.html,
         "<p>Each failed course links to its run report (<code>sweep --report</code> and <code>report</code> on a sweep folder write them); the first command writes it again from the course's results, the second reruns the course alone and writes it.</p>{}",
-        table(&["course", "failure", "reason", "commands"], &failed)
+        table(&header, &failed)
     );
     page.sections.push(sec);
     let mut sec = Section::new("spec", "Spec");
@@ -327,6 +389,78 @@ pub fn page(dir: &Path) -> Result<Page, ReportError> {
     }
     page.sections.push(sec);
     Ok(page)
+}
+
+/// A 3D sweep's section: each course's lateral drift against its yaw, and per foot the
+/// failed jumps it came down off its stone in.
+fn three_d_section(rows: &[CourseRow], page: &mut Page) -> Section {
+    let mut sec = Section::new("three-d", "3D: lateral drift, yaw, feet off their stone");
+    let with: Vec<(&CourseRow, &Row3D)> = rows
+        .iter()
+        .filter_map(|r| r.three_d.as_ref().map(|t| (r, t)))
+        .collect();
+    let contacts = with
+        .iter()
+        .filter(|(_, t)| t.first_non_foot_contact_s.is_some())
+        .count();
+    let _ = write!(
+        sec.html,
+        "<p>{} courses with 3D results; {contacts} of them had a non-foot contact.</p>",
+        with.len()
+    );
+    let map = Scatter {
+        id: "drift-yaw-map".into(),
+        title:
+            "Outcome per course: largest |trunk y| × largest |yaw| (click a failure for its report)"
+                .into(),
+        x_label: "largest |trunk y| (m)".into(),
+        y_label: "largest |yaw| (rad)".into(),
+        points: with
+            .iter()
+            .map(|(r, t)| Point {
+                x: t.max_abs_base_y_m,
+                y: t.max_abs_yaw_rad,
+                colour: if r.success { 2 } else { 1 },
+                title: format!(
+                    "course {}: {}",
+                    r.course,
+                    if r.success {
+                        "success".into()
+                    } else {
+                        format!("{}: {}", r.failure, r.reason)
+                    }
+                ),
+                href: (!r.success).then(|| course_report(r.course)),
+            })
+            .collect(),
+        legend: vec![(2, "success".into()), (1, "failure".into())],
+    };
+    page.figure(&mut sec, map.svg());
+    let mut per_foot: BTreeMap<&str, usize> =
+        crate::evaluate::FEET_3D.iter().map(|f| (*f, 0)).collect();
+    for (_, t) in &with {
+        for f in &t.feet_off {
+            let foot = f.split('@').next().unwrap_or(f);
+            if let Some(n) = per_foot.get_mut(foot) {
+                *n += 1;
+            }
+        }
+    }
+    let feet: Vec<&str> = crate::evaluate::FEET_3D.to_vec();
+    let bars = BarChart {
+        id: "feet-off".into(),
+        title: "Feet that came down off their stone in a failed jump".into(),
+        x_label: "foot".into(),
+        y_label: "failed jumps (1)".into(),
+        categories: feet.iter().map(|f| f.to_string()).collect(),
+        groups: vec![(
+            "off their stone".into(),
+            feet.iter().map(|f| Some(per_foot[f] as f64)).collect(),
+        )],
+        limits: Vec::new(),
+    };
+    page.figure(&mut sec, bars.svg());
+    sec
 }
 
 /// Writes the run report of every failed course (`courses/NNNNN/report.html`, what the
@@ -358,4 +492,78 @@ pub fn write_failed_course_reports(
 /// A course's run report, relative to the sweep's report.
 fn course_report(course: usize) -> String {
     format!("courses/{course:05}/report.html")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::table::{HEADER, HEADER_EXTENDED};
+
+    const PLANAR: &str = "0,0.7;0.8,,,,,,,,false,1,2,off_stone_sideways,\"FL foot off stone 2 sideways\",1,0.01,0.02,20.0";
+
+    fn write(dir: &Path, header: &str, rows: &[String]) {
+        let mut csv = format!("{header}\n");
+        for r in rows {
+            csv.push_str(r);
+            csv.push('\n');
+        }
+        std::fs::write(dir.join("sweep.csv"), csv).unwrap();
+        std::fs::write(
+            dir.join("sweep.json"),
+            r#"{"spec_file": "s.toml", "seed": 1, "wilson_95": [0.1, 0.9], "spec": "x"}"#,
+        )
+        .unwrap();
+    }
+
+    #[test]
+    fn a_3d_sweep_gets_its_drift_yaw_map_and_feet_off() {
+        let dir = tempfile::tempdir().unwrap();
+        let rows = [
+            format!("{PLANAR},Plant.stone_width=0.8,0.42,0.3,0.25,0.2,0.05,,FL@2;RL@2,1.0"),
+            format!(
+                "{},Plant.stone_width=0.9,0.1,0.05,0.02,0.01,0.01,4.2,,1.0",
+                PLANAR.replacen("0,", "1,", 1)
+            ),
+        ];
+        write(dir.path(), HEADER_EXTENDED, &rows);
+        let r = read_rows(&dir.path().join("sweep.csv")).unwrap();
+        let t = r[0].three_d.clone().unwrap();
+        assert_eq!((t.max_abs_base_y_m, t.max_abs_yaw_rad), (0.42, 0.25));
+        assert_eq!(t.feet_off, ["FL@2", "RL@2"]);
+        assert_eq!(
+            r[1].three_d.as_ref().unwrap().first_non_foot_contact_s,
+            Some(4.2)
+        );
+        let html = page(dir.path()).unwrap().html();
+        let map = &html[html
+            .find(r#"id="drift-yaw-map""#)
+            .expect("the drift × yaw map")..];
+        assert_eq!(
+            map[..map.find("</svg>").unwrap()]
+                .matches("<circle class=\"dot")
+                .count(),
+            2
+        );
+        assert!(html.contains(r#"id="feet-off""#));
+        assert!(html.contains("max |yaw| (rad)"));
+        assert!(html.contains("1 of them had a non-foot contact"));
+        // A malformed 3D number names its line and column.
+        let bad = [format!("{PLANAR},,x,0.3,0.25,0.2,0.05,,,1.0")];
+        write(dir.path(), HEADER_EXTENDED, &bad);
+        let e = read_rows(&dir.path().join("sweep.csv"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(":2:20"), "{e}");
+    }
+
+    #[test]
+    fn a_planar_sweep_has_no_3d_section() {
+        let dir = tempfile::tempdir().unwrap();
+        write(dir.path(), HEADER, &[format!("{PLANAR},1.0")]);
+        let r = read_rows(&dir.path().join("sweep.csv")).unwrap();
+        assert_eq!(r[0].three_d, None);
+        let html = page(dir.path()).unwrap().html();
+        assert!(!html.contains("drift-yaw-map"));
+        assert!(!html.contains("max |yaw| (rad)"));
+    }
 }

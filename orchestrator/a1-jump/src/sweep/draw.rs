@@ -11,6 +11,13 @@
 //! Order of draws within a course: every gap, then every height, then payload mass, x, z,
 //! friction, latency, then the noise levels, each skipped when not in the spec (a `value`
 //! draws nothing).
+//!
+//! A `[draw.parameters]` entry draws from a stream of its own: ChaCha8 keyed by the seed and
+//! the entry's name (`ChaCha8Rng::from_seed`: the seed's 8 little-endian bytes, the FNV-1a
+//! hash of the name, `a1-param`, zeros), `set_stream(index)` again. So an entry changes no
+//! other draw: a spec's courses with parameter draws added (a 3D sweep) are its courses
+//! without them, the same gaps, heights and payloads, and each entry's values do not depend
+//! on which other entries there are.
 
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -37,6 +44,8 @@ pub struct CourseDraw {
     /// The plant's `noise_seed` for this course (drawn last, only when there is noise, so
     /// the other draws do not depend on it).
     pub noise_seed: i32,
+    /// `[draw.parameters]`: (component, variable, value), in the spec's name order.
+    pub parameters: Vec<(String, String, f64)>,
 }
 
 /// The plant's period (s): a latency is rounded to it, since the master would round a
@@ -64,6 +73,25 @@ impl Stream {
             }
         }
     }
+}
+
+/// FNV-1a, 64 bits: a name's part of its stream's key, fixed here (not `Hash`, whose
+/// values Rust does not promise to keep).
+fn fnv1a_64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// The stream of parameter `name` for course `index` (see the module docs).
+fn parameter_stream(seed: u64, name: &str, index: usize) -> Stream {
+    let mut key = [0u8; 32];
+    key[..8].copy_from_slice(&seed.to_le_bytes());
+    key[8..16].copy_from_slice(&fnv1a_64(name.as_bytes()).to_le_bytes());
+    key[16..24].copy_from_slice(b"a1-param");
+    let mut rng = ChaCha8Rng::from_seed(key);
+    rng.set_stream(index as u64);
+    Stream(rng)
 }
 
 /// Course `index` of `spec`.
@@ -98,6 +126,14 @@ pub fn draw(spec: &SweepSpec, index: usize) -> CourseDraw {
     } else {
         (s.0.next_u32() >> 1) as i32
     };
+    let parameters = d
+        .parameters
+        .iter()
+        .map(|p| {
+            let v = parameter_stream(spec.seed, &p.name(), index).draw(p.distribution);
+            (p.component.clone(), p.variable.clone(), v)
+        })
+        .collect();
     CourseDraw {
         index,
         gaps_m,
@@ -107,6 +143,7 @@ pub fn draw(spec: &SweepSpec, index: usize) -> CourseDraw {
         latency_s,
         noise,
         noise_seed,
+        parameters,
     }
 }
 
@@ -156,5 +193,73 @@ mod tests {
             );
         }
         assert_eq!(draw(&s, 0).gaps_m, vec![0.7; 3]);
+    }
+
+    /// The first course of seed 7 as drawn before parameter draws existed, with and without
+    /// one: they must not have moved any planar draw.
+    #[test]
+    fn planar_draws_are_as_they_were() {
+        let planar = "gap_m = { uniform = [0.6, 0.9] }\nheight_m = { uniform = [-0.06, 0.06] }\n\
+                      payload_mass_kg = { uniform = [0.0, 2.0] }\n";
+        let a = draw(&spec(planar), 0);
+        let with = spec(&format!(
+            "{planar}[draw.parameters]\n\"Plant.joint_damping\" = {{ uniform = [0.0, 0.5] }}\n"
+        ));
+        let b = draw(&with, 0);
+        assert_eq!(
+            (&a.gaps_m, &a.heights_m, a.payload),
+            (&b.gaps_m, &b.heights_m, b.payload)
+        );
+        assert!(a.parameters.is_empty());
+        assert_eq!(b.parameters.len(), 1);
+        // As the draws before [draw.parameters] gave them (printed by that code).
+        assert_eq!(
+            a.gaps_m,
+            [0.6473388291061858, 0.6503968088316304, 0.811282838410937]
+        );
+        assert_eq!(
+            a.heights_m,
+            [
+                0.027208955605591806,
+                0.012151081834114105,
+                -0.016876275730944898
+            ]
+        );
+        assert_eq!(a.payload, Some([0.1661190536068895, 0.0, 0.0]));
+    }
+
+    #[test]
+    fn parameter_draws_have_streams_of_their_own() {
+        let one = spec(
+            "gap_m = { value = 0.7 }\n[draw.parameters]\n\
+             \"Plant.joint_damping\" = { uniform = [0.0, 0.5] }\n",
+        );
+        let two = spec(
+            "gap_m = { value = 0.7 }\n[draw.parameters]\n\
+             \"Plant.joint_damping\" = { uniform = [0.0, 0.5] }\n\
+             \"Plant.init_yaw\" = { uniform = [-0.05, 0.05] }\n",
+        );
+        let damping = |s: &SweepSpec, i: usize| {
+            draw(s, i)
+                .parameters
+                .into_iter()
+                .find(|p| p.1 == "joint_damping")
+                .map(|p| p.2)
+                .unwrap()
+        };
+        let values: Vec<f64> = (0..9).map(|i| damping(&one, i)).collect();
+        // Another entry beside it changes none of its values.
+        assert_eq!(values, (0..9).map(|i| damping(&two, i)).collect::<Vec<_>>());
+        assert!(values.iter().all(|v| (0.0..0.5).contains(v)), "{values:?}");
+        assert!(values.windows(2).all(|w| w[0] != w[1]), "{values:?}");
+        let c = draw(&two, 3);
+        assert_eq!(c.parameters[0].1, "init_yaw");
+        assert!(c.parameters[0].2.abs() <= 0.05);
+        // Two names, two streams: not the same values scaled.
+        let yaw: Vec<f64> = (0..9).map(|i| draw(&two, i).parameters[0].2).collect();
+        let scaled: Vec<f64> = values.iter().map(|v| v / 0.5 * 0.1 - 0.05).collect();
+        assert_ne!(yaw, scaled);
+        assert_eq!(fnv1a_64(b""), 0xcbf2_9ce4_8422_2325);
+        assert_eq!(fnv1a_64(b"a"), 0xaf63_dc4c_8601_ec8c);
     }
 }

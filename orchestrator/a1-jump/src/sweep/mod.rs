@@ -20,10 +20,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use fmi_master::{execute, load, ExecuteError, Overrides, RunError, RunOptions};
 use rayon::prelude::*;
 
-use crate::evaluate::Summary;
+use crate::evaluate::{signals, Summary};
 pub use draw::CourseDraw;
 pub use spec::{Distribution, SweepSpec};
-pub use table::{wilson_95, Interruption, SweepSummary};
+pub use table::{wilson_95, Interruption, Layout, SweepSummary};
 
 /// The Tracker -> Plant motor-command connections an actuation latency is put on: each
 /// motor's torque and its joint-PD setpoints and gains, which a real robot's motors all
@@ -162,13 +162,36 @@ impl SweepOutcome {
                 s.landings
             );
         }
+        if let Some(t) = &s.three_d {
+            let spread = |x: &Option<fmi_master::Spread>| {
+                x.map_or("–".into(), |x| {
+                    format!("median {:.3}, max {:.3}", x.median, x.max)
+                })
+            };
+            let off: Vec<String> = t.feet_off.iter().map(|(k, n)| format!("{k} {n}")).collect();
+            let _ = writeln!(
+                out,
+                "3D over {} courses: max |trunk y| (m) {}; max |yaw| (rad) {}; {} with a \
+                 non-foot contact; feet off their stone in the failed jump: {}",
+                t.courses,
+                spread(&t.max_abs_base_y_m),
+                spread(&t.max_abs_yaw_rad),
+                t.courses_with_non_foot_contact,
+                if off.is_empty() {
+                    "none".into()
+                } else {
+                    off.join(", ")
+                }
+            );
+        }
         let _ = writeln!(out, "({}, {})", self.csv.display(), self.json.display());
         out
     }
 }
 
-/// The scenario text of one course.
-fn scenario_text(spec: &SweepSpec, c: &CourseDraw) -> Result<String, SweepError> {
+/// The scenario text of one course; `plant_3d`: the plant has the 3D signals, whose trunk
+/// y, yaw and roll the thin log then keeps too.
+fn scenario_text(spec: &SweepSpec, c: &CourseDraw, plant_3d: bool) -> Result<String, SweepError> {
     let system = std::path::absolute(&spec.system).map_err(|e| io_error(&spec.system, e))?;
     let toml_str = |s: &str| toml::Value::String(s.to_string()).to_string();
     let list = |v: &[f64]| {
@@ -185,6 +208,15 @@ fn scenario_text(spec: &SweepSpec, c: &CourseDraw) -> Result<String, SweepError>
     );
     let _ = writeln!(t, "system = {}", toml_str(&system.to_string_lossy()));
     let _ = writeln!(t, "stop_time = {}", toml_str(&spec.stop_time));
+    for (component, fmu) in &spec.components {
+        let fmu = std::path::absolute(fmu).map_err(|e| io_error(fmu, e))?;
+        let _ = writeln!(
+            t,
+            "\n[components.{}]\nfmu = {}",
+            toml_str(component),
+            toml_str(&fmu.to_string_lossy())
+        );
+    }
     let _ = writeln!(t, "\n[course]\ndistances = {}", list(&c.gaps_m));
     if !c.heights_m.is_empty() {
         let _ = writeln!(t, "heights = {}", list(&c.heights_m));
@@ -207,6 +239,9 @@ fn scenario_text(spec: &SweepSpec, c: &CourseDraw) -> Result<String, SweepError>
             "noise_seed".into(),
             c.noise_seed.to_string(),
         ));
+    }
+    for (component, variable, v) in &c.parameters {
+        drawn.push((component.clone(), variable.clone(), format!("{v:?}")));
     }
     let mut components: Vec<&str> = spec
         .parameters
@@ -243,15 +278,74 @@ fn scenario_text(spec: &SweepSpec, c: &CourseDraw) -> Result<String, SweepError>
             );
         }
     }
-    // A thin log: the row of sweep.csv and summary.json are what a sweep is for.
-    t.push_str(
-        "\n[log]\nperiod = \"1/1000\"\ndecimation = 100\nvariables = { Plant = [\"base_x\", \"base_z\", \"base_pitch\"] }\n",
+    // A thin log: the row of sweep.csv and summary.json are what a sweep is for (a 3D
+    // course's report draws its top view from these and summary.json's touchdowns).
+    let variables = if plant_3d {
+        r#"["base_x", "base_z", "base_pitch", "base_y", "base_yaw", "base_roll"]"#
+    } else {
+        r#"["base_x", "base_z", "base_pitch"]"#
+    };
+    let _ = write!(
+        t,
+        "\n[log]\nperiod = \"1/1000\"\ndecimation = 100\nvariables = {{ Plant = {variables} }}\n"
     );
     Ok(t)
 }
 
+/// One course's sweep.csv row, before the layout is known.
+struct Row {
+    /// The planar columns but the wall clock.
+    planar: Vec<String>,
+    /// The [`Layout::Extended`] columns but the wall clock.
+    extended: Vec<String>,
+    /// `wall_time_s`.
+    wall: String,
+}
+
+impl Row {
+    fn line(&self, layout: Layout) -> String {
+        let mut f = self.planar.clone();
+        if layout == Layout::Extended {
+            f.extend(self.extended.iter().cloned());
+        }
+        f.push(self.wall.clone());
+        f.join(",")
+    }
+}
+
+/// The extended columns of a course: its drawn parameters, and its 3D results if any.
+fn extended_columns(c: &CourseDraw, s: Option<&Summary>) -> Vec<String> {
+    let parameters: Vec<String> = c
+        .parameters
+        .iter()
+        .map(|(component, variable, v)| format!("{component}.{variable}={v:?}"))
+        .collect();
+    let mut f = vec![table::field(&parameters.join(";"))];
+    match s.and_then(|s| s.three_d.as_ref().map(|m| (s, m))) {
+        Some((s, m)) => {
+            let off: Vec<String> = s
+                .touchdowns
+                .iter()
+                .filter(|t| t.jump > s.stones_landed && t.stone != t.jump as i32)
+                .map(|t| format!("{}@{}", t.foot, t.jump))
+                .collect();
+            f.extend([
+                table::number(Some(m.max_abs_base_y_m)),
+                table::number(Some(m.final_base_y_m)),
+                table::number(Some(m.max_abs_yaw_rad)),
+                table::number(Some(m.final_yaw_rad)),
+                table::number(Some(m.max_abs_roll_rad)),
+                table::number(m.first_non_foot_contact_s),
+                off.join(";"),
+            ]);
+        }
+        None => f.extend(std::iter::repeat_n(String::new(), 7)),
+    }
+    f
+}
+
 /// One course's row, from its run.
-fn row(c: &CourseDraw, result: Result<(Summary, f64), String>) -> String {
+fn row(c: &CourseDraw, result: Result<(Summary, f64), String>) -> Row {
     let join = |v: &[f64]| {
         let items: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
         items.join(";")
@@ -268,7 +362,8 @@ fn row(c: &CourseDraw, result: Result<(Summary, f64), String>) -> String {
         table::number(c.latency_s),
         table::field(&noise.join(";")),
     ];
-    match result {
+    let extended = extended_columns(c, result.as_ref().ok().map(|(s, _)| s));
+    let wall = match result {
         Ok((s, wall)) => {
             let rms = |e: &dyn Fn(&crate::evaluate::Landing) -> f64| {
                 (!s.landings.is_empty()).then(|| {
@@ -290,29 +385,35 @@ fn row(c: &CourseDraw, result: Result<(Summary, f64), String>) -> String {
                 table::number(rms(&|l| l.front_error_m)),
                 table::number(rms(&|l| l.rear_error_m)),
                 table::number(Some(torque)),
-                table::number(Some(wall)),
             ]);
+            table::number(Some(wall))
         }
-        Err(message) => f.extend([
-            "false".into(),
-            "0".into(),
-            c.gaps_m.len().to_string(),
-            "error".into(),
-            table::field(&message),
-            "0".into(),
-            String::new(),
-            String::new(),
-            String::new(),
-            String::new(),
-        ]),
+        Err(message) => {
+            f.extend([
+                "false".into(),
+                "0".into(),
+                c.gaps_m.len().to_string(),
+                "error".into(),
+                table::field(&message),
+                "0".into(),
+                String::new(),
+                String::new(),
+                String::new(),
+            ]);
+            String::new()
+        }
+    };
+    Row {
+        planar: f,
+        extended,
+        wall,
     }
-    f.join(",")
 }
 
 /// What became of one course.
 enum CourseRun {
     /// It ran, or the run itself stopped on an FMU error: its sweep.csv row either way.
-    Done(String),
+    Done(Row),
     /// A termination signal stopped it mid-run (its run.json says so).
     Interrupted,
     /// A termination signal had arrived before it started.
@@ -325,10 +426,11 @@ fn run_course(
     c: &CourseDraw,
     dir: &Path,
     overrides: &Overrides,
+    plant_3d: bool,
 ) -> Result<CourseRun, SweepError> {
     fs::create_dir_all(dir).map_err(|e| io_error(dir, e))?;
     let path = dir.join("scenario.toml");
-    fs::write(&path, scenario_text(spec, c)?).map_err(|e| io_error(&path, e))?;
+    fs::write(&path, scenario_text(spec, c, plant_3d)?).map_err(|e| io_error(&path, e))?;
     let loaded = load(&path, overrides, &[crate::TASK]).map_err(|e| SweepError(e.to_string()))?;
     let options = RunOptions {
         output: dir.to_path_buf(),
@@ -357,32 +459,31 @@ fn run_course(
     })
 }
 
-/// Checks, before any course runs, that the plant has the parameters the noise draws map
-/// to; the error names the spec's line.
-fn check_noise_parameters(
-    spec: &SweepSpec,
-    first: &Path,
-    overrides: &Overrides,
-) -> Result<(), SweepError> {
-    if spec.draws.noise.is_empty() {
-        return Ok(());
-    }
+/// Checks, before any course runs, that the FMUs have the parameters the noise and
+/// parameter draws set (errors name the spec's line), and says whether the plant is a 3D
+/// one (it has every signal the 3D evaluation reads).
+fn check_fmus(spec: &SweepSpec, first: &Path, overrides: &Overrides) -> Result<bool, SweepError> {
     let loaded = load(first, overrides, &[crate::TASK]).map_err(|e| SweepError(e.to_string()))?;
-    let plant = loaded.spec.component("Plant").ok_or_else(|| {
-        SweepError(format!(
-            "{}: the system has no component Plant",
-            spec.system.display()
-        ))
-    })?;
-    let fmu = fmi_master::UnpackedFmu::open(&plant.fmu, &fmi_master::OpenOptions::default())
-        .map_err(|e| SweepError(e.to_string()))?;
-    for n in &spec.draws.noise {
-        let has = fmu
-            .model_description()
+    let open = |component: &str| {
+        let c = loaded.spec.component(component).ok_or_else(|| {
+            SweepError(format!(
+                "{}: the system has no component {component}",
+                spec.system.display()
+            ))
+        })?;
+        let fmu = fmi_master::UnpackedFmu::open(&c.fmu, &fmi_master::OpenOptions::default())
+            .map_err(|e| SweepError(e.to_string()))?;
+        Ok::<_, SweepError>((c.fmu.clone(), fmu))
+    };
+    let (plant_path, plant) = open("Plant")?;
+    let has = |fmu: &fmi_master::UnpackedFmu, name: &str| {
+        fmu.model_description()
             .model_variables
             .iter()
-            .any(|v| v.name == n.parameter);
-        if !has {
+            .any(|v| v.name == name)
+    };
+    for n in &spec.draws.noise {
+        if !has(&plant, n.parameter) {
             return Err(SweepError(format!(
                 "{}:{}: field `draw.{}`: the plant FMU {} has no parameter `{}`, so this \
                  sweep cannot draw it; remove the field, or add the parameter to the plant \
@@ -390,12 +491,37 @@ fn check_noise_parameters(
                 spec.file.display(),
                 n.line,
                 n.field,
-                plant.fmu.display(),
+                plant_path.display(),
                 n.parameter
             )));
         }
     }
-    Ok(())
+    for p in &spec.draws.parameters {
+        let (path, fmu) = if p.component == "Plant" {
+            (plant_path.clone(), None)
+        } else {
+            open(&p.component).map(|(path, fmu)| (path, Some(fmu)))?
+        };
+        let is_parameter = fmu
+            .as_ref()
+            .unwrap_or(&plant)
+            .model_description()
+            .model_variables
+            .iter()
+            .any(|v| v.name == p.variable && v.causality.as_str() == "parameter");
+        if !is_parameter {
+            return Err(SweepError(format!(
+                "{}:{}: field `draw.parameters.\"{}\"`: the FMU {} of {} has no parameter `{}`",
+                spec.file.display(),
+                p.line,
+                p.name(),
+                path.display(),
+                p.component,
+                p.variable
+            )));
+        }
+    }
+    Ok(signals::plant_3d::ALL.iter().all(|n| has(&plant, n)))
 }
 
 /// Runs the sweep (or its shard); `progress(done, total)` after each course.
@@ -413,14 +539,21 @@ pub fn run(
     };
     let courses_dir = options.output.join("courses");
     let dir_of = |i: usize| courses_dir.join(format!("{i:05}"));
+    let mut plant_3d = false;
     if let Some(&first) = indices.first() {
         let dir = dir_of(first);
         fs::create_dir_all(&dir).map_err(|e| io_error(&dir, e))?;
         let path = dir.join("scenario.toml");
-        fs::write(&path, scenario_text(spec, &draw::draw(spec, first))?)
+        fs::write(&path, scenario_text(spec, &draw::draw(spec, first), false)?)
             .map_err(|e| io_error(&path, e))?;
-        check_noise_parameters(spec, &path, &overrides)?;
+        plant_3d = check_fmus(spec, &path, &overrides)?;
     }
+    // Known before any course runs, so every shard of a sweep has the same columns.
+    let layout = if plant_3d || !spec.draws.parameters.is_empty() {
+        Layout::Extended
+    } else {
+        Layout::Planar
+    };
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(t) = options.threads {
         pool = pool.num_threads(t);
@@ -435,7 +568,7 @@ pub fn run(
             .par_iter()
             .map(|&i| {
                 let c = draw::draw(spec, i);
-                let r = run_course(spec, &c, &dir_of(i), &overrides).map(|r| (i, r));
+                let r = run_course(spec, &c, &dir_of(i), &overrides, plant_3d).map(|r| (i, r));
                 progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
                 r
             })
@@ -445,7 +578,7 @@ pub fn run(
     for r in runs {
         match r? {
             (i, CourseRun::Done(row)) => {
-                rows.push(row);
+                rows.push(row.line(layout));
                 finished.push(i);
             }
             (i, CourseRun::Interrupted) => interrupted.push(i),
@@ -473,6 +606,7 @@ pub fn run(
             interruption,
             ..SweepSummary::default()
         },
+        layout,
         rows,
     )
 }
@@ -482,10 +616,11 @@ pub fn run(
 fn write_outputs(
     output: &Path,
     summary: SweepSummary,
+    layout: Layout,
     mut rows: Vec<String>,
 ) -> Result<SweepOutcome, SweepError> {
     rows.sort_by_key(|r| table::course_of(r));
-    let stats = table::statistics(&rows).map_err(SweepError)?;
+    let stats = table::statistics(&rows, layout).map_err(SweepError)?;
     let n = stats.rows;
     let summary = SweepSummary {
         courses_run: n,
@@ -496,11 +631,12 @@ fn write_outputs(
         landings: stats.landings,
         rms_front_landing_error_m: stats.rms.map(|r| r[0]),
         rms_rear_landing_error_m: stats.rms.map(|r| r[1]),
+        three_d: stats.three_d,
         ..summary
     };
     fs::create_dir_all(output).map_err(|e| io_error(output, e))?;
     let csv = output.join("sweep.csv");
-    let mut text = String::from(table::HEADER);
+    let mut text = String::from(layout.header());
     text.push('\n');
     for r in &rows {
         text.push_str(r);
@@ -532,6 +668,7 @@ pub fn merge(shards: &[PathBuf], output: &Path) -> Result<SweepOutcome, SweepErr
         courses_not_run: Vec<usize>,
     }
     let mut first: Option<ShardJson> = None;
+    let mut layout: Option<Layout> = None;
     let mut seen: Vec<usize> = Vec::new();
     let mut count = None;
     let mut rows = Vec::new();
@@ -591,18 +728,27 @@ pub fn merge(shards: &[PathBuf], output: &Path) -> Result<SweepOutcome, SweepErr
         let csv_path = dir.join("sweep.csv");
         let csv = fs::read_to_string(&csv_path).map_err(|e| io_error(&csv_path, e))?;
         let mut lines = csv.lines();
-        if lines.next() != Some(table::HEADER) {
+        let Some(this) = lines.next().and_then(Layout::of_header) else {
             return Err(SweepError(format!(
                 "{}: not a sweep.csv of this version (header differs)",
                 csv_path.display()
             )));
+        };
+        if layout.is_some_and(|l| l != this) {
+            return Err(SweepError(format!(
+                "{}: its columns differ from {}'s (a 3D plant's or parameter draws' in one of \
+                 them only): a shard of another sweep",
+                csv_path.display(),
+                shards[0].join("sweep.csv").display()
+            )));
         }
+        layout = Some(this);
         rows.extend(lines.map(str::to_string));
         if first.is_none() {
             first = Some(j);
         }
     }
-    let (Some(f), Some(n)) = (first, count) else {
+    let (Some(f), Some(n), Some(layout)) = (first, count, layout) else {
         return Err(SweepError("sweep merge: no shards given".into()));
     };
     let missing: Vec<String> = (0..n)
@@ -624,6 +770,122 @@ pub fn merge(shards: &[PathBuf], output: &Path) -> Result<SweepOutcome, SweepErr
             spec: f.spec,
             ..SweepSummary::default()
         },
+        layout,
         rows,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::evaluate::{Evaluator, Foot3D, PlantSample3D};
+
+    fn spec(extra: &str) -> SweepSpec {
+        SweepSpec::parse(
+            Path::new("/x/s.toml"),
+            format!(
+                "system = \"sys\"\nstop_time = 6\ncourses = 2\nseed = 3\njumps = 1\n[draw]\n\
+                 gap_m = {{ value = 0.7 }}\n{extra}"
+            ),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn a_course_scenario_has_the_component_fmu_and_the_drawn_parameters() {
+        let s = spec(
+            "[draw.parameters]\n\"Plant.joint_damping\" = { uniform = [0.0, 0.5] }\n\
+             [components.Plant]\nfmu = \"../fmu/A1Plant3D.fmu\"\n\
+             [parameters.Plant]\ninit_x = 0.0\njoint_damping = 9.0\n",
+        );
+        let c = draw::draw(&s, 1);
+        let damping = c.parameters[0].2;
+        let text = scenario_text(&s, &c, true).unwrap();
+        assert!(
+            text.contains("[components.\"Plant\"]\nfmu = \"/x/../fmu/A1Plant3D.fmu\"\n"),
+            "{text}"
+        );
+        // The draw replaces the spec's own value.
+        assert!(
+            text.contains(&format!("\"joint_damping\" = {damping:?}\n")),
+            "{text}"
+        );
+        assert!(!text.contains("= 9.0"), "{text}");
+        assert!(
+            text.contains("\"base_y\", \"base_yaw\", \"base_roll\""),
+            "{text}"
+        );
+        let planar = scenario_text(&spec(""), &draw::draw(&spec(""), 1), false).unwrap();
+        assert!(!planar.contains("components") && !planar.contains("base_y"));
+    }
+
+    /// A one-jump 3D run whose FL foot comes down 0.6 m out on stone 1.
+    fn sideways() -> Summary {
+        let c = crate::Course {
+            distances: vec![0.7],
+            heights: vec![],
+            stone_length: crate::course::STONE_LENGTH,
+            first_stone_length: 1.0,
+            last_stone_length: 1.0,
+            foot_spacing: crate::course::FOOT_SPACING,
+            blocks: vec![],
+        };
+        let mut e = Evaluator::new(&c);
+        for i in 0..60 {
+            let stone = usize::from(i >= 50);
+            let front = c.front_target(stone).unwrap();
+            let x = [front, front, front - c.foot_spacing, front - c.foot_spacing];
+            let mut s = PlantSample3D {
+                feet: [0, 1, 2, 3].map(|k| Foot3D {
+                    contact: i == 0 || i >= 50 + k,
+                    x: x[k],
+                    y: if k == 1 && stone == 1 { 0.6 } else { 0.1 },
+                    stone: if k == 1 && stone == 1 {
+                        -1
+                    } else {
+                        stone as i32
+                    },
+                }),
+                base_y: 0.2,
+                yaw: -0.1,
+                stone_width: 1.0,
+                ..PlantSample3D::default()
+            };
+            s.planar.time = i as f64 * 0.001;
+            e.plant_3d(&s);
+        }
+        e.finish(0.06, 0.01)
+    }
+
+    #[test]
+    fn a_3d_course_row_has_its_lateral_columns() {
+        let s = spec("[draw.parameters]\n\"Plant.stone_width\" = { value = 1.0 }\n");
+        let c = draw::draw(&s, 0);
+        let summary = sideways();
+        assert_eq!(
+            summary.failure.as_ref().map(|f| f.kind.name()),
+            Some("off_stone_sideways")
+        );
+        let r = row(&c, Ok((summary, 2.5)));
+        let line = r.line(Layout::Extended);
+        let f = table::split(&line);
+        assert_eq!(f.len(), Layout::Extended.columns());
+        let get = |name: &str| f[Layout::Extended.column(name).unwrap()].as_str();
+        assert_eq!(get("parameters"), "Plant.stone_width=1.0");
+        assert_eq!(get("max_abs_base_y_m"), "0.2");
+        assert_eq!(get("max_abs_yaw_rad"), "0.1");
+        assert_eq!(get("feet_off"), "FL@1");
+        assert_eq!(get("wall_time_s"), "2.5");
+        assert_eq!(get("failure"), "off_stone_sideways");
+        // The same row of a planar sweep has the planar columns only.
+        let planar = r.line(Layout::Planar);
+        assert_eq!(table::split(&planar).len(), Layout::Planar.columns());
+        assert!(planar.ends_with(",2.5"));
+        // An errored course: empty 3D columns, no wall clock.
+        let e = row(&c, Err("boom".into())).line(Layout::Extended);
+        let f = table::split(&e);
+        assert_eq!(f.len(), Layout::Extended.columns());
+        assert_eq!(f[Layout::Extended.column("max_abs_base_y_m").unwrap()], "");
+        assert_eq!(f[Layout::Extended.column("failure").unwrap()], "error");
+    }
 }

@@ -18,12 +18,20 @@
 //! # joint_noise_std_rad, joint_rate_noise_std_rad_s, imu_gyro_noise_std_rad_s,
 //! # imu_acc_noise_std_m_s2                      # the plant's sensor noise (A1Plant *_noise_std)
 //!
+//! [draw.parameters]             # any other parameter, by "Component.variable"
+//! "Plant.joint_damping" = { uniform = [0.0, 0.5] }   # N m s/rad
+//!
+//! [components.Plant]            # another FMU for a component, relative to this file
+//! fmu = "../../../target/fmu/A1Plant3D.fmu"
+//!
 //! [parameters.Plant]            # passed to every course, as in a scenario
 //! init_on_first_stone = false
 //! init_x = 0.0
 //! ```
 //!
-//! Every error names the file, the line and the field.
+//! A `[draw.parameters]` entry may not name what another draw or the course sets (the
+//! friction, the noise levels and their seed, the stones, the payload): one value, one
+//! place. Every error names the file, the line and the field.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -73,6 +81,28 @@ pub struct Draws {
     /// Sensor-noise draws, each mapped to a plant parameter only if the plant FMU has it
     /// (checked before the first course runs).
     pub noise: Vec<NoiseDraw>,
+    /// `[draw.parameters]`, by name (checked against the FMUs before the first course).
+    pub parameters: Vec<ParameterDraw>,
+}
+
+/// A parameter of any component drawn per course (`[draw.parameters]`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterDraw {
+    /// The component.
+    pub component: String,
+    /// Its parameter.
+    pub variable: String,
+    /// The distribution.
+    pub distribution: Distribution,
+    /// The entry's line in the spec.
+    pub line: usize,
+}
+
+impl ParameterDraw {
+    /// `Component.variable`, as the spec writes it.
+    pub fn name(&self) -> String {
+        format!("{}.{}", self.component, self.variable)
+    }
 }
 
 /// A noise level drawn per course and given to a plant parameter of that name.
@@ -110,6 +140,8 @@ pub struct SweepSpec {
     /// `[parameters.Component]` tables, passed to every course: (component, variable,
     /// value as TOML).
     pub parameters: Vec<(String, String, String)>,
+    /// `[components.NAME] fmu = ...`: (component, FMU resolved against the spec's folder).
+    pub components: Vec<(String, PathBuf)>,
 }
 
 #[derive(Deserialize)]
@@ -124,6 +156,14 @@ struct File {
     draw: DrawFile,
     #[serde(default)]
     parameters: BTreeMap<String, BTreeMap<String, toml::Value>>,
+    #[serde(default)]
+    components: BTreeMap<String, ComponentFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ComponentFile {
+    fmu: String,
 }
 
 #[derive(Deserialize, Default)]
@@ -140,9 +180,11 @@ struct DrawFile {
     joint_rate_noise_std_rad_s: Option<Spanned<DistFile>>,
     imu_gyro_noise_std_rad_s: Option<Spanned<DistFile>>,
     imu_acc_noise_std_m_s2: Option<Spanned<DistFile>>,
+    #[serde(default)]
+    parameters: BTreeMap<String, Spanned<DistFile>>,
 }
 
-#[derive(Deserialize)]
+#[derive(Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct DistFile {
     value: Option<f64>,
@@ -236,6 +278,7 @@ impl SweepSpec {
             friction_mu: dist(&d.friction_mu, "friction_mu")?,
             latency_s: dist(&d.latency_s, "latency_s")?,
             noise: Vec::new(),
+            parameters: Vec::new(),
         };
         let mut draws = draws;
         for (field, parameter) in NOISE_PARAMETERS {
@@ -253,6 +296,31 @@ impl SweepSpec {
                     line: src.line(&v.span()),
                 });
             }
+        }
+        for (name, v) in &d.parameters {
+            let field = format!("parameters.\"{name}\"");
+            let err = |m: String| src.error(&v.span(), &format!("draw.{field}"), m);
+            let Some((component, variable)) = name
+                .split_once('.')
+                .filter(|(c, v)| !c.is_empty() && !v.is_empty())
+            else {
+                return Err(err(
+                    "name a parameter as \"Component.variable\", e.g. \"Plant.joint_damping\""
+                        .into(),
+                ));
+            };
+            if let Some(why) = drawn_elsewhere(&draws, component, variable) {
+                return Err(err(format!("{name} {why}; draw it in one place")));
+            }
+            let Some(distribution) = dist(&Some(v.clone()), &field)? else {
+                continue;
+            };
+            draws.parameters.push(ParameterDraw {
+                component: component.to_string(),
+                variable: variable.to_string(),
+                distribution,
+                line: src.line(&v.span()),
+            });
         }
         let Some(gap) = draws.gap_m else {
             return Err(ScenarioError {
@@ -306,6 +374,11 @@ impl SweepSpec {
             }
         }
         let base = path.parent().unwrap_or(Path::new("."));
+        let components = f
+            .components
+            .iter()
+            .map(|(name, c)| (name.clone(), base.join(&c.fmu)))
+            .collect();
         Ok(SweepSpec {
             file: path.to_path_buf(),
             system: base.join(&f.system),
@@ -315,9 +388,36 @@ impl SweepSpec {
             jumps,
             draws,
             parameters,
+            components,
             text,
         })
     }
+}
+
+/// Why `component.variable` may not be a `[draw.parameters]` entry: another draw or the
+/// course sets it (the plant's stones and payload come from `[course]` and `[payload]`).
+fn drawn_elsewhere(draws: &Draws, component: &str, variable: &str) -> Option<String> {
+    if component != "Plant" {
+        return None;
+    }
+    if variable == "friction_mu" && draws.friction_mu.is_some() {
+        return Some("is drawn by draw.friction_mu".into());
+    }
+    if let Some(n) = draws.noise.iter().find(|n| n.parameter == variable) {
+        return Some(format!("is drawn by draw.{}", n.field));
+    }
+    if variable == "noise_seed" {
+        return Some("is drawn per course with the noise levels".into());
+    }
+    if variable == "stone_count" || variable.starts_with("stone[") {
+        return Some("comes from the course (draw.gap_m, draw.height_m)".into());
+    }
+    if variable.starts_with("payload_") {
+        return Some(
+            "comes from the payload (draw.payload_mass_kg, payload_x_m, payload_z_m)".into(),
+        );
+    }
+    None
 }
 
 /// The lowest value a value or uniform distribution gives.
@@ -411,5 +511,80 @@ mod tests {
             (Some(8), Some("draw.height_m")),
             "{e}"
         );
+    }
+
+    #[test]
+    fn parameter_draws_and_a_component_fmu_parse() {
+        let s = parse(&format!(
+            "{HEAD}[draw]\ngap_m = {{ value = 0.7 }}\n\
+             [draw.parameters]\n\
+             \"Plant.joint_damping\" = {{ uniform = [0.0, 0.5] }}\n\
+             \"Plant.init_yaw\" = {{ normal = [0.0, 0.02] }}\n\
+             [components.Plant]\nfmu = \"../fmu/A1Plant3D.fmu\"\n"
+        ))
+        .unwrap();
+        // In name order, each with its line.
+        let p = &s.draws.parameters;
+        assert_eq!(p.len(), 2);
+        assert_eq!((p[0].name(), p[0].line), ("Plant.init_yaw".to_string(), 10));
+        assert_eq!(
+            (p[1].component.as_str(), p[1].variable.as_str(), p[1].line),
+            ("Plant", "joint_damping", 9)
+        );
+        assert_eq!(
+            p[1].distribution,
+            Distribution::Uniform {
+                low: 0.0,
+                high: 0.5
+            }
+        );
+        assert_eq!(
+            s.components,
+            vec![(
+                "Plant".to_string(),
+                PathBuf::from("/x/../fmu/A1Plant3D.fmu")
+            )]
+        );
+    }
+
+    #[test]
+    fn parameter_draw_errors_name_the_line_and_the_field() {
+        let spec = |entries: &str| {
+            parse(&format!(
+                "{HEAD}[draw]\ngap_m = {{ value = 0.7 }}\nfriction_mu = {{ value = 0.6 }}\n\
+                 [draw.parameters]\n{entries}"
+            ))
+            .unwrap_err()
+        };
+        let field = |e: &ScenarioError| (e.line, e.field.clone());
+        let e = spec("\"Plant.joint_damping\" = { uniform = [0.5, 0.0] }\n");
+        assert_eq!(
+            field(&e),
+            (
+                Some(10),
+                Some("draw.parameters.\"Plant.joint_damping\"".into())
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("low > high"), "{e}");
+        let e = spec("ok = { value = 1.0 }\n");
+        assert_eq!(field(&e), (Some(10), Some("draw.parameters.\"ok\"".into())));
+        assert!(e.to_string().contains("\"Component.variable\""), "{e}");
+        // One value, one place: not what draw.friction_mu, the course or the payload set.
+        let e = spec("\"Plant.friction_mu\" = { value = 0.5 }\n");
+        assert_eq!(e.line, Some(10), "{e}");
+        assert!(e.to_string().contains("draw.friction_mu"), "{e}");
+        let e = spec("\n\"Plant.stone[2].x\" = { value = 0.5 }\n");
+        assert_eq!(e.line, Some(11), "{e}");
+        let e = spec("\"Plant.payload_mass\" = { value = 1.0 }\n");
+        assert!(e.to_string().contains("draw.payload_mass_kg"), "{e}");
+        let e = spec("\"Plant.joint_damping\" = { unifrm = [0.0, 0.5] }\n");
+        assert_eq!(e.line, Some(10), "{e}");
+        // An unknown key of a component table.
+        let e = parse(&format!(
+            "{HEAD}[draw]\ngap_m = {{ value = 0.7 }}\n[components.Plant]\nfmu = \"a.fmu\"\nperiod = 1\n"
+        ))
+        .unwrap_err();
+        assert_eq!(e.line, Some(10), "{e}");
     }
 }
