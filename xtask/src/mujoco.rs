@@ -56,7 +56,10 @@ pub fn ensure(root: &Path) -> Result<PathBuf> {
     fs::create_dir_all(&download)
         .with_context(|| format!("cannot create {}", download.display()))?;
     let python = pip_python(&base)?;
-    println!("xtask: fetching MuJoCo {VERSION} (PyPI wheel) into {}", base.display());
+    println!(
+        "xtask: fetching MuJoCo {VERSION} (PyPI wheel) into {}",
+        base.display()
+    );
     run_cmd(
         Command::new(&python)
             .args([
@@ -108,9 +111,8 @@ fn pip_python(base: &Path) -> Result<PathBuf> {
     let venv = base.join("pip-venv");
     let python = venv.join("bin").join("python");
     if !has_pip(&python) {
-        run_cmd(Command::new(&host).args(["-m", "venv"]).arg(&venv)).context(
-            "creating a venv for pip (is python3 with the venv module installed?)",
-        )?;
+        run_cmd(Command::new(&host).args(["-m", "venv"]).arg(&venv))
+            .context("creating a venv for pip (is python3 with the venv module installed?)")?;
     }
     Ok(python)
 }

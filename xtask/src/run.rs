@@ -104,7 +104,7 @@ fn libclang_available() -> bool {
 }
 
 /// `cargo xtask run`: build the FMUs and run the main job, the paper's Case I: ten jumps over
-/// stepping stones at random distances, through our multi-rate master, with its evaluation
+/// stepping stones at the paper's fixed distances, through our multi-rate master, with its evaluation
 /// (results and the run report, `report.html`, in `target/case1/`). Extra arguments go to
 /// `orchestrator run`.
 pub fn main_job(root: &Path, args: &[String]) -> Result<()> {
