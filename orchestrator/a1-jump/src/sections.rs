@@ -338,3 +338,92 @@ mod tests {
         assert!(s.setup().evaluator.is_none());
     }
 }
+
+/// The shipped 3D scenarios against the planar ones they copy.
+#[cfg(test)]
+mod scenarios_3d {
+    use std::path::{Path, PathBuf};
+
+    use fmi_master::Scenario;
+
+    fn scenarios() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios")
+    }
+
+    /// (file, the task's tables, the generic parameters and connections).
+    fn read(path: &Path) -> (Scenario, super::JumpSections) {
+        let s = Scenario::load(path, &[crate::TASK]).unwrap_or_else(|e| panic!("{e}"));
+        let text = std::fs::read_to_string(path).unwrap();
+        let t = super::read(&fmi_master::ScenarioSource {
+            file: path,
+            text: &text,
+        })
+        .unwrap();
+        (s, t)
+    }
+
+    #[test]
+    fn each_3d_scenario_is_its_planar_one_with_the_3d_plant_and_log() {
+        let root = scenarios();
+        let mut pairs = Vec::new();
+        for case in ["case1", "case2", "case3", "experiment_box"] {
+            pairs.push((format!("{case}.toml"), format!("3d/{case}.toml"), "../.."));
+            for l in ["1", "2"] {
+                pairs.push((
+                    format!("latency/{case}_latency{l}.toml"),
+                    format!("3d/latency/{case}_latency{l}.toml"),
+                    "../../..",
+                ));
+            }
+        }
+        for (planar, three_d, up) in pairs {
+            let (p, pt) = read(&root.join(&planar));
+            let (d, dt) = read(&root.join(&three_d));
+            let course = |t: &super::JumpSections| t.course.as_ref().map(|c| c.course.clone());
+            assert_eq!(course(&dt), course(&pt), "{three_d}");
+            let payload =
+                |t: &super::JumpSections| t.payload.as_ref().map(|p| (p.mass_kg, p.x_m, p.z_m));
+            assert_eq!(payload(&dt), payload(&pt), "{three_d}");
+            let params = |s: &Scenario| {
+                s.parameters
+                    .iter()
+                    .map(|(c, v, l, _)| (c.clone(), v.clone(), l.clone()))
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(params(&d), params(&p), "{three_d}");
+            let conns = |s: &Scenario| {
+                s.connections
+                    .iter()
+                    .map(|c| (c.from.clone(), c.to.clone(), c.delay, c.latency.clone()))
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(conns(&d), conns(&p), "{three_d}");
+            assert_eq!(
+                (d.stop_time.clone(), d.system.canonicalize().ok()),
+                (p.stop_time.clone(), p.system.canonicalize().ok()),
+                "{three_d}"
+            );
+            let fmu = &d.components["Plant"].fmu.as_ref().unwrap().0;
+            let dir = root.join(&three_d);
+            assert_eq!(
+                fmu,
+                &dir.parent()
+                    .unwrap()
+                    .join(format!("{up}/target/fmu/A1Plant3D.fmu")),
+                "{three_d}"
+            );
+            let logged: Vec<&str> = d.log.variables.iter().map(|v| v.1.as_str()).collect();
+            for glob in [
+                "base_*",
+                "foot_*",
+                "contact_*",
+                "stone_*",
+                "force_*",
+                "q_*",
+                "dq_*",
+            ] {
+                assert!(logged.contains(&glob), "{three_d}: {glob}");
+            }
+        }
+    }
+}

@@ -888,4 +888,57 @@ mod tests {
         assert_eq!(f[Layout::Extended.column("max_abs_base_y_m").unwrap()], "");
         assert_eq!(f[Layout::Extended.column("failure").unwrap()], "error");
     }
+
+    /// The shipped 3D sweeps parse, draw every 3D factor, and draw their planar
+    /// counterpart's courses.
+    #[test]
+    fn the_shipped_3d_sweeps_are_their_planar_sweeps_plus_the_3d_draws() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/sweeps");
+        for name in ["nominal", "latency", "hard"] {
+            let planar = SweepSpec::load(&dir.join(format!("{name}.toml"))).unwrap();
+            let three_d = SweepSpec::load(&dir.join(format!("3d/{name}.toml")))
+                .unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(
+                (
+                    three_d.seed,
+                    three_d.courses,
+                    three_d.jumps,
+                    &three_d.stop_time
+                ),
+                (planar.seed, planar.courses, planar.jumps, &planar.stop_time)
+            );
+            assert_eq!(three_d.system, dir.join("3d/../../a1_jumping"));
+            assert_eq!(
+                three_d.components,
+                [(
+                    "Plant".to_string(),
+                    dir.join("3d/../../../target/fmu/A1Plant3D.fmu")
+                )]
+            );
+            let drawn: Vec<String> = three_d.draws.parameters.iter().map(|p| p.name()).collect();
+            for p in [
+                "Plant.trunk_com_offset_x",
+                "Plant.trunk_com_offset_y",
+                "Plant.joint_damping",
+                "Plant.joint_frictionloss",
+                "Plant.stone_width",
+                "Plant.init_yaw",
+            ] {
+                assert!(drawn.iter().any(|d| d == p), "{name}: {p}");
+            }
+            for i in [0, 7, 199] {
+                let (a, b) = (draw::draw(&planar, i), draw::draw(&three_d, i));
+                assert_eq!(
+                    CourseDraw {
+                        parameters: Vec::new(),
+                        ..b.clone()
+                    },
+                    a,
+                    "{name} course {i}"
+                );
+                let yaw = b.parameters.iter().find(|p| p.1 == "init_yaw").unwrap().2;
+                assert!(yaw.abs() <= 3f64.to_radians(), "{yaw}");
+            }
+        }
+    }
 }
