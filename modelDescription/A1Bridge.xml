@@ -7,7 +7,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="A1Bridge"
-  guid="{7b3f0c52-5e0d-4c8e-9a51-0a1b2d14e014}"
+  guid="{7b3f0c52-5e0d-4c8e-9a51-0a1b2d14e015}"
   description="Bridge to a Unitree A1 over its low-level UDP interface (unitree_legged_sdk 3.2 LowCmd/LowState): the A1Plant interface, with the base state from a Kalman filter (IMU + stance-leg kinematics), contact from the foot force sensors, a link watchdog and command limits"
   generationTool="fmi2::export (Rust)"
   variableNamingConvention="structured"
@@ -1156,6 +1156,46 @@
     <ScalarVariable name="kf_friction" valueReference="1105" causality="parameter" variability="fixed"
                     description="Kalman filter: friction coefficient of the ground; a stance foot whose torque-based ground force is outside the cone (|f_x| > mu f_z) is slipping and is not used for that step; 0 turns the check off">
       <Real start="0.8" min="0.0"/>
+    </ScalarVariable>
+    <!-- 221 -->
+    <ScalarVariable name="base_y" valueReference="1200" causality="local" variability="continuous"
+                    description="Trunk-origin y in the world from the lateral Kalman filter: the y part of the Cheetah 3 filter on all four feet (3D leg kinematics with abduction, stance feet fixed) and the accelerometer; starts at 0 (the course's centre line). A local, not an output: A1Plant has no base_y and a replacement must offer exactly its interface">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 222 -->
+    <ScalarVariable name="base_vy" valueReference="1201" causality="local" variability="continuous"
+                    description="Trunk-origin velocity y (world) from the lateral Kalman filter">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 223 -->
+    <ScalarVariable name="base_roll" valueReference="1202" causality="local" variability="continuous"
+                    description="Trunk roll about +x from the IMU quaternion, ZYX Euler angle (as A1Plant3D's base_roll)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 224 -->
+    <ScalarVariable name="base_yaw" valueReference="1203" causality="local" variability="continuous"
+                    description="Trunk yaw about +z from the IMU quaternion, ZYX Euler angle (as A1Plant3D's base_yaw)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 225 -->
+    <ScalarVariable name="base_roll_rate" valueReference="1204" causality="local" variability="continuous"
+                    description="Time derivative of base_roll, from the gyroscope and the quaternion">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 226 -->
+    <ScalarVariable name="base_yaw_rate" valueReference="1205" causality="local" variability="continuous"
+                    description="Time derivative of base_yaw, from the gyroscope and the quaternion (0 at |pitch| = 90 deg)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 227 -->
+    <ScalarVariable name="est_std_y" valueReference="1206" causality="local" variability="continuous"
+                    description="Lateral Kalman filter standard deviation of base_y">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 228 -->
+    <ScalarVariable name="est_std_vy" valueReference="1207" causality="local" variability="continuous"
+                    description="Lateral Kalman filter standard deviation of base_vy">
+      <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
 

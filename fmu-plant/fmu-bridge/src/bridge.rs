@@ -19,14 +19,16 @@ use std::collections::VecDeque;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
+use a1_model::motors::{pair_motors, MOTORS};
 use a1_model::{Centroidal, FootState, Leg, PlanarModel, Poses, QVec, Twists};
-use nalgebra::Matrix2;
+use nalgebra::{Matrix2, Matrix3, Vector3};
 
 use crate::estimator::{Estimate, Estimator, EstimatorParams, Measurement, StoneMap};
+use crate::lateral::{LateralEstimate, LateralFilter, LateralMeasurement};
 use crate::mapping::{
-    damping_commands, foot_forces, motor_commands, planar_joints, quaternion_pitch, PlanarCommand,
-    PlanarJoints,
+    damping_commands, foot_forces, motor_commands, planar_joints, PlanarCommand, PlanarJoints,
 };
+use crate::orientation::{quaternion_pitch, rotation, zyx_rates, zyx_rpy};
 use crate::transport::Transport;
 use crate::wire::{LowCmd, LowState, WireError};
 
@@ -136,6 +138,24 @@ pub struct BridgeOutputs {
     pub rtt_s: f64,
     /// Robot clock of the newest accepted state (s).
     pub tick_s: f64,
+    /// Roll, yaw and their rates from the IMU (Z-Y-X, as A1Plant3D's).
+    pub attitude: Attitude3d,
+    /// The lateral filter's estimate.
+    pub lateral: LateralEstimate,
+}
+
+/// What only a 3D robot shows: roll and yaw (Z-Y-X Euler angles of the IMU's quaternion, as
+/// A1Plant3D reports them) and their time derivatives.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Attitude3d {
+    /// Roll about +x (rad).
+    pub roll_rad: f64,
+    /// Yaw about +z (rad).
+    pub yaw_rad: f64,
+    /// d(roll)/dt (rad/s).
+    pub roll_rate_rad_s: f64,
+    /// d(yaw)/dt (rad/s).
+    pub yaw_rate_rad_s: f64,
 }
 
 /// Why the bridge stopped.
@@ -154,6 +174,7 @@ pub struct Bridge {
     model: PlanarModel,
     link: Arc<Mutex<Box<dyn Transport>>>,
     estimator: Estimator,
+    lateral: LateralFilter,
     counters: LinkCounters,
     seq: u32,
     last_tick: Option<u32>,
@@ -186,11 +207,13 @@ impl Bridge {
     /// A bridge on `link`.
     pub fn new(cfg: BridgeConfig, model: PlanarModel, link: Box<dyn Transport>) -> Self {
         let estimator = Estimator::new(cfg.estimator, model, cfg.stones.clone());
+        let lateral = LateralFilter::new(cfg.estimator);
         Self {
             cfg,
             model,
             link: Arc::new(Mutex::new(link)),
             estimator,
+            lateral,
             counters: LinkCounters::default(),
             seq: 0,
             last_tick: None,
@@ -227,6 +250,11 @@ impl Bridge {
     /// The state estimator (for diagnostics).
     pub fn estimator(&self) -> &Estimator {
         &self.estimator
+    }
+
+    /// The lateral filter (for diagnostics).
+    pub fn lateral(&self) -> &LateralFilter {
+        &self.lateral
     }
 
     /// Every round trip measured (s), in order.
@@ -352,11 +380,32 @@ impl Bridge {
                 .map(a1_model::actuation::planar_torque_from_motor),
         };
         self.estimator.update(&m, self.cfg.start_x);
-        self.refresh(&m, joints);
+        // The 3D part: roll and yaw, and the lateral filter on the twelve motors and four feet.
+        let quaternion = s.imu.quaternion.map(f64::from);
+        let rpy = zyx_rpy(quaternion);
+        let gyro = Vector3::from(s.imu.gyroscope_rad_s.map(f64::from));
+        let rates = zyx_rates(rpy, gyro);
+        let attitude = Attitude3d {
+            roll_rad: rpy[0],
+            yaw_rad: rpy[2],
+            roll_rate_rad_s: rates[0],
+            yaw_rate_rad_s: rates[2],
+        };
+        let (scale, offset) = (self.cfg.foot_force_scale, self.cfg.foot_force_offset);
+        self.lateral.update(&LateralMeasurement {
+            dt_s,
+            rotation: rotation(quaternion),
+            gyro_rad_s: gyro,
+            accel_body_m_s2: Vector3::from(s.imu.accelerometer_m_s2.map(f64::from)),
+            q_rad: core::array::from_fn(|i| f64::from(s.motor[i].q_rad)),
+            dq_rad_s: core::array::from_fn(|i| f64::from(s.motor[i].dq_rad_s)),
+            foot_force_n: s.foot_force.map(|c| (f64::from(c) - offset) * scale),
+        });
+        self.refresh(&m, joints, attitude);
         self.out.tick_s = f64::from(s.tick) * 1e-6;
     }
 
-    fn refresh(&mut self, m: &Measurement, joints: PlanarJoints) {
+    fn refresh(&mut self, m: &Measurement, joints: PlanarJoints, attitude: Attitude3d) {
         let e = self.estimator.estimate();
         let c = self.estimator.contact;
         let j = joints.q_rad;
@@ -425,6 +474,8 @@ impl Bridge {
             state_age_s: self.out.state_age_s,
             rtt_s: self.out.rtt_s,
             tick_s: self.out.tick_s,
+            attitude,
+            lateral: self.lateral.estimate(),
         };
     }
 
@@ -444,11 +495,26 @@ impl Bridge {
             joint_torques_n_m: [0.0; 4],
         };
         b.estimator.update(&m, cfg.start_x);
+        let mut q = [0.0; MOTORS];
+        for (k, angle) in ASSUMED_STANDING_Q.iter().enumerate() {
+            let (r, l) = pair_motors(k);
+            q[r] = *angle;
+            q[l] = *angle;
+        }
+        b.lateral.update(&LateralMeasurement {
+            dt_s: 0.0,
+            rotation: Matrix3::identity(),
+            gyro_rad_s: Vector3::zeros(),
+            accel_body_m_s2: Vector3::new(0.0, 0.0, model.gravity_m_s2),
+            q_rad: q,
+            dq_rad_s: [0.0; MOTORS],
+            foot_force_n: [0.5 * cfg.estimator.force_on_n + 1.0; 4],
+        });
         let joints = PlanarJoints {
             q_rad: ASSUMED_STANDING_Q,
             ..PlanarJoints::default()
         };
-        b.refresh(&m, joints);
+        b.refresh(&m, joints, Attitude3d::default());
         b.out
     }
 
@@ -603,10 +669,11 @@ impl Bridge {
 impl Bridge {
     /// Writes what an FMU state restores: estimator, counters, sequence numbers, safety.
     pub fn save(&self, out: &mut fmi2::export::Encoder) {
-        let s = self.estimator.snapshot();
-        out.usize(s.len());
-        for v in s {
-            out.f64(v);
+        for s in [self.estimator.snapshot(), self.lateral.snapshot()] {
+            out.usize(s.len());
+            for v in s {
+                out.f64(v);
+            }
         }
         let c = &self.counters;
         for v in [
@@ -650,6 +717,14 @@ impl Bridge {
         }
         if !self.estimator.restore(&s) {
             return Err(d.error("estimator state of the wrong size"));
+        }
+        let n = d.usize()?;
+        let mut s = Vec::with_capacity(n.min(LateralFilter::SNAPSHOT_LEN));
+        for _ in 0..n {
+            s.push(d.f64()?);
+        }
+        if !self.lateral.restore(&s) {
+            return Err(d.error("lateral filter state of the wrong size"));
         }
         let mut v = [0u64; 10];
         for x in &mut v {

@@ -97,6 +97,12 @@
 //! Contact is a Schmitt trigger on the foot force sensors: on above `force_on`, off below
 //! `force_off`; the confidence `w` ramps linearly from 0 at `force_off` to 1 at `force_on`
 //! (and is 0 while the trigger is off).
+//!
+//! **On a 3D robot** this filter stays sagittal: it rotates by the pitch alone and reads each
+//! pair's mean joint angles, so its x and z are along the trunk's heading and up (a yaw ψ
+//! makes its x the distance travelled along the heading, not world x: off by `d (1 − cos ψ)`
+//! after `d`; a roll leaks into its z and its bias state). The lateral position is
+//! [`crate::lateral`]'s, the full 3D filter's y part.
 
 // The filter indexes state rows, feet and axes together (`x[4 + 2 l + k]`); index loops say
 // that more plainly than zipped iterators.

@@ -324,6 +324,14 @@ impl Model for A1BridgeFmu {
             vr::LINK_STATE_AGE => o.state_age_s,
             vr::LINK_RTT => o.rtt_s,
             vr::LINK_TICK => o.tick_s,
+            vr::BASE_Y => o.lateral.base_y_m,
+            vr::BASE_VY => o.lateral.base_vy_m_s,
+            vr::BASE_ROLL => o.attitude.roll_rad,
+            vr::BASE_YAW => o.attitude.yaw_rad,
+            vr::BASE_ROLL_RATE => o.attitude.roll_rate_rad_s,
+            vr::BASE_YAW_RATE => o.attitude.yaw_rate_rad_s,
+            vr::EST_STD_Y => o.lateral.std[0],
+            vr::EST_STD_VY => o.lateral.std[1],
             _ => return Err(format!("no Real variable with value reference {r}")),
         })
     }

@@ -7,10 +7,15 @@
 //!
 //! - [`wire`]: `LowCmd` / `LowState` of `unitree_legged_sdk` 3.2, by hand, with the SDK's CRC;
 //! - [`transport`]: the datagram link behind a trait (UDP; in-memory for tests);
-//! - [`mapping`]: four planar joint pairs ↔ twelve motors, abduction held at 0;
+//! - [`mapping`]: four planar joint pairs ↔ twelve motors, abduction held at 0 (the shared
+//!   [`a1_model::motors`] mapping at the wire's edge);
+//! - [`orientation`]: pitch, and roll and yaw with their rates, from the IMU;
+//! - [`kinematics3d`], [`lateral`]: the legs in 3D with abduction, and the lateral (y) part of
+//!   the Kalman filter on all four feet;
 //! - [`estimator`]: the Cheetah 3 linear Kalman filter (IMU + stance-leg kinematics) and
 //!   contact from foot force with hysteresis;
-//! - [`robot`]: the robot side, what an A1 reports from a planar simulation (emulator, tests);
+//! - [`robot`]: the robot side, what an A1 reports from a planar or a 3D simulation (emulator,
+//!   tests);
 //! - [`bridge`]: one step of the link with the watchdog, the limits and the packet checks;
 //! - [`fmu`]: the FMI 2.0 export (`modelDescription/A1Bridge.xml`).
 //!
@@ -23,7 +28,10 @@
 pub mod bridge;
 pub mod estimator;
 pub mod fmu;
+pub mod kinematics3d;
+pub mod lateral;
 pub mod mapping;
+pub mod orientation;
 pub mod robot;
 pub mod transport;
 pub mod wire;

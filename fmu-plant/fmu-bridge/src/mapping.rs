@@ -1,92 +1,85 @@
-//! The sagittal model's four joint pairs ↔ the A1's twelve motors.
+//! The sagittal model's four joint pairs ↔ the A1's twelve motors, on the wire.
+//!
+//! The mapping itself is [`a1_model::motors`], the one the 3D plant uses too: a pair's planar
+//! command goes unchanged to its right and its left thigh or calf motor, the abduction motors
+//! are held at 0 by a joint PD (`abduction_kp`, `abduction_kd`, XML defaults 40 N m/rad and
+//! 1 N m s/rad), and a pair's state is the mean of its two motors. This module is only its
+//! wire edge: the f64 [`MotorCommand`]s become the SDK's f32 [`MotorCmd`]s (and back, on the
+//! robot side), and what the planar controller cannot see is measured here: the largest
+//! left/right angle difference of a pair (`joint_asymmetry`) and the largest |abduction|.
 //!
 //! Motor slots (the SDK's order): `FR_0 FR_1 FR_2 FL_0 FL_1 FL_2 RR_0 RR_1 RR_2 RL_0 RL_1 RL_2`
-//! (`_0` hip abduction, `_1` hip/thigh, `_2` knee/calf), slots 12..20 unused. The planar model's
-//! joints `[front hip, front knee, rear hip, rear knee]` use the same axis and sign as the
-//! thigh and calf motors (both follow the Unitree URDF / MuJoCo Menagerie convention: rotation
-//! about +y, a positive hip angle swings the leg backward, the knee is negative when bent), so
-//! the mapping is the identity per motor, with left and right legs sharing one command:
-//!
-//! - commands: the planar input of a pair goes unchanged to its left and its right motor (the
-//!   plant's inputs are already per motor: torque, `q_des`, `dq_des`, `K_p`, `K_d`);
-//! - the abduction motors get `q = 0, dq = 0, tau = 0` and the joint PD
-//!   `K_p = abduction_kp`, `K_d = abduction_kd` (XML defaults 40 N m/rad and 1 N m s/rad: a
-//!   5 N m disturbance moves the hip by 0.125 rad at most). The emulator's physics is planar
-//!   and has no abduction dynamics, so these gains are untested on a moving robot;
-//! - states: a pair's angle, rate and torque are the mean of its left and right motors; their
-//!   largest left/right difference is reported (`joint_asymmetry`), since a planar controller
-//!   cannot see it;
-//! - foot forces: a sagittal foot's normal force is the sum of its left and right sensors.
+//! (`_0` hip abduction, `_1` hip/thigh, `_2` knee/calf), slots 12..20 unused. Foot forces: a
+//! sagittal foot's normal force is the sum of its left and right sensors.
+
+use a1_model::motors::{from_planar, planar_means, ABDUCTION_MOTORS, LEG_NAMES};
+pub use a1_model::motors::{MotorCommand, PlanarCommand, MOTORS};
 
 use crate::wire::{LowState, MotorCmd, MODE_SERVO, MOTOR_SLOTS, POS_STOP_F};
 
-/// Motors the A1 uses.
-pub const MOTORS: usize = 12;
 /// Legs in the SDK's order.
-pub const LEGS: [&str; 4] = ["FR", "FL", "RR", "RL"];
+pub const LEGS: [&str; 4] = LEG_NAMES;
 
 /// Slot of `(leg, joint)`: leg 0..4 in [`LEGS`] order, joint 0 abduction, 1 hip, 2 knee.
 pub const fn slot(leg: usize, joint: usize) -> usize {
-    3 * leg + joint
+    a1_model::motors::motor(leg, joint)
 }
 
 /// The two motor slots `(right, left)` of planar joint `k` (`[front hip, front knee, rear
 /// hip, rear knee]`).
 pub const fn pair_slots(k: usize) -> (usize, usize) {
-    let (right, left) = if k < 2 { (0, 1) } else { (2, 3) };
-    let joint = 1 + k % 2;
-    (slot(right, joint), slot(left, joint))
+    a1_model::motors::pair_motors(k)
 }
 
 /// Abduction slots.
-pub const ABDUCTION_SLOTS: [usize; 4] = [slot(0, 0), slot(1, 0), slot(2, 0), slot(3, 0)];
+pub const ABDUCTION_SLOTS: [usize; 4] = ABDUCTION_MOTORS;
 
-/// A planar command, per motor, `[front hip, front knee, rear hip, rear knee]`.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct PlanarCommand {
-    /// Feed-forward torque per motor (N m).
-    pub tau_n_m: [f64; 4],
-    /// Position setpoint (rad).
-    pub q_des_rad: [f64; 4],
-    /// Velocity setpoint (rad/s).
-    pub dq_des_rad_s: [f64; 4],
-    /// Position gain per motor (N m/rad).
-    pub kp_n_m_per_rad: [f64; 4],
-    /// Velocity gain per motor (N m s/rad).
-    pub kd_n_m_s_per_rad: [f64; 4],
+/// One motor's command as the SDK sends it: servo mode, each field rounded to f32.
+pub fn to_wire(m: &MotorCommand) -> MotorCmd {
+    MotorCmd {
+        mode: MODE_SERVO,
+        q_rad: m.q_des_rad as f32,
+        dq_rad_s: m.dq_des_rad_s as f32,
+        tau_n_m: m.tau_n_m as f32,
+        kp_n_m_per_rad: m.kp_n_m_per_rad as f32,
+        kd_n_m_s_per_rad: m.kd_n_m_s_per_rad as f32,
+    }
 }
 
-/// The twelve motor commands of a planar command with the abduction joints held at 0.
+/// One motor's command as a robot reads it off the wire (the mode is not part of it: a
+/// driver in servo mode applies these fields, see [`is_damping`] for damping).
+pub fn from_wire(m: &MotorCmd) -> MotorCommand {
+    MotorCommand {
+        tau_n_m: f64::from(m.tau_n_m),
+        q_des_rad: f64::from(m.q_rad),
+        dq_des_rad_s: f64::from(m.dq_rad_s),
+        kp_n_m_per_rad: f64::from(m.kp_n_m_per_rad),
+        kd_n_m_s_per_rad: f64::from(m.kd_n_m_s_per_rad),
+    }
+}
+
+/// Twelve motor commands in the wire's twenty slots (the unused ones zero).
+pub fn wire_commands(m: &[MotorCommand; MOTORS]) -> [MotorCmd; MOTOR_SLOTS] {
+    let mut out = [MotorCmd::default(); MOTOR_SLOTS];
+    for (o, c) in out.iter_mut().zip(m) {
+        *o = to_wire(c);
+    }
+    out
+}
+
+/// The twelve motor commands of the wire's first twelve slots.
+pub fn motors_from_wire(m: &[MotorCmd; MOTOR_SLOTS]) -> [MotorCommand; MOTORS] {
+    core::array::from_fn(|i| from_wire(&m[i]))
+}
+
+/// The twelve motor commands of a planar command with the abduction joints held at 0, on the
+/// wire.
 pub fn motor_commands(
     cmd: &PlanarCommand,
     abduction_kp: f64,
     abduction_kd: f64,
 ) -> [MotorCmd; MOTOR_SLOTS] {
-    let mut out = [MotorCmd::default(); MOTOR_SLOTS];
-    for k in 0..4 {
-        let m = MotorCmd {
-            mode: MODE_SERVO,
-            q_rad: cmd.q_des_rad[k] as f32,
-            dq_rad_s: cmd.dq_des_rad_s[k] as f32,
-            tau_n_m: cmd.tau_n_m[k] as f32,
-            kp_n_m_per_rad: cmd.kp_n_m_per_rad[k] as f32,
-            kd_n_m_s_per_rad: cmd.kd_n_m_s_per_rad[k] as f32,
-        };
-        let (r, l) = pair_slots(k);
-        out[r] = m;
-        out[l] = m;
-    }
-    for s in ABDUCTION_SLOTS {
-        out[s] = MotorCmd {
-            mode: MODE_SERVO,
-            q_rad: 0.0,
-            dq_rad_s: 0.0,
-            tau_n_m: 0.0,
-            kp_n_m_per_rad: abduction_kp as f32,
-            kd_n_m_s_per_rad: abduction_kd as f32,
-        };
-    }
-    out
+    wire_commands(&from_planar(cmd, abduction_kp, abduction_kd))
 }
 
 /// Damping mode on all twelve motors: no torque, no position loop (`q = PosStopF`), `K_d`.
@@ -127,19 +120,22 @@ pub struct PlanarJoints {
 
 /// Collapses the twelve motors to the four planar joints.
 pub fn planar_joints(s: &LowState) -> PlanarJoints {
-    let mut p = PlanarJoints::default();
+    let field = |f: fn(&crate::wire::MotorState) -> f32| -> [f64; MOTORS] {
+        core::array::from_fn(|i| f64::from(f(&s.motor[i])))
+    };
+    let q = field(|m| m.q_rad);
+    let mut p = PlanarJoints {
+        q_rad: planar_means(&q),
+        dq_rad_s: planar_means(&field(|m| m.dq_rad_s)),
+        tau_est_n_m: planar_means(&field(|m| m.tau_est_n_m)),
+        ..PlanarJoints::default()
+    };
     for k in 0..4 {
         let (r, l) = pair_slots(k);
-        let (mr, ml) = (&s.motor[r], &s.motor[l]);
-        p.q_rad[k] = 0.5 * (f64::from(mr.q_rad) + f64::from(ml.q_rad));
-        p.dq_rad_s[k] = 0.5 * (f64::from(mr.dq_rad_s) + f64::from(ml.dq_rad_s));
-        p.tau_est_n_m[k] = 0.5 * (f64::from(mr.tau_est_n_m) + f64::from(ml.tau_est_n_m));
-        p.asymmetry_rad = p
-            .asymmetry_rad
-            .max((f64::from(mr.q_rad) - f64::from(ml.q_rad)).abs());
+        p.asymmetry_rad = p.asymmetry_rad.max((q[r] - q[l]).abs());
     }
     for a in ABDUCTION_SLOTS {
-        p.abduction_max_rad = p.abduction_max_rad.max(f64::from(s.motor[a].q_rad).abs());
+        p.abduction_max_rad = p.abduction_max_rad.max(q[a].abs());
     }
     p
 }
@@ -151,19 +147,21 @@ pub fn foot_forces(s: &LowState, scale: f64, offset: f64) -> [f64; 2] {
     [f(0) + f(1), f(2) + f(3)]
 }
 
-/// Pitch (rad, positive nose down, about +y) of a `(w, x, y, z)` quaternion:
-/// `atan2(2 (w y − z x), 1 − 2 (x² + y²))`, exact over the whole circle for a rotation in the
-/// sagittal plane (the Z-Y-X Euler `asin` form would fold pitches beyond ±90°); with roll and
-/// yaw present it is the pitch of the body x axis in the x–z plane, approximately.
-pub fn quaternion_pitch(q: [f32; 4]) -> f64 {
-    let [w, x, y, z] = q.map(f64::from);
-    (2.0 * (w * y - z * x)).atan2(1.0 - 2.0 * (x * x + y * y))
-}
-
-/// The quaternion of a pure pitch `θ` about +y.
-pub fn pitch_quaternion(theta_rad: f64) -> [f32; 4] {
-    let (s, c) = (0.5 * theta_rad).sin_cos();
-    [c as f32, 0.0, s as f32, 0.0]
+/// The robot side of [`motor_commands`]: the planar command of twelve motor commands, each pair
+/// the mean of its right and left motor (identical when a bridge sent them). An emulator with a
+/// planar physics applies this.
+pub fn planar_command(m: &[MotorCmd; MOTOR_SLOTS]) -> PlanarCommand {
+    let motors = motors_from_wire(m);
+    let field = |f: fn(&MotorCommand) -> f64| -> [f64; 4] {
+        planar_means(&core::array::from_fn(|i| f(&motors[i])))
+    };
+    PlanarCommand {
+        tau_n_m: field(|x| x.tau_n_m),
+        q_des_rad: field(|x| x.q_des_rad),
+        dq_des_rad_s: field(|x| x.dq_des_rad_s),
+        kp_n_m_per_rad: field(|x| x.kp_n_m_per_rad),
+        kd_n_m_s_per_rad: field(|x| x.kd_n_m_s_per_rad),
+    }
 }
 
 #[cfg(test)]
@@ -262,37 +260,132 @@ mod tests {
         ));
     }
 
+    /// The bridge's mapping before it moved onto `a1_model::motors`, frozen here: the planar
+    /// path must send exactly these bytes and read exactly these values.
+    mod before {
+        use crate::wire::{LowState, MotorCmd, MODE_SERVO, MOTOR_SLOTS};
+
+        pub fn motor_commands(
+            cmd: &super::PlanarCommand,
+            kp: f64,
+            kd: f64,
+        ) -> [MotorCmd; MOTOR_SLOTS] {
+            let mut out = [MotorCmd::default(); MOTOR_SLOTS];
+            for k in 0..4 {
+                let m = MotorCmd {
+                    mode: MODE_SERVO,
+                    q_rad: cmd.q_des_rad[k] as f32,
+                    dq_rad_s: cmd.dq_des_rad_s[k] as f32,
+                    tau_n_m: cmd.tau_n_m[k] as f32,
+                    kp_n_m_per_rad: cmd.kp_n_m_per_rad[k] as f32,
+                    kd_n_m_s_per_rad: cmd.kd_n_m_s_per_rad[k] as f32,
+                };
+                let (r, l) = super::pair_slots(k);
+                out[r] = m;
+                out[l] = m;
+            }
+            for s in super::ABDUCTION_SLOTS {
+                out[s] = MotorCmd {
+                    mode: MODE_SERVO,
+                    q_rad: 0.0,
+                    dq_rad_s: 0.0,
+                    tau_n_m: 0.0,
+                    kp_n_m_per_rad: kp as f32,
+                    kd_n_m_s_per_rad: kd as f32,
+                };
+            }
+            out
+        }
+
+        pub fn planar_q(s: &LowState) -> ([f64; 4], [f64; 4], [f64; 4], f64) {
+            let (mut q, mut dq, mut tau, mut asym) = ([0.0; 4], [0.0; 4], [0.0; 4], 0.0f64);
+            for k in 0..4 {
+                let (r, l) = super::pair_slots(k);
+                let (mr, ml) = (&s.motor[r], &s.motor[l]);
+                q[k] = 0.5 * (f64::from(mr.q_rad) + f64::from(ml.q_rad));
+                dq[k] = 0.5 * (f64::from(mr.dq_rad_s) + f64::from(ml.dq_rad_s));
+                tau[k] = 0.5 * (f64::from(mr.tau_est_n_m) + f64::from(ml.tau_est_n_m));
+                asym = asym.max((f64::from(mr.q_rad) - f64::from(ml.q_rad)).abs());
+            }
+            (q, dq, tau, asym)
+        }
+    }
+
+    /// Deterministic values that are not exact in f32 (so rounding differences would show).
+    fn awkward(seed: u32, k: usize) -> f64 {
+        let x = f64::from(seed) * 0.618_033_988_749_894_9 + k as f64 * 0.414_213_562_373_095;
+        (x.fract() - 0.5) * 7.3
+    }
+
     #[test]
-    fn pitch_survives_the_quaternion() {
-        for th in [-3.0, -1.2, -0.3, 0.0, 0.136, 1.0, 1.8, 3.1] {
-            assert!(
-                (quaternion_pitch(pitch_quaternion(th)) - th).abs() < 1e-6,
-                "{th}"
+    fn the_planar_path_is_bit_identical_to_the_mapping_before_a1_model_motors() {
+        for seed in 0..200 {
+            let cmd = PlanarCommand {
+                tau_n_m: core::array::from_fn(|k| awkward(seed, k)),
+                q_des_rad: core::array::from_fn(|k| awkward(seed, k + 4)),
+                dq_des_rad_s: core::array::from_fn(|k| awkward(seed, k + 8)),
+                kp_n_m_per_rad: core::array::from_fn(|k| 30.0 * awkward(seed, k + 12).abs()),
+                kd_n_m_s_per_rad: core::array::from_fn(|k| awkward(seed, k + 16).abs()),
+            };
+            let (kp, kd) = (40.0 + awkward(seed, 20), 1.0 + awkward(seed, 21).abs());
+            let now = motor_commands(&cmd, kp, kd);
+            let then = before::motor_commands(&cmd, kp, kd);
+            // Compared as bytes on the wire: NaN-free, and -0.0 ≠ 0.0 would show.
+            let enc = |m| {
+                LowCmd {
+                    motor: m,
+                    ..LowCmd::default()
+                }
+                .encode()
+            };
+            assert_eq!(enc(now), enc(then), "seed {seed}");
+            let mut s = LowState::default();
+            for (i, m) in s.motor.iter_mut().take(MOTORS).enumerate() {
+                m.q_rad = awkward(seed, 30 + i) as f32;
+                m.dq_rad_s = awkward(seed, 50 + i) as f32;
+                m.tau_est_n_m = awkward(seed, 70 + i) as f32;
+            }
+            let p = planar_joints(&s);
+            let (q, dq, tau, asym) = before::planar_q(&s);
+            assert_eq!(
+                (p.q_rad, p.dq_rad_s, p.tau_est_n_m, p.asymmetry_rad),
+                (q, dq, tau, asym),
+                "seed {seed}"
             );
         }
     }
-}
 
-/// The robot side of [`motor_commands`]: the planar command of twelve motor commands, each pair
-/// the mean of its right and left motor (identical when a bridge sent them). An emulator with a
-/// planar physics applies this.
-pub fn planar_command(m: &[MotorCmd; MOTOR_SLOTS]) -> PlanarCommand {
-    let mut c = PlanarCommand::default();
-    for k in 0..4 {
-        let (r, l) = pair_slots(k);
-        let mean = |f: fn(&MotorCmd) -> f32| 0.5 * (f64::from(f(&m[r])) + f64::from(f(&m[l])));
-        c.tau_n_m[k] = mean(|x| x.tau_n_m);
-        c.q_des_rad[k] = mean(|x| x.q_rad);
-        c.dq_des_rad_s[k] = mean(|x| x.dq_rad_s);
-        c.kp_n_m_per_rad[k] = mean(|x| x.kp_n_m_per_rad);
-        c.kd_n_m_s_per_rad[k] = mean(|x| x.kd_n_m_s_per_rad);
+    #[test]
+    fn the_bridge_sends_the_shared_mapping_rounded_to_f32() {
+        let cmd = PlanarCommand {
+            tau_n_m: [1.1, -2.2, 3.3, -4.4],
+            q_des_rad: [0.91, -1.81, 0.81, -1.71],
+            dq_des_rad_s: [0.11, 0.21, 0.31, 0.41],
+            kp_n_m_per_rad: [50.5, 51.5, 52.5, 53.5],
+            kd_n_m_s_per_rad: [6.1, 7.1, 8.1, 9.1],
+        };
+        let shared = from_planar(&cmd, 40.3, 1.7);
+        let wire = motor_commands(&cmd, 40.3, 1.7);
+        let back = motors_from_wire(&wire);
+        for i in 0..MOTORS {
+            for ((name, want), (_, got)) in shared[i].fields().into_iter().zip(back[i].fields()) {
+                assert_eq!(got, f64::from(want as f32), "motor {i} {name}");
+            }
+            assert_eq!(wire[i].mode, MODE_SERVO);
+        }
+        // Twelve arbitrary motor commands (a 3D controller's) survive the wire the same way.
+        let twelve: [MotorCommand; MOTORS] = core::array::from_fn(|i| MotorCommand {
+            tau_n_m: 0.25 * i as f64,
+            q_des_rad: -0.5 + 0.125 * i as f64,
+            dq_des_rad_s: 0.0625 * i as f64,
+            kp_n_m_per_rad: 10.0 + i as f64,
+            kd_n_m_s_per_rad: 0.5 * i as f64,
+        });
+        assert_eq!(motors_from_wire(&wire_commands(&twelve)), twelve);
+        assert!(wire_commands(&twelve)[MOTORS..]
+            .iter()
+            .all(|m| *m == MotorCmd::default()));
     }
-    c
-}
-
-#[cfg(test)]
-mod round_trip {
-    use super::*;
 
     #[test]
     fn planar_command_round_trips_through_twelve_motors() {

@@ -13,7 +13,7 @@
 
 use a1_model::PlanarModel;
 use fmu_bridge::estimator::{Estimator, EstimatorParams, Measurement};
-use fmu_bridge::mapping::{pitch_quaternion, quaternion_pitch};
+use fmu_bridge::orientation::{pitch_quaternion, quaternion_pitch};
 
 const DATA: &str = include_str!("data/case1_bridge_truth_0-1.52s.csv");
 

@@ -23,7 +23,7 @@ use anyhow::{bail, Context, Result};
 use clap::Parser;
 use fmi_master::{Literal, Overrides};
 use fmu_bridge::estimator::{Estimator, EstimatorParams, Measurement, StoneMap};
-use fmu_bridge::mapping::{pitch_quaternion, quaternion_pitch};
+use fmu_bridge::orientation::{pitch_quaternion, quaternion_pitch};
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
