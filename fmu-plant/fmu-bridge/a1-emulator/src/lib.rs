@@ -12,6 +12,13 @@
 //! PD), has its own watchdog (no valid command for 20 ms → damping), and writes its ground
 //! truth, every millisecond, to a CSV log.
 //!
+//! `--physics mujoco` puts the A1 of MuJoCo Menagerie in 3D behind the same link instead
+//! (`fmu_plant_3d`'s library API with A1Plant3D's default parameters and the scenario's course
+//! and start): twelve motors each applying its own command, every motor's encoder and torque,
+//! the full IMU (quaternion, gyroscope, accelerometer) and the four foot sensors from the 3D
+//! physics, and a ground-truth log with A1Plant3D's output names (base y, roll, yaw, every
+//! foot in 3D). The default stays the planar physics.
+//!
 //! The link can be impaired ([`Impairment`], seeded): packet loss, latency, jitter, and a cut
 //! (everything dropped, both ways, for a while).
 //!

@@ -27,7 +27,8 @@ use fmu_bridge::orientation::{pitch_quaternion, quaternion_pitch};
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::{normal, Table};
+use crate::evaluate::Table;
+use crate::physics::normal;
 
 #[derive(Parser)]
 pub(crate) struct ReplayArgs {
