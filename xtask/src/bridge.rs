@@ -1,17 +1,19 @@
 //! `cargo xtask bridge`: Case I through the hardware bridge, over loopback, in real time.
 //!
-//! Starts `a1-emulator` (the packaged A1Plant.fmu behind the A1's UDP interface) on a free
-//! port, runs the scenario with the plant replaced by A1Bridge.fmu under `--real-time`, lets
-//! the emulator stop on its own (it exits a second after the commands stop), and evaluates the
-//! jumps on the emulator's ground truth (`a1-emulator evaluate`), with the estimator's errors
-//! against that truth. Results in `target/bridge/<name>/`.
+//! Starts `a1-emulator` (the packaged A1Plant.fmu, or the 3D MuJoCo A1, behind the A1's UDP
+//! interface) on a free port, runs the scenario with the plant replaced by A1Bridge.fmu under
+//! `--real-time`, lets the emulator stop on its own (it exits a second after the commands
+//! stop), and evaluates the jumps on the emulator's ground truth (`a1-emulator evaluate`),
+//! with the estimator's errors against that truth. Results in `target/bridge/<name>/`.
 //!
-//! Options: `--loss P`, `--latency S`, `--jitter S`, `--cut-at S` (drop everything for 50 ms at
-//! S s after the first command), `--seed N`, `--stop-time T`, `--watchdog S` (the bridge's,
-//! default 10 ms), `--set COMPONENT.VAR=VALUE` (to the orchestrator), `--scenario FILE`,
-//! `--name NAME` (output folder), `--rt-priority P` (run the emulator and the orchestrator,
-//! not the builds, under `chrt -f P`: SCHED_FIFO, so other load on the machine cannot stall
-//! the real-time loops; needs the privilege to, e.g. root).
+//! Options: `--physics planar|mujoco` (the emulator's physics: the packaged A1Plant, default,
+//! or the A1 in 3D on MuJoCo; its results then go to `target/bridge/case1_mujoco/` unless
+//! `--name` says otherwise), `--loss P`, `--latency S`, `--jitter S`, `--cut-at S` (drop
+//! everything for 50 ms at S s after the first command), `--seed N`, `--stop-time T`,
+//! `--watchdog S` (the bridge's, default 10 ms), `--set COMPONENT.VAR=VALUE` (to the
+//! orchestrator), `--scenario FILE`, `--name NAME` (output folder), `--rt-priority P` (run the
+//! emulator and the orchestrator, not the builds, under `chrt -f P`: SCHED_FIFO, so other load
+//! on the machine cannot stall the real-time loops; needs the privilege to, e.g. root).
 
 use std::net::UdpSocket;
 use std::path::Path;
@@ -28,7 +30,8 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
     let mut emulator_args: Vec<String> = Vec::new();
     let mut orchestrator_args: Vec<String> = Vec::new();
     let mut scenario = root.join("scenarios/case1.toml");
-    let mut name = String::from("case1");
+    let mut name: Option<String> = None;
+    let mut physics = String::from("planar");
     let mut rt_priority: Option<u32> = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -55,6 +58,12 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
                 orchestrator_args.push(format!("Plant.watchdog={}", value()?));
             }
             "--scenario" => scenario = root.join(value()?),
+            "--physics" => {
+                physics = value()?;
+                if physics != "planar" && physics != "mujoco" {
+                    bail!("--physics {physics}: the emulator has planar and mujoco");
+                }
+            }
             "--rt-priority" => {
                 let v = value()?;
                 rt_priority = Some(
@@ -62,14 +71,19 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
                         .with_context(|| format!("--rt-priority {v}: not a priority (1-99)"))?,
                 );
             }
-            "--name" => name = value()?,
+            "--name" => name = Some(value()?),
             other => bail!(
-                "cargo xtask bridge: unknown option {other} (options: --loss P, --latency S, \
-                 --jitter S, --cut-at S, --seed N, --stop-time T, --watchdog S, --set C.V=X, \
-                 --scenario FILE, --name NAME, --rt-priority P)"
+                "cargo xtask bridge: unknown option {other} (options: --physics planar|mujoco, \
+                 --loss P, --latency S, --jitter S, --cut-at S, --seed N, --stop-time T, \
+                 --watchdog S, --set C.V=X, --scenario FILE, --name NAME, --rt-priority P)"
             ),
         }
     }
+    // A 3D run's results beside, not over, the planar run's.
+    let name = name.unwrap_or_else(|| match physics.as_str() {
+        "mujoco" => "case1_mujoco".to_string(),
+        _ => "case1".to_string(),
+    });
     package_all(root)?;
     run_cmd(cargo().current_dir(root).args([
         "build",
@@ -125,12 +139,17 @@ pub fn bridge(root: &Path, args: &[String]) -> Result<()> {
     let port = UdpSocket::bind("127.0.0.1:0")?.local_addr()?.port();
     let robot = format!("127.0.0.1:{port}");
     let truth = out.join("truth.csv");
-    println!("xtask: a1-emulator on {robot} {}", emulator_args.join(" "));
+    println!(
+        "xtask: a1-emulator ({physics} physics) on {robot} {}",
+        emulator_args.join(" ")
+    );
     if let Some(p) = rt_priority {
         println!("xtask: the emulator and the orchestrator run under chrt -f {p} (SCHED_FIFO)");
     }
     let mut emulator = realtime(&bin.join("a1-emulator"), rt_priority)
         .arg("run")
+        .arg("--physics")
+        .arg(&physics)
         .arg("--fmu")
         .arg(target.join("fmu/A1Plant.fmu"))
         .arg("--scenario")
