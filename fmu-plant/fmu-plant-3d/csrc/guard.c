@@ -87,7 +87,13 @@ int a1p3d_take_warnings(const char** last) {
 
 int a1p3d_step(const mjModel* m, mjData* d) { GUARD(mj_step(m, d)) }
 
+int a1p3d_step1(const mjModel* m, mjData* d) { GUARD(mj_step1(m, d)) }
+
+int a1p3d_step2(const mjModel* m, mjData* d) { GUARD(mj_step2(m, d)) }
+
 int a1p3d_forward(const mjModel* m, mjData* d) { GUARD(mj_forward(m, d)) }
+
+int a1p3d_subtree_vel(const mjModel* m, mjData* d) { GUARD(mj_subtreeVel(m, d)) }
 
 // Position kinematics, CoM quantities and body velocities of the current qpos/qvel, without
 // collision detection or dynamics: what the outputs need at a communication point.

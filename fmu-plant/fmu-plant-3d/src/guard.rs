@@ -22,6 +22,9 @@ extern "C" {
     fn a1p3d_last_error() -> *const c_char;
     fn a1p3d_take_warnings(last: *mut *const c_char) -> c_int;
     fn a1p3d_step(m: *const mjModel, d: *mut mjData) -> c_int;
+    fn a1p3d_step1(m: *const mjModel, d: *mut mjData) -> c_int;
+    fn a1p3d_step2(m: *const mjModel, d: *mut mjData) -> c_int;
+    fn a1p3d_subtree_vel(m: *const mjModel, d: *mut mjData) -> c_int;
     fn a1p3d_forward(m: *const mjModel, d: *mut mjData) -> c_int;
     fn a1p3d_kinematics(m: *const mjModel, d: *mut mjData) -> c_int;
     fn a1p3d_reset(m: *const mjModel, d: *mut mjData) -> c_int;
@@ -93,6 +96,22 @@ fn guarded(data: &mut Data, call: Call) -> Result<(), String> {
 /// `mj_step`.
 pub(crate) fn step(data: &mut Data) -> Result<(), String> {
     guarded(data, a1p3d_step)
+}
+
+/// `mj_step1`: everything that depends on position and velocity (kinematics, CoM, collision,
+/// constraints, `mj_comVel`), before the controls are set.
+pub(crate) fn step1(data: &mut Data) -> Result<(), String> {
+    guarded(data, a1p3d_step1)
+}
+
+/// `mj_step2`: actuation, acceleration, constraint solve and integration (Euler or implicit).
+pub(crate) fn step2(data: &mut Data) -> Result<(), String> {
+    guarded(data, a1p3d_step2)
+}
+
+/// `mj_subtreeVel`: the subtrees' CoM velocities (needs `mj_comVel`'s results).
+pub(crate) fn subtree_vel(data: &mut Data) -> Result<(), String> {
+    guarded(data, a1p3d_subtree_vel)
 }
 
 /// `mj_forward`.

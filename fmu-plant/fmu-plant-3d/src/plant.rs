@@ -16,7 +16,7 @@ use std::sync::Arc;
 
 use mujoco_rs::prelude::MjModel;
 
-use crate::config::Plant3dConfig;
+use crate::config::{Integrator, Plant3dConfig};
 use crate::error::Plant3dError;
 use crate::guard::{self, Data};
 use crate::scene::{self, GeomRole, SceneIds};
@@ -124,6 +124,12 @@ pub struct Plant3d {
     failed: Option<String>,
     /// MuJoCo warnings of the last call, for a caller with a logger.
     warnings: Vec<String>,
+    /// Steps as `mj_step1` + `mj_step2` (every integrator but RK4, which `mj_step2` does not
+    /// have): the `mj_step1` of the state a communication step ends in computes the
+    /// kinematics the outputs need, and is the next step's first `mj_step1`.
+    split: bool,
+    /// `mj_step1` (or `mj_forward`) has run on the current state.
+    primed: bool,
 }
 
 impl Plant3d {
@@ -144,6 +150,7 @@ impl Plant3d {
         let data = Data::try_new(model)
             .map_err(|e| Plant3dError::Compile(format!("mj_makeData failed: {e}")))?;
         let imu_window = imu_window(config.internal_step_s);
+        let config_split = config.integrator != Integrator::Rk4;
         let lowest_top_z_m = config.lowest_top_z_m();
         let mut plant = Self {
             config,
@@ -160,6 +167,8 @@ impl Plant3d {
             }),
             failed: None,
             warnings: Vec::new(),
+            split: config_split,
+            primed: false,
         };
         plant.place()?;
         plant.probe()?;
@@ -239,6 +248,9 @@ impl Plant3d {
             self.data.ctrl_mut()[a] = 0.0;
         }
         guard::forward(&mut self.data).map_err(|m| self.mujoco_error(m))?;
+        guard::subtree_vel(&mut self.data).map_err(|m| self.mujoco_error(m))?;
+        // mj_forward computed all that mj_step1 would.
+        self.primed = true;
         self.book = Bookkeeping::default();
         let mut scan = ContactScan::default();
         scan.add(&self.data, &self.ids);
@@ -317,7 +329,7 @@ impl Plant3d {
                 ctrl[ids.actuator[m]] = tau[m];
             }
             let before = self.fatal_warning_counts();
-            guard::step(&mut self.data).map_err(|m| self.mujoco_error(m))?;
+            self.mujoco_step()?;
             self.book.steps += 1;
             if let Some(w) = guard::take_warnings() {
                 self.warnings
@@ -348,9 +360,30 @@ impl Plant3d {
         self.book.applied_torques_n_m = tau;
         self.book.collision = scan.collision;
         self.book.max_penetration_m = scan.max_penetration_m;
-        guard::kinematics(&mut self.data).map_err(|m| self.mujoco_error(m))?;
+        if self.split {
+            guard::step1(&mut self.data).map_err(|m| self.mujoco_error(m))?;
+            self.primed = true;
+            guard::subtree_vel(&mut self.data).map_err(|m| self.mujoco_error(m))?;
+        } else {
+            guard::kinematics(&mut self.data).map_err(|m| self.mujoco_error(m))?;
+        }
         self.truth = self.evaluate(&feet, None);
         Ok(())
+    }
+
+    /// One MuJoCo step with the `ctrl` already set: `mj_step1` (unless it already ran on this
+    /// state) and `mj_step2`, or `mj_step` for RK4. Both are the same computation in the same
+    /// order as `mj_step` (`tests/oracle.rs` checks the bits against MuJoCo's `mj_step`).
+    fn mujoco_step(&mut self) -> Result<(), Plant3dError> {
+        if self.split {
+            if !self.primed {
+                guard::step1(&mut self.data).map_err(|m| self.mujoco_error(m))?;
+            }
+            self.primed = false;
+            guard::step2(&mut self.data).map_err(|m| self.mujoco_error(m))
+        } else {
+            guard::step(&mut self.data).map_err(|m| self.mujoco_error(m))
+        }
     }
 
     /// MuJoCo's counters of the warnings in [`FATAL_WARNINGS`].
@@ -523,6 +556,12 @@ impl Plant3d {
         guard::reset(&mut self.data).map_err(|m| self.mujoco_error(m))?;
         guard::set_state(&mut self.data, &state.integration, STATE_INTEGRATION)
             .map_err(|m| self.mujoco_error(m))?;
+        self.primed = false;
+        if self.split {
+            // What the saved plant's last mj_step1 computed, from the same state: the same bits.
+            guard::step1(&mut self.data).map_err(|m| self.mujoco_error(m))?;
+            self.primed = true;
+        }
         self.book = state.bookkeeping;
         self.truth = state.truth;
         self.failed = None;
