@@ -394,13 +394,13 @@ mod scenarios_3d {
             let conns = |s: &Scenario| {
                 s.connections
                     .iter()
-                    .map(|c| (c.from.clone(), c.to.clone(), c.delay, c.latency.clone()))
+                    .map(|c| (c.from.clone(), c.to.clone(), c.delay, c.latency))
                     .collect::<Vec<_>>()
             };
             assert_eq!(conns(&d), conns(&p), "{three_d}");
             assert_eq!(
-                (d.stop_time.clone(), d.system.canonicalize().ok()),
-                (p.stop_time.clone(), p.system.canonicalize().ok()),
+                (d.stop_time, d.system.canonicalize().ok()),
+                (p.stop_time, p.system.canonicalize().ok()),
                 "{three_d}"
             );
             let fmu = &d.components["Plant"].fmu.as_ref().unwrap().0;

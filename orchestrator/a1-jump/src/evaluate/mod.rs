@@ -543,7 +543,16 @@ impl Evaluator {
                 return;
             }
             self.landed[foot] = true;
-            self.pending[foot] = Some((s.time, error, y.unwrap_or(f64::NAN)));
+            let now = (s.time, error, y.unwrap_or(f64::NAN));
+            if n == 4 {
+                // A 3D landing is each foot's first touchdown on the stone, as its
+                // Touchdown says; a bounce before the other feet are down does not move it.
+                self.pending[foot].get_or_insert(now);
+            } else {
+                // Planar runs keep what they always kept (their summaries are blessed): the
+                // last touchdown before both feet are down.
+                self.pending[foot] = Some(now);
+            }
         }
         if self.failure.is_none() && self.landed[..n].iter().all(|l| *l) {
             self.land(&s);

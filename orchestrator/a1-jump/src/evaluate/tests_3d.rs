@@ -326,3 +326,24 @@ fn a_planar_summary_has_none_of_the_3d_fields() {
         assert!(json.contains(key), "{key} not in {json}");
     }
 }
+
+#[test]
+fn a_bounce_before_the_other_feet_are_down_keeps_the_first_touchdown() {
+    let c = course(1);
+    let mut samples = log(&c, &[0.02]);
+    // FR lifts and comes down again 1 cm further on before FL lands.
+    let i = touchdown(&samples, 0, 1);
+    let mut lifted = samples[i];
+    lifted.feet[0].contact = false;
+    let mut again = samples[i];
+    again.feet[0].x += 0.01;
+    samples.splice(i + 1..i + 1, [lifted, again]);
+    for (k, s) in samples.iter_mut().enumerate() {
+        s.planar.time = k as f64 * 0.001;
+    }
+    let s = run(&c, &samples);
+    assert!(s.success, "{:?}", s.failure);
+    let fr = &s.landings[0].feet.as_ref().unwrap()[0];
+    assert!((fr.x_error_m - 0.02).abs() < 1e-12, "{fr:?}");
+    assert_eq!(fr.time_s, samples[i].planar.time);
+}

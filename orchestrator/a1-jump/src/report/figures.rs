@@ -20,8 +20,14 @@ pub fn add_summary(run: &Run, s: &JumpSummary, page: &mut Page) {
     };
     let _ = write!(
         sec.html,
-        "<p>Verdict: {verdict}; stones landed by both feet: {} of {}.",
-        s.stones_landed, s.stones_total
+        "<p>Verdict: {verdict}; stones landed by {}: {} of {}.",
+        if s.three_d.is_some() {
+            "all four feet"
+        } else {
+            "both feet"
+        },
+        s.stones_landed,
+        s.stones_total
     );
     if let Some((kind, reason, t)) = &s.failure {
         let _ = write!(
