@@ -8,9 +8,13 @@
 //
 // The routing is per thread (the jump buffer and the messages are thread-local), so instances
 // on different threads never see each other's messages. The handler itself is process-global
-// (MuJoCo has one); it is installed once and only reacts inside a guarded call. Outside one it
-// forwards to the handler it replaced, if any (messages of another MuJoCo user in the same
-// process, e.g. the Python bindings).
+// (MuJoCo has one); it is installed once and only reacts inside a guarded call, or while the
+// thread captures (around the model parsing and compiling this crate does through mujoco-rs,
+// whose errors MuJoCo returns instead of raising: there warnings are recorded). Otherwise it
+// forwards to the handler it replaced (messages of another MuJoCo user in the same process,
+// e.g. the Python bindings; MuJoCo's default handler if there was none), so this crate's calls
+// never reach the default handler, which would write MUJOCO_LOG.TXT into the master's working
+// directory.
 //
 // The engine is C (no destructors skipped by the longjmp), and no Rust frame lies between
 // setjmp and longjmp: the Rust side calls a wrapper, which calls MuJoCo, which calls the
@@ -28,6 +32,7 @@ static _Thread_local jmp_buf* a1p3d_jump = NULL;
 static _Thread_local char a1p3d_error[A1P3D_MESSAGE_LEN];
 static _Thread_local char a1p3d_warning[A1P3D_MESSAGE_LEN];
 static _Thread_local int a1p3d_warnings = 0;
+static _Thread_local int a1p3d_capturing = 0;
 static mjfLogHandler a1p3d_previous = NULL;
 
 static void a1p3d_copy(char* dst, const mjLogMessage* msg) {
@@ -38,7 +43,8 @@ static void a1p3d_copy(char* dst, const mjLogMessage* msg) {
 }
 
 static void a1p3d_handler(const mjLogMessage* msg) {
-  if (a1p3d_jump == NULL) {
+  // An error with no way back must not return into MuJoCo: the replaced handler deals with it.
+  if (a1p3d_jump == NULL && (!a1p3d_capturing || msg->level == mjLOG_ERROR)) {
     if (a1p3d_previous != NULL) a1p3d_previous(msg);
     return;
   }
@@ -60,6 +66,9 @@ void a1p3d_install_handler(void) {
   // Installing twice (a second copy of this library) must not make the handler call itself.
   if (a1p3d_previous == a1p3d_handler) a1p3d_previous = NULL;
 }
+
+// Records (1) or forwards (0) this thread's warnings outside guarded calls.
+void a1p3d_set_capture(int on) { a1p3d_capturing = on; }
 
 const char* a1p3d_last_error(void) { return a1p3d_error; }
 

@@ -19,6 +19,7 @@ pub(crate) type Data = MjData<Arc<MjModel>>;
 
 extern "C" {
     fn a1p3d_install_handler();
+    fn a1p3d_set_capture(on: c_int);
     fn a1p3d_last_error() -> *const c_char;
     fn a1p3d_take_warnings(last: *mut *const c_char) -> c_int;
     fn a1p3d_step(m: *const mjModel, d: *mut mjData) -> c_int;
@@ -50,6 +51,27 @@ pub(crate) fn install() {
     // SAFETY: FFI edge. `a1p3d_install_handler` writes MuJoCo's global handler pointer once,
     // under `Once`; the handler it installs is valid for the whole process (static C code).
     INSTALL.call_once(|| unsafe { a1p3d_install_handler() });
+}
+
+/// While alive, this thread's MuJoCo warnings outside guarded calls are recorded for
+/// [`take_warnings`] instead of reaching another handler: around the mujoco-rs calls that
+/// parse and compile models (MuJoCo reports their errors as return values).
+pub(crate) struct Capture(());
+
+impl Capture {
+    pub(crate) fn start() -> Self {
+        install();
+        // SAFETY: FFI edge. Sets a thread-local flag of the C side; no pointers involved.
+        unsafe { a1p3d_set_capture(1) };
+        Capture(())
+    }
+}
+
+impl Drop for Capture {
+    fn drop(&mut self) {
+        // SAFETY: FFI edge. Clears the thread-local flag set in `start`.
+        unsafe { a1p3d_set_capture(0) };
+    }
 }
 
 /// This thread's last MuJoCo error message.

@@ -139,7 +139,15 @@ impl Plant3d {
     pub fn new(config: Plant3dConfig, a1_xml: &str) -> Result<Self, Plant3dError> {
         config.validate()?;
         let (model, ids) = scene::build(&config, a1_xml)?;
-        Self::from_model(config, model, ids)
+        let compile_warning = guard::take_warnings();
+        let mut plant = Self::from_model(config, model, ids)?;
+        if let Some((n, last)) = compile_warning {
+            plant.warnings.insert(
+                0,
+                format!("MuJoCo ({n} warnings building the scene): {last}"),
+            );
+        }
+        Ok(plant)
     }
 
     fn from_model(
@@ -504,7 +512,8 @@ impl Plant3d {
         self.book.steps as f64 * self.config.internal_step_s
     }
 
-    /// MuJoCo's warnings during the last [`Self::step`] (they do not stop the plant).
+    /// MuJoCo's warnings during the last [`Self::step`], or while building the plant (they do
+    /// not stop it).
     pub fn warnings(&self) -> &[String] {
         &self.warnings
     }

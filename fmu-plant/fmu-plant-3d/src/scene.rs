@@ -87,7 +87,7 @@ pub fn parse(a1_xml: &str) -> Result<MjSpec, Plant3dError> {
     if a1_xml.contains('\0') {
         return Err(Plant3dError::Model("the text contains a NUL byte".into()));
     }
-    crate::guard::install();
+    let _capture = crate::guard::Capture::start();
     MjSpec::from_xml_string(a1_xml).map_err(|e| Plant3dError::Model(e.to_string()))
 }
 
@@ -97,6 +97,7 @@ pub fn build(
     a1_xml: &str,
 ) -> Result<(Arc<MjModel>, SceneIds), Plant3dError> {
     let mut spec = parse(a1_xml)?;
+    let _capture = crate::guard::Capture::start();
     spec.discard_visual()
         .map_err(|e| Plant3dError::Model(format!("discarding the visual elements: {e}")))?;
 

@@ -148,6 +148,9 @@ impl A1Plant3dFmu {
     fn build(&self) -> Result<Built, String> {
         let config = self.params.plant_config()?;
         let plant = Plant3d::new(config, &self.a1_xml).map_err(|e| params::plant_error(&e))?;
+        for w in plant.warnings() {
+            self.logger.warning(w);
+        }
         let out = outputs(&plant, &self.refs);
         Ok(Built {
             params: self.params.clone(),
