@@ -9,7 +9,7 @@
 //! (`tests/plant3d_oracle.rs` checks it bit for bit against MuJoCo's Python bindings).
 
 use a1_model::motors::MOTOR_TORQUE_LIMIT_N_M;
-use a1_model::motors::{MotorCommand, MENAGERIE_JOINT_NAMES, MOTORS, MOTOR_NAMES};
+use a1_model::motors::{MotorCommand, MOTORS, MOTOR_NAMES};
 use mujoco_rs::prelude::{MjtObjBase, MjtWarning};
 use mujoco_rs::wrappers::mj_auxiliary::MjContact;
 use std::sync::Arc;
@@ -582,11 +582,6 @@ impl Plant3d {
     pub fn reset(&mut self) -> Result<(), Plant3dError> {
         let initial = Arc::clone(&self.initial);
         self.restore_state(&initial)
-    }
-
-    /// The MuJoCo joint name of each motor (motor order), as the compiled model names them.
-    pub fn joint_names() -> &'static [&'static str; MOTORS] {
-        &MENAGERIE_JOINT_NAMES
     }
 }
 

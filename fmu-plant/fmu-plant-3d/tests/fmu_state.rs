@@ -138,3 +138,65 @@ fn the_communication_step_does_not_change_the_trajectory() {
         assert_eq!(a.get(name).to_bits(), b.get(name).to_bits(), "{name}");
     }
 }
+
+#[test]
+fn sensor_noise_is_reproduced_by_a_rollback_and_spares_the_base_pose() {
+    let noisy = Fmu::initialized(
+        "noisy",
+        &[
+            ("per_motor_command", 1.0),
+            ("init_foot_clearance", 0.01),
+            ("joint_noise_std", 0.01),
+            ("imu_gyro_noise_std", 0.02),
+            ("noise_seed", 7.0),
+        ],
+    );
+    let exact = per_motor("exact");
+    drive(&noisy, 0, 300);
+    drive(&exact, 0, 300);
+    let st = noisy.get_state();
+    let first = drive(&noisy, 300, 50);
+    assert_eq!(noisy.set_state(st), fmi2OK);
+    assert_eq!(
+        drive(&noisy, 300, 50),
+        first,
+        "the noise is a function of the step"
+    );
+    noisy.free_state(st);
+    drive(&exact, 300, 50);
+    // The same physics: the noise is on the outputs only.
+    for name in [
+        "base_x",
+        "base_z",
+        "base_qy",
+        "dq_FR_thigh",
+        "force_FR_z",
+        "imu_acc_z",
+    ] {
+        assert_eq!(
+            noisy.get(name).to_bits(),
+            exact.get(name).to_bits(),
+            "{name}"
+        );
+    }
+    for name in [
+        "q_FR_thigh",
+        "q_front_hip",
+        "imu_pitch_rate",
+        "imu_roll_rate",
+    ] {
+        let d = noisy.get(name) - exact.get(name);
+        assert!(d != 0.0 && d.abs() < 0.2, "{name}: noise {d}");
+    }
+}
+
+#[test]
+fn reset_starts_over_like_a_fresh_instance() {
+    let a = per_motor("a");
+    let fresh = drive(&a, 0, 200);
+    assert_eq!(a.reset(), fmi2OK, "{:?}", a.sink.messages());
+    a.set("per_motor_command", 1.0);
+    a.set("init_foot_clearance", 0.01);
+    a.init().unwrap_or_else(|m| panic!("{m}"));
+    assert_eq!(drive(&a, 0, 200), fresh);
+}

@@ -193,6 +193,11 @@ impl Fmu {
         }
     }
 
+    pub fn reset(&self) -> fmi2Status {
+        // SAFETY: FFI edge: a valid component.
+        unsafe { fmu::fmi2Reset(self.c) }
+    }
+
     pub fn get_state(&self) -> fmi2FMUstate {
         let mut st: fmi2FMUstate = ptr::null_mut();
         // SAFETY: FFI edge: a valid out slot.
