@@ -367,16 +367,15 @@ mod scenarios_3d {
         let root = scenarios();
         let mut pairs = Vec::new();
         for case in ["case1", "case2", "case3", "experiment_box"] {
-            pairs.push((format!("{case}.toml"), format!("3d/{case}.toml"), "../.."));
+            pairs.push((format!("{case}.toml"), format!("3d/{case}.toml")));
             for l in ["1", "2"] {
                 pairs.push((
                     format!("latency/{case}_latency{l}.toml"),
                     format!("3d/latency/{case}_latency{l}.toml"),
-                    "../../..",
                 ));
             }
         }
-        for (planar, three_d, up) in pairs {
+        for (planar, three_d) in pairs {
             let (p, pt) = read(&root.join(&planar));
             let (d, dt) = read(&root.join(&three_d));
             let course = |t: &super::JumpSections| t.course.as_ref().map(|c| c.course.clone());
@@ -398,20 +397,10 @@ mod scenarios_3d {
                     .collect::<Vec<_>>()
             };
             assert_eq!(conns(&d), conns(&p), "{three_d}");
-            assert_eq!(
-                (d.stop_time, d.system.canonicalize().ok()),
-                (p.stop_time, p.system.canonicalize().ok()),
-                "{three_d}"
-            );
-            let fmu = &d.components["Plant"].fmu.as_ref().unwrap().0;
-            let dir = root.join(&three_d);
-            assert_eq!(
-                fmu,
-                &dir.parent()
-                    .unwrap()
-                    .join(format!("{up}/target/fmu/A1Plant3D.fmu")),
-                "{three_d}"
-            );
+            assert_eq!(d.stop_time, p.stop_time, "{three_d}");
+            assert!(d.components.is_empty(), "{three_d}");
+            let system = root.join("3d/a1_jumping_3d").canonicalize().unwrap();
+            assert_eq!(d.system.canonicalize().ok(), Some(system), "{three_d}");
             let logged: Vec<&str> = d.log.variables.iter().map(|v| v.1.as_str()).collect();
             for glob in [
                 "base_*",
@@ -425,5 +414,37 @@ mod scenarios_3d {
                 assert!(logged.contains(&glob), "{three_d}: {glob}");
             }
         }
+    }
+
+    /// The 3D system is the planar one with A1Plant3D for the plant: nothing else differs
+    /// but the names, the comments and the FMU paths (one folder deeper).
+    #[test]
+    fn the_3d_system_is_the_planar_one_with_the_3d_plant() {
+        let root = scenarios();
+        let read = |p: &str| std::fs::read_to_string(root.join(p)).unwrap();
+        let planar = read("a1_jumping/SystemStructure.ssd");
+        let three_d = read("3d/a1_jumping_3d/SystemStructure.ssd");
+        /// The text without its comments.
+        fn bare(s: &str) -> String {
+            let mut out = String::new();
+            let mut rest = s;
+            while let Some(a) = rest.find("<!--") {
+                out.push_str(&rest[..a]);
+                let b = rest[a..].find("-->").map_or(rest.len(), |b| a + b + 3);
+                rest = &rest[b..];
+            }
+            out.push_str(rest);
+            out
+        }
+        let expected = bare(&planar)
+            .replace("name=\"a1_jumping\"", "name=\"a1_jumping_3d\"")
+            .replace(
+                "description=\"A1 continuous jumping on stepping stones: plant, tracker and MPC\"",
+                "description=\"A1 continuous jumping on stepping stones: the 3D plant, the planar tracker and MPC\"",
+            )
+            .replace("source=\"../../target/fmu/A1Plant.fmu\"", "source=\"../../../target/fmu/A1Plant3D.fmu\"")
+            .replace("source=\"../../target/fmu/", "source=\"../../../target/fmu/");
+        assert_eq!(bare(&three_d), expected);
+        assert!(three_d.contains("A1Plant3D.fmu") && three_d.contains("A1JumpTracker.fmu"));
     }
 }

@@ -907,14 +907,9 @@ mod tests {
                 ),
                 (planar.seed, planar.courses, planar.jumps, &planar.stop_time)
             );
-            assert_eq!(three_d.system, dir.join("3d/../../a1_jumping"));
-            assert_eq!(
-                three_d.components,
-                [(
-                    "Plant".to_string(),
-                    dir.join("3d/../../../target/fmu/A1Plant3D.fmu")
-                )]
-            );
+            assert_eq!(three_d.system, dir.join("3d/../../3d/a1_jumping_3d"));
+            assert!(three_d.system.join("SystemStructure.ssd").is_file());
+            assert!(three_d.components.is_empty());
             let drawn: Vec<String> = three_d.draws.parameters.iter().map(|p| p.name()).collect();
             for p in [
                 "Plant.trunk_com_offset_x",
