@@ -1305,7 +1305,7 @@
     </ScalarVariable>
     <!-- 251 -->
     <ScalarVariable name="collision" valueReference="4" causality="output" variability="discrete"
-                    description="A robot geom other than a foot (trunk, hips, thighs, calves) touched a stone or the floor during the last communication step">
+                    description="A robot geom other than a foot (trunk, hips, thighs, shins) touched a stone or the floor during the last communication step (a shin capsule touching inside its foot sphere, as Menagerie's soft feet sink, counts as the foot)">
       <Boolean/>
     </ScalarVariable>
     <!-- 252 -->

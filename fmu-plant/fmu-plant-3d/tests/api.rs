@@ -56,6 +56,35 @@ fn the_scene_is_menageries_a1_with_torque_motors_and_the_configured_course() {
         let top = m.geom_pos()[g][2] + m.geom_size()[g][2];
         assert!((top - s).abs() < 1e-12, "stone {k} top at {top}");
     }
+    // Menagerie's options and contact settings are kept; only timestep and integrator are set.
+    let opt = m.opt();
+    assert_eq!(
+        opt.cone,
+        mujoco_rs::mujoco_c::mjtCone::mjCONE_ELLIPTIC as i32
+    );
+    assert_eq!(opt.impratio, 100.0);
+    assert_eq!(opt.timestep, 5e-4);
+    assert_eq!(
+        opt.integrator,
+        mujoco_rs::mujoco_c::mjtIntegrator::mjINT_IMPLICITFAST as i32
+    );
+    let foot = m
+        .geom_bodyid()
+        .iter()
+        .zip(m.geom_priority())
+        .filter(|(b, _)| **b != 0)
+        .filter(|(_, p)| **p == 1)
+        .count();
+    assert_eq!(foot, 4, "Menagerie's four feet keep priority 1");
+    for g in 0..m.ffi().ngeom as usize {
+        if m.geom_bodyid()[g] != 0 {
+            assert_eq!(
+                m.geom_margin()[g],
+                0.001,
+                "robot geom {g}: Menagerie's margin"
+            );
+        }
+    }
     // Menagerie's trunk CoM, 4.1 mm off the mid-plane, and its mass: 12.453 kg in all.
     let trunk = m
         .name_to_id(MjtObjBase::mjOBJ_BODY, "trunk")
