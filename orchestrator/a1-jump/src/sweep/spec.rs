@@ -21,8 +21,8 @@
 //! [draw.parameters]             # any other parameter, by "Component.variable"
 //! "Plant.joint_damping" = { uniform = [0.0, 0.5] }   # N m s/rad
 //!
-//! [components.Plant]            # another FMU for a component, relative to this file
-//! fmu = "../../../target/fmu/A1Plant3D.fmu"
+//! [components.Plant]            # another FMU with the same interface (as --replace),
+//! fmu = "../../target/fmu/A1Plant-patched.fmu"  # relative to this file
 //!
 //! [parameters.Plant]            # passed to every course, as in a scenario
 //! init_on_first_stone = false
