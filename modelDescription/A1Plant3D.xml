@@ -1733,6 +1733,11 @@
                     description="Index of the stone the RL foot touches, -1 if none">
       <Integer/>
     </ScalarVariable>
+    <!-- 337 -->
+    <ScalarVariable name="sagittal_lock" valueReference="10" causality="parameter" variability="fixed"
+                    description="Diagnosis: true welds the trunk to a carrier that only slides in x and z and turns about y (a planarizing boom), locking the lateral, roll and yaw freedoms; the legs and abduction joints stay free. Needs init_yaw = 0">
+      <Boolean start="false"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -2,7 +2,7 @@
 //! MuJoCo's own tools (`python -m mujoco.viewer --mjcf`, `simulate`, the Python bindings):
 //!
 //! ```text
-//! cargo run -p fmu-plant-3d --example scene_mjb -- scene.mjb
+//! cargo run -p fmu-plant-3d --example scene_mjb -- scene.mjb [--sagittal-lock]
 //! ```
 
 use fmu_plant_3d::{menagerie_a1_xml, Plant3d, Plant3dConfig};
@@ -11,7 +11,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::args()
         .nth(1)
         .ok_or("usage: scene_mjb <out.mjb>")?;
-    let plant = Plant3d::new(Plant3dConfig::default(), menagerie_a1_xml())?;
+    let config = Plant3dConfig {
+        sagittal_lock: std::env::args()
+            .nth(2)
+            .is_some_and(|a| a == "--sagittal-lock"),
+        ..Plant3dConfig::default()
+    };
+    let plant = Plant3d::new(config, menagerie_a1_xml())?;
     plant.model().save_to_file(&path)?;
     println!(
         "{path}: {} bodies, {} geoms, {} actuators, timestep {} s",

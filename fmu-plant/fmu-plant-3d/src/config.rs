@@ -141,6 +141,10 @@ pub struct Plant3dConfig {
     pub integrator: Integrator,
     /// Start pose.
     pub initial: InitialPose3d,
+    /// Diagnosis: the trunk welded to a carrier that only slides in x and z and turns about y
+    /// (a planarizing boom), so the lateral, roll and yaw freedoms are locked while the legs,
+    /// abduction included, stay free. Needs a zero start yaw.
+    pub sagittal_lock: bool,
     /// Sensor noise the FMU adds to its outputs (the plant's [`crate::Truth3d`] is exact).
     pub sensor_noise: SensorNoise,
 }
@@ -162,6 +166,7 @@ impl Default for Plant3dConfig {
             internal_step_s: DEFAULT_INTERNAL_STEP_S,
             integrator: Integrator::default(),
             initial: InitialPose3d::default(),
+            sagittal_lock: false,
             sensor_noise: SensorNoise::default(),
         }
     }
@@ -248,6 +253,13 @@ impl Plant3dConfig {
         }
         finite("initial.pitch_rad", self.initial.pitch_rad)?;
         finite("initial.yaw_rad", self.initial.yaw_rad)?;
+        if self.sagittal_lock && self.initial.yaw_rad != 0.0 {
+            return Err(Plant3dError::Config(format!(
+                "`initial.yaw_rad` = {} must be 0 with `sagittal_lock` (the carrier holds the \
+                 trunk in the x-z plane)",
+                self.initial.yaw_rad
+            )));
+        }
         if let Some(x) = self.initial.x_m {
             finite("initial.x_m", x)?;
         }

@@ -243,6 +243,10 @@ impl Plant3d {
         qpos[f] = x;
         qpos[f + 1] = init.y_m;
         qpos[f + 2] = z;
+        if let Some(c) = ids.carrier_qpos {
+            // The carrier starts where the trunk is, so the weld starts satisfied.
+            qpos[c..c + 3].copy_from_slice(&[x, z, init.pitch_rad]);
+        }
         if let Some(bad) = qpos.iter().position(|v| !v.is_finite()) {
             return Err(Plant3dError::InitialPose(format!("non-finite qpos[{bad}]")));
         }

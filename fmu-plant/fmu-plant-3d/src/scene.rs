@@ -27,6 +27,7 @@ use a1_model::motors::{MENAGERIE_JOINT_NAMES, MOTORS, MOTOR_TORQUE_LIMIT_N_M};
 use mujoco_rs::mujoco_c::mjtIntegrator;
 use mujoco_rs::prelude::{MjModel, MjSpec, MjtGeomBase, MjtJoint, MjtObjBase};
 use mujoco_rs::wrappers::mj_editing::{MjsGeom, MjtLimited, SpecElement, SpecItem};
+use mujoco_rs::wrappers::mj_model::MjtEq;
 
 use crate::config::{Integrator, Plant3dConfig};
 use crate::error::Plant3dError;
@@ -41,6 +42,21 @@ const FOOT_CONDIM: i32 = 6;
 const TERRAIN_PRIORITY: i32 = 2;
 /// Payload inertia: a solid sphere of this radius (m), small against the trunk.
 const PAYLOAD_RADIUS_M: f64 = 0.05;
+/// The sagittal lock's carrier mass (kg) and principal inertia (kg m²): 0.08 % of the robot's
+/// mass and a fraction of a percent of the trunk's pitch inertia, so x, z and pitch barely
+/// notice it. Not smaller: MuJoCo regularizes a constraint by the inverse inertia of both its
+/// bodies, so a lighter carrier makes the weld softer (a 1 g carrier lets 5 N m roll the trunk
+/// by 8°, and a nearly massless one goes unstable).
+const CARRIER_MASS_KG: f64 = 1e-2;
+const CARRIER_INERTIA_KG_M2: f64 = 1e-4;
+/// The weld's `solref` (time constant, damping ratio) and `solimp`: stiffer and harder than
+/// MuJoCo's defaults (0.02 s; 0.9 0.95 0.001) so 20 N sideways and 5 N m of roll and yaw
+/// move the trunk by about 20 µm and 0.05° (checked on a 12 kg box), and the time constant
+/// still above the two timesteps MuJoCo needs for stability at the default 0.5 ms step.
+const CARRIER_WELD_SOLREF: [f64; 2] = [0.002, 1.0];
+const CARRIER_WELD_SOLIMP: [f64; 5] = [0.99, 0.999, 0.001, 0.5, 2.0];
+/// Name of the carrier body (its joints follow the robot's in `qpos`).
+pub const CARRIER_BODY: &str = "sagittal_carrier";
 
 /// Names of the bodies, joints and geoms the plant reads, in the compiled model.
 #[derive(Clone, Debug, PartialEq)]
@@ -63,6 +79,9 @@ pub struct SceneIds {
     pub foot_radius_m: f64,
     /// Per geom: what it is in the course.
     pub geom_role: Vec<GeomRole>,
+    /// With the sagittal lock, the `qpos` address of the carrier's x slide (then z, then
+    /// pitch).
+    pub carrier_qpos: Option<usize>,
 }
 
 /// What a geom of the compiled model is.
@@ -153,6 +172,10 @@ pub fn build(
         payload.set_explicitinertial(true);
     }
 
+    if config.sagittal_lock {
+        add_sagittal_carrier(&mut spec, config.initial.y_m);
+    }
+
     let floor = config.floor_z_m;
     let mu = config.friction_mu;
     let world = spec.world_body_mut();
@@ -188,6 +211,50 @@ pub fn build(
         .map_err(|e| Plant3dError::Compile(e.to_string()))?;
     let ids = scene_ids(&model, config.stones.len())?;
     Ok((Arc::new(model), ids))
+}
+
+/// The sagittal lock: a carrier body after the robot in the world body (so its three joints
+/// come after the robot's in `qpos` and every robot address stays as without it) with slides
+/// in x and z and a hinge about y, welded to the trunk with the identity relative pose. The
+/// weld removes the trunk's lateral, roll and yaw freedoms and leaves x, z and pitch to the
+/// carrier's joints; the carrier carries no geom, so it touches nothing.
+fn add_sagittal_carrier(spec: &mut MjSpec, y_m: f64) {
+    let world = spec.world_body_mut();
+    let carrier = world
+        .add_body()
+        .with_name(CARRIER_BODY)
+        .with_pos([0.0, y_m, 0.0]);
+    carrier.set_mass(CARRIER_MASS_KG);
+    *carrier.inertia_mut() = [CARRIER_INERTIA_KG_M2; 3];
+    carrier.set_explicitinertial(true);
+    for (name, kind, axis) in [
+        ("sagittal_x", MjtJoint::mjJNT_SLIDE, [1.0, 0.0, 0.0]),
+        ("sagittal_z", MjtJoint::mjJNT_SLIDE, [0.0, 0.0, 1.0]),
+        ("sagittal_pitch", MjtJoint::mjJNT_HINGE, [0.0, 1.0, 0.0]),
+    ] {
+        let joint = carrier.add_joint().with_name(name).with_type(kind);
+        *joint.axis_mut() = axis;
+        // Lossless: the lock must not add damping or friction the robot does not have.
+        joint.damping_mut().fill(0.0);
+        joint.set_armature(0.0);
+        joint.set_frictionloss(0.0);
+    }
+    let weld = spec
+        .add_equality()
+        .with_name("sagittal_lock")
+        .with_type(MjtEq::mjEQ_WELD)
+        .with_name1(CARRIER_BODY)
+        .with_name2("trunk");
+    weld.set_objtype(MjtObjBase::mjOBJ_BODY);
+    // A weld's data: the anchor on the trunk (3), the trunk's pose in the carrier frame,
+    // position (3) and quaternion (4), then the torque scale; the rest keeps MuJoCo's
+    // defaults. The anchor is the trunk origin (mjs_defaultEquality leaves (0, 1, 0) there)
+    // and the identity pose says the trunk frame is the carrier frame (a zero quaternion
+    // would take the pose at qpos0 instead).
+    weld.data_mut()[0..11]
+        .copy_from_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+    *weld.solref_mut() = CARRIER_WELD_SOLREF;
+    *weld.solimp_mut() = CARRIER_WELD_SOLIMP;
 }
 
 /// The terrain's contact parameters (see the module docs).
@@ -268,6 +335,10 @@ fn scene_ids(model: &MjModel, n_stones: usize) -> Result<SceneIds, Plant3dError>
         .ok_or_else(|| missing("geom 'floor'".into()))?;
     geom_role[floor] = GeomRole::Floor;
     let foot_radius_m = model.geom_size()[foot_geom[0]][0];
+    let carrier_qpos = match model.name_to_id(MjtObjBase::mjOBJ_JOINT, "sagittal_x") {
+        Some(j) => Some(adr(jnt_qposadr[j])?),
+        None => None,
+    };
     Ok(SceneIds {
         trunk_body,
         free_qpos: adr(jnt_qposadr[free])?,
@@ -278,5 +349,6 @@ fn scene_ids(model: &MjModel, n_stones: usize) -> Result<SceneIds, Plant3dError>
         foot_geom,
         foot_radius_m,
         geom_role,
+        carrier_qpos,
     })
 }

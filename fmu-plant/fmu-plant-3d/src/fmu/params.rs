@@ -64,6 +64,7 @@ impl FmuParams {
                 y_m: self.init_y,
                 foot_clearance_m: self.init_foot_clearance,
             },
+            sagittal_lock: self.sagittal_lock,
             sensor_noise: SensorNoise {
                 // The seed's bits as they are: any Integer is a valid seed.
                 seed: u64::from(self.noise_seed as u32),
@@ -82,7 +83,7 @@ impl FmuParams {
 pub(crate) fn plant_error(e: &Plant3dError) -> String {
     let text = e.to_string();
     // The configuration names fields by path; map the ones a user sets through the FMU.
-    const RENAMES: [(&str, &str); 21] = [
+    const RENAMES: [(&str, &str); 22] = [
         (
             "`stones` must hold",
             "parameter 'stone_count': the stones must be",
@@ -107,6 +108,7 @@ pub(crate) fn plant_error(e: &Plant3dError) -> String {
         ("initial.x_m", "init_x"),
         ("initial.y_m", "init_y"),
         ("initial.foot_clearance_m", "init_foot_clearance"),
+        ("sagittal_lock", "sagittal_lock"),
     ];
     RENAMES
         .iter()
