@@ -355,34 +355,51 @@ pub fn bind(
         });
     }
 
-    // Inputs left unconnected keep their start values; worth knowing, not fatal.
+    // Inputs left unconnected keep their start values; worth knowing, not fatal. One warning
+    // per component: a plant with 60 optional per-motor inputs says so once, not 60 times.
     for (i, c) in spec.components.iter().enumerate() {
         let Some(md) = descriptions[i] else { continue };
-        for v in md
+        let start = |v: &ScalarVariable| {
+            v.start
+                .as_ref()
+                .map(|s| format!(" {s:?}"))
+                .unwrap_or_else(|| " (none declared)".to_string())
+        };
+        let unconnected: Vec<_> = md
             .model_variables
             .iter()
             .filter(|v| v.causality == Causality::Input)
-        {
-            if !connected_inputs.contains_key(&(i, v.value_reference, base_type(v.var_type))) {
-                let set = spec
-                    .parameters
-                    .iter()
-                    .any(|s| s.target.component == c.name && s.target.variable == v.name);
-                if !set {
-                    p.warn(
-                        &c.origin,
-                        format!(
-                            "input {}.{} is not connected; it keeps its start value{}",
-                            c.name,
-                            v.name,
-                            v.start
-                                .as_ref()
-                                .map(|s| format!(" {s:?}"))
-                                .unwrap_or_else(|| " (none declared)".to_string())
-                        ),
-                    );
-                }
-            }
+            .filter(|v| {
+                !connected_inputs.contains_key(&(i, v.value_reference, base_type(v.var_type)))
+                    && !spec
+                        .parameters
+                        .iter()
+                        .any(|s| s.target.component == c.name && s.target.variable == v.name)
+            })
+            .collect();
+        match unconnected.as_slice() {
+            [] => {}
+            [v] => p.warn(
+                &c.origin,
+                format!(
+                    "input {}.{} is not connected; it keeps its start value{}",
+                    c.name,
+                    v.name,
+                    start(v)
+                ),
+            ),
+            vs => p.warn(
+                &c.origin,
+                format!(
+                    "{} inputs of {} are not connected; they keep their start values: {}",
+                    vs.len(),
+                    c.name,
+                    vs.iter()
+                        .map(|v| format!("{}{}", v.name, start(v)))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ),
         }
     }
 
