@@ -18,4 +18,11 @@ fn main() {
         "cargo:rustc-link-arg=-Wl,--enable-new-dtags,-rpath,{}",
         abs.display()
     );
+    // The emulator links two FMU crates as libraries, fmu-bridge (the robot side of the wire)
+    // and fmu-plant-3d (the 3D physics), and each defines the fmi2* C entry points of its own
+    // FMU (`fmi2::export_fmu!`). The emulator never calls or exports any of them, but a
+    // release build's larger codegen units pull both definitions in with code it does use, and
+    // the link fails on the duplicates. Either definition is as good as the other for a symbol
+    // nobody calls.
+    println!("cargo:rustc-link-arg=-Wl,--allow-multiple-definition");
 }
