@@ -7,7 +7,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="A1Bridge"
-  guid="{7b3f0c52-5e0d-4c8e-9a51-0a1b2d14e015}"
+  guid="{7b3f0c52-5e0d-4c8e-9a51-0a1b2d14e016}"
   description="Bridge to a Unitree A1 over its low-level UDP interface (unitree_legged_sdk 3.2 LowCmd/LowState): the A1Plant interface, with the base state from a Kalman filter (IMU + stance-leg kinematics), contact from the foot force sensors, a link watchdog and command limits"
   generationTool="fmi2::export (Rust)"
   variableNamingConvention="structured"
@@ -1196,6 +1196,11 @@
     <ScalarVariable name="est_std_vy" valueReference="1207" causality="local" variability="continuous"
                     description="Lateral Kalman filter standard deviation of base_vy">
       <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 229 -->
+    <ScalarVariable name="kf_foot_rolling" valueReference="1106" causality="parameter" variability="fixed"
+                    description="Kalman filter: fraction of a rolling sphere's motion a stance foot's centre makes (1: rolls by calf rate times foot radius, as on A1Plant's contact; 0: stays where it touched down, a contact that resists rolling)">
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -166,6 +166,11 @@ pub struct EstimatorParams {
     /// outside the friction cone (`|f_x| > μ f_z`) is slipping (Coulomb) and is treated as out
     /// of contact for that step; 0 turns it off.
     pub friction_coefficient: f64,
+    /// How much of a rolling sphere's motion a stance foot's centre makes: 1 rolls it by
+    /// `ω_calf ρ` (measured on A1Plant's contact, see "Rolling feet"), 0 holds it where it
+    /// touched down (a contact that resists rolling, as MuJoCo's `condim` 6 with Menagerie's
+    /// rolling friction does). The lateral filter's rolling term scales with it too.
+    pub foot_rolling: f64,
 }
 
 impl Default for EstimatorParams {
@@ -190,6 +195,7 @@ impl Default for EstimatorParams {
             force_off_n: 15.0,
             contact_tangential_stiffness_n_per_m: 3.0e4,
             friction_coefficient: 0.8,
+            foot_rolling: 1.0,
         }
     }
 }
@@ -403,7 +409,7 @@ impl Estimator {
             // of radius ρ rolling on a stationary contact point below it moves its centre at
             // ω ρ along +x (planar::y_cross of (0, −ρ)).
             let omega = m.pitch_rate_rad_s + dj[2 * l] + dj[2 * l + 1];
-            self.rolling[l] = omega * rho;
+            self.rolling[l] = self.params.foot_rolling * omega * rho;
             // The pair's joint torques balance the ground force on its foot, quasi-statically
             // (the legs are light): τ + Jᵀ F = 0, J the foot's Jacobian in hip and knee.
             let jj = nalgebra::Matrix2::new(

@@ -156,6 +156,7 @@ impl A1BridgeFmu {
                 slide_tau_s: self.p(vr::KF_SLIDE_TAU),
                 contact_tangential_stiffness_n_per_m: self.p(vr::KF_CONTACT_STIFFNESS),
                 friction_coefficient: self.p(vr::KF_FRICTION),
+                foot_rolling: self.p(vr::KF_FOOT_ROLLING),
                 force_on_n: on,
                 force_off_n: off,
             },

@@ -143,7 +143,7 @@ impl LateralFilter {
             let calf_w = r * (m.gyro_rad_s + s.calf_angular_velocity_rad_s);
             self.rel_y[i] = rel.y;
             self.rel_vy[i] = rel_v.y;
-            self.rolling_y[i] = -calf_w.x * FOOT_RADIUS_M;
+            self.rolling_y[i] = -self.params.foot_rolling * calf_w.x * FOOT_RADIUS_M;
         }
     }
 
@@ -316,6 +316,8 @@ mod tests {
         amplitude_m: f64,
         period_s: f64,
         roll_rad: f64,
+        /// 1: the spheres roll; 0: their centres stay put (a contact that resists rolling).
+        rolling: f64,
     }
 
     const HEIGHT_M: f64 = 0.3;
@@ -356,10 +358,18 @@ mod tests {
             // A contraction by ρ / len ≈ 0.07 per round.
             for _ in 0..40 {
                 a = self
-                    .solve(leg, self.y(t), foot_y0 - FOOT_RADIUS_M * (a - a0))
+                    .solve(
+                        leg,
+                        self.y(t),
+                        foot_y0 - self.rolling * FOOT_RADIUS_M * (a - a0),
+                    )
                     .0;
             }
-            self.solve(leg, self.y(t), foot_y0 - FOOT_RADIUS_M * (a - a0))
+            self.solve(
+                leg,
+                self.y(t),
+                foot_y0 - self.rolling * FOOT_RADIUS_M * (a - a0),
+            )
         }
 
         fn measurement(&self, t: f64, dt: f64) -> LateralMeasurement {
@@ -405,6 +415,7 @@ mod tests {
             amplitude_m: 0.03,
             period_s: 0.8,
             roll_rad: 0.08,
+            rolling: 1.0,
         };
         for t in [0.0, 0.13, 0.41] {
             let m = sway.measurement(t, 1e-3);
@@ -423,30 +434,49 @@ mod tests {
         }
     }
 
+    fn worst_errors(sway: &Sway, params: EstimatorParams) -> (f64, f64, u64) {
+        let mut f = LateralFilter::new(params);
+        let dt = 1e-3;
+        let (mut worst_y, mut worst_v) = (0.0f64, 0.0f64);
+        for k in 0..2000 {
+            let t = f64::from(k) * dt;
+            f.update(&sway.measurement(t, dt));
+            let e = f.estimate();
+            worst_y = worst_y.max((e.base_y_m - sway.y(t)).abs());
+            worst_v = worst_v.max((e.base_vy_m_s - sway.vy(t)).abs());
+        }
+        (worst_y, worst_v, f.gated)
+    }
+
     #[test]
     fn it_follows_a_sideways_sway_on_planted_feet() {
-        for roll in [0.0, 0.08] {
+        for (roll, rolling) in [(0.0, 1.0), (0.08, 1.0), (0.08, 0.0)] {
             let sway = Sway {
                 amplitude_m: 0.03,
                 period_s: 0.8,
                 roll_rad: roll,
+                rolling,
             };
-            let mut f = LateralFilter::new(EstimatorParams::default());
-            let dt = 1e-3;
-            let (mut worst_y, mut worst_v) = (0.0f64, 0.0f64);
-            for k in 0..2000 {
-                let t = f64::from(k) * dt;
-                f.update(&sway.measurement(t, dt));
-                let e = f.estimate();
-                worst_y = worst_y.max((e.base_y_m - sway.y(t)).abs());
-                worst_v = worst_v.max((e.base_vy_m_s - sway.vy(t)).abs());
-            }
+            let params = EstimatorParams {
+                foot_rolling: rolling,
+                ..EstimatorParams::default()
+            };
+            let (worst_y, worst_v, gated) = worst_errors(&sway, params);
             // Kinematics that agree with the motion, no sensor noise: measured 5 µm and
             // 0.13 mm/s (with the rolling term's sign flipped, 7.5 mm and 3 cm/s).
             assert!(worst_y < 2e-4, "roll {roll}: y error {worst_y} m");
             assert!(worst_v < 2e-3, "roll {roll}: vy error {worst_v} m/s");
-            assert_eq!(f.gated, 0);
+            assert_eq!(gated, 0);
         }
+        // A filter that assumes rolling feet on feet that do not roll is measurably off.
+        let sway = Sway {
+            amplitude_m: 0.03,
+            period_s: 0.8,
+            roll_rad: 0.0,
+            rolling: 0.0,
+        };
+        let (worst_y, _, _) = worst_errors(&sway, EstimatorParams::default());
+        assert!(worst_y > 1e-3, "y error {worst_y} m");
     }
 
     #[test]
@@ -457,6 +487,7 @@ mod tests {
             amplitude_m: 0.0,
             period_s: 1.0,
             roll_rad: 0.0,
+            rolling: 1.0,
         }
         .measurement(0.0, 1e-3);
         m.foot_force_n = [0.0; LEGS];
@@ -477,6 +508,7 @@ mod tests {
             amplitude_m: 0.02,
             period_s: 0.5,
             roll_rad: 0.0,
+            rolling: 1.0,
         };
         let mut f = LateralFilter::new(EstimatorParams::default());
         for k in 0..50 {

@@ -95,6 +95,7 @@ pub(crate) fn apply_override(p: &mut EstimatorParams, kv: &str) -> Result<()> {
         "accel_bias_prior" => p.accel_bias_prior = v,
         "contact_tangential_stiffness" => p.contact_tangential_stiffness_n_per_m = v,
         "friction" => p.friction_coefficient = v,
+        "foot_rolling" => p.foot_rolling = v,
         _ => bail!("unknown estimator parameter {k}"),
     }
     Ok(())
