@@ -1,24 +1,39 @@
 //! The MuJoCo oracle: the FMU (through its C functions) against MuJoCo's own stepping in
 //! Python (PyPI `mujoco==3.17.0`, `tests/python/plant3d_oracle.py`) on the same compiled model
 //! (written as MJB, so both load the identical mjModel), from the same initial state, under
-//! the same 2 s motor command sequence with the PD closed in Python before every mj_step the
-//! same way: qpos and qvel agree bit for bit at every millisecond.
+//! the same motor commands held over each communication step, with the PD closed in Python
+//! before every mj_step the same way: qpos and qvel agree bit for bit at every millisecond.
 //!
-//! The command sequence is deterministic and rich (`common::rich_command`): standing with an
-//! abduction wiggle, a crouch, a full-torque push into a flight phase, a tuck, a landing.
+//! Two command sequences:
+//!
+//! - Case I's: the first 2.5 s of `scenarios/3d/case1.toml` as the master ran it (the
+//!   committed log `tests/golden/plant3d_case1_commands.*`, checked against a fresh run by
+//!   `tests/tests/plant3d_case1_log.rs`): standing, the start jump, its landing and two
+//!   periodic jumps, on Case I's stones, through the FMU's planar inputs (A1Bridge's mapping,
+//!   which the Python side does from the joint names on its own). The FMU's state after every
+//!   step is also held to the master's run (hashes in the log), so the replay is that run.
+//! - a synthetic one (`common::rich_command`) through the 60 per-motor inputs, which Case I
+//!   does not use: an abduction wiggle (Case I holds abduction at 0), a crouch, a full-torque
+//!   push into a flight phase, a tuck, a landing; under implicitfast, RK4 and Euler (Case I
+//!   runs implicitfast only).
 //!
 //! Python is `$A1_PYTHON`, else the workspace's `target/venv` (made by `cargo xtask venv`).
-//! Without either the test is skipped with a message, except under `CI`, where it fails.
+//! Without either, the Python half is skipped with a message, except under `CI`, where it
+//! fails.
 
 mod common;
+#[path = "../../../tests/tests/plant3d_replay/mod.rs"]
+mod replay;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use common::{rich_command, Fmu};
 use fmi2::abi::fmi2OK;
 use fmu_plant_3d::motors::{JOINT_NAMES, LEG_NAMES, MENAGERIE_JOINT_NAMES, MOTOR_NAMES};
-use fmu_plant_3d::{menagerie_a1_xml, InitialPose3d, Integrator, Plant3d, Plant3dConfig};
+use fmu_plant_3d::{
+    menagerie_a1_xml, InitialPose3d, Integrator, Plant3d, Plant3dConfig, Stone, MAX_STONES,
+};
 use serde_json::{json, Value};
 
 const H: f64 = 1e-3;
@@ -39,30 +54,71 @@ fn python() -> Option<PathBuf> {
     None
 }
 
+fn workspace_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
 /// The FMU's qpos and qvel, assembled from its outputs (no noise: exact).
 fn state(f: &Fmu) -> (Vec<f64>, Vec<f64>) {
-    let mut qpos: Vec<f64> = [
-        "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz",
-    ]
-    .iter()
-    .map(|n| f.get(n))
-    .collect();
-    let mut qvel: Vec<f64> = [
-        "base_vx",
-        "base_vy",
-        "base_vz",
-        "imu_roll_rate",
-        "imu_pitch_rate",
-        "imu_yaw_rate",
-    ]
-    .iter()
-    .map(|n| f.get(n))
-    .collect();
-    for m in MOTOR_NAMES {
-        qpos.push(f.get(&format!("q_{m}")));
-        qvel.push(f.get(&format!("dq_{m}")));
+    let names = replay::state_outputs();
+    let all: Vec<f64> = names.iter().map(|n| f.get(n)).collect();
+    let (qpos, qvel) = all.split_at(replay::QPOS_LEN);
+    (qpos.to_vec(), qvel.to_vec())
+}
+
+/// The compiled scene the FMU builds for `config`, as MJB in `dir`.
+fn mjb(config: Plant3dConfig, dir: &Path) -> (Plant3d, PathBuf) {
+    let plant = Plant3d::new(config, menagerie_a1_xml()).expect("plant");
+    let path = dir.join("scene.mjb");
+    plant.model().save_to_file(&path).expect("mj_saveModel");
+    (plant, path)
+}
+
+/// Runs `tests/python/plant3d_oracle.py` on `mjb` and `spec`; its qpos and qvel per step.
+fn mujoco_in_python(python: &Path, mjb: &Path, spec: &Value) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    let input = mjb.with_file_name("input.json");
+    std::fs::write(&input, serde_json::to_vec(spec).expect("json")).expect("write");
+    let script = workspace_root().join("tests/python/plant3d_oracle.py");
+    let out = Command::new(python)
+        .arg(&script)
+        .arg(mjb)
+        .arg(&input)
+        .output()
+        .unwrap_or_else(|e| panic!("{}: {e}", python.display()));
+    assert!(
+        out.status.success(),
+        "{}: {}",
+        script.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let theirs: Value = serde_json::from_slice(&out.stdout).expect("oracle JSON");
+    assert_eq!(theirs["mujoco"], fmu_plant_3d::mujoco_version());
+    let rows = |key: &str| -> Vec<Vec<f64>> {
+        theirs[key]
+            .as_array()
+            .unwrap_or_else(|| panic!("no {key}"))
+            .iter()
+            .map(|r| {
+                r.as_array()
+                    .expect("row")
+                    .iter()
+                    .map(|x| x.as_f64().expect("number"))
+                    .collect()
+            })
+            .collect()
+    };
+    (rows("qpos"), rows("qvel"))
+}
+
+/// Ours and theirs, bit for bit at every step (step `k` ends at `(k + 1) H`).
+fn assert_identical(ours: &[(Vec<f64>, Vec<f64>)], qpos: &[Vec<f64>], qvel: &[Vec<f64>]) {
+    assert_eq!((qpos.len(), qvel.len()), (ours.len(), ours.len()), "steps");
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for (k, (p, v)) in ours.iter().enumerate() {
+        let t = (k + 1) as f64 * H;
+        assert_eq!(bits(p), bits(&qpos[k]), "qpos at t = {t} s");
+        assert_eq!(bits(v), bits(&qvel[k]), "qvel at t = {t} s");
     }
-    (qpos, qvel)
 }
 
 #[test]
@@ -85,8 +141,7 @@ fn oracle(integrator: Integrator, steps: usize) {
     };
     let dir = tempfile::tempdir().expect("tempdir");
     let clearance = 0.01;
-    // The scene the FMU compiles for these parameters, as MJB.
-    let plant = Plant3d::new(
+    let (_, mjb) = mjb(
         Plant3dConfig {
             initial: InitialPose3d {
                 foot_clearance_m: clearance,
@@ -95,11 +150,8 @@ fn oracle(integrator: Integrator, steps: usize) {
             integrator,
             ..Plant3dConfig::default()
         },
-        menagerie_a1_xml(),
-    )
-    .expect("plant");
-    let mjb = dir.path().join("scene.mjb");
-    plant.model().save_to_file(&mjb).expect("mj_saveModel");
+        dir.path(),
+    );
 
     let f = Fmu::new("oracle");
     f.set("per_motor_command", 1.0);
@@ -137,10 +189,7 @@ fn oracle(integrator: Integrator, steps: usize) {
                 })
                 .collect::<Vec<_>>(),
         );
-        airborne |= t > 0.8
-            && ["FR", "FL", "RR", "RL"]
-                .iter()
-                .all(|l| f.get(&format!("contact_{l}")) == 0.0);
+        airborne |= t > 0.8 && !any_contact(&f);
         top = top.max(f.get("base_z"));
         ours.push(state(&f));
     }
@@ -152,64 +201,182 @@ fn oracle(integrator: Integrator, steps: usize) {
         assert_eq!(f.get("fallen"), 0.0, "the robot lands and stands");
     }
 
-    let input = dir.path().join("input.json");
     let spec = json!({
         "qpos0": qpos0,
         "substeps": 2,
         "joints": MENAGERIE_JOINT_NAMES,
         "commands": commands,
     });
-    std::fs::write(&input, serde_json::to_vec(&spec).expect("json")).expect("write");
-    let script =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/python/plant3d_oracle.py");
-    let out = Command::new(&python)
-        .arg(&script)
-        .arg(&mjb)
-        .arg(&input)
-        .output()
-        .unwrap_or_else(|e| panic!("{}: {e}", python.display()));
-    assert!(
-        out.status.success(),
-        "{}: {}",
-        script.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let theirs: Value = serde_json::from_slice(&out.stdout).expect("oracle JSON");
-    assert_eq!(theirs["mujoco"], fmu_plant_3d::mujoco_version());
-    let rows = |key: &str| -> Vec<Vec<f64>> {
-        theirs[key]
-            .as_array()
-            .unwrap_or_else(|| panic!("no {key}"))
-            .iter()
-            .map(|r| {
-                r.as_array()
-                    .expect("row")
-                    .iter()
-                    .map(|x| x.as_f64().expect("number"))
-                    .collect()
-            })
-            .collect()
-    };
-    let (qpos, qvel) = (rows("qpos"), rows("qvel"));
-    assert_eq!(qpos.len(), steps);
-    for k in 0..steps {
-        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-        assert_eq!(
-            bits(&ours[k].0),
-            bits(&qpos[k]),
-            "qpos at t = {} s",
-            (k + 1) as f64 * H
-        );
-        assert_eq!(
-            bits(&ours[k].1),
-            bits(&qvel[k]),
-            "qvel at t = {} s",
-            (k + 1) as f64 * H
-        );
-    }
+    let (qpos, qvel) = mujoco_in_python(&python, &mjb, &spec);
+    assert_identical(&ours, &qpos, &qvel);
     eprintln!(
         "{}: bit-identical to MuJoCo {} over {steps} ms; trunk apex {top:.3} m",
         integrator.name(),
-        theirs["mujoco"]
+        fmu_plant_3d::mujoco_version()
+    );
+}
+
+/// Whether any of the four feet touches something.
+fn any_contact(f: &Fmu) -> bool {
+    LEG_NAMES
+        .iter()
+        .any(|l| f.get(&format!("contact_{l}")) != 0.0)
+}
+
+/// The plant configuration Case I's Plant parameters describe (the rest at the defaults,
+/// which are `A1Plant3D.xml`'s). Only the parameters Case I sets are mapped; any other
+/// fails here rather than leaving the MJB for Python different from the FMU's scene.
+fn case1_config(parameters: &[(String, Value)]) -> Plant3dConfig {
+    let number = |name: &str, v: &Value| {
+        v.as_f64()
+            .unwrap_or_else(|| panic!("Plant.{name} = {v}: not a number"))
+    };
+    let mut count = None;
+    let mut stones = [[f64::NAN; 3]; MAX_STONES];
+    let (mut on_first_stone, mut init_x) = (true, 0.0);
+    for (name, v) in parameters {
+        if let Some(rest) = name.strip_prefix("stone[") {
+            let (i, field) = rest
+                .split_once("].")
+                .unwrap_or_else(|| panic!("Plant.{name}: not a stone field"));
+            let i: usize = i.parse().expect("a stone index");
+            let k = ["x", "length", "height"]
+                .iter()
+                .position(|f| *f == field)
+                .unwrap_or_else(|| panic!("Plant.{name}: not a stone field"));
+            stones[i][k] = number(name, v);
+            continue;
+        }
+        match name.as_str() {
+            "stone_count" => count = Some(number(name, v) as usize),
+            "init_on_first_stone" => {
+                on_first_stone = v
+                    .as_bool()
+                    .unwrap_or_else(|| panic!("Plant.{name} = {v}: not a Boolean"));
+            }
+            "init_x" => init_x = number(name, v),
+            _ => panic!(
+                "the Case I log sets Plant.{name}, which this oracle does not map onto \
+                 Plant3dConfig: add it to case1_config"
+            ),
+        }
+    }
+    let count = count.expect("Case I sets stone_count");
+    Plant3dConfig {
+        stones: stones[..count]
+            .iter()
+            .map(|[x, l, h]| {
+                assert!(
+                    x.is_finite() && l.is_finite() && h.is_finite(),
+                    "a stone unset"
+                );
+                Stone::new(*x, *l, *h)
+            })
+            .collect(),
+        initial: InitialPose3d {
+            x_m: (!on_first_stone).then_some(init_x),
+            ..InitialPose3d::default()
+        },
+        ..Plant3dConfig::default()
+    }
+}
+
+#[test]
+fn the_fmu_replays_case1_as_the_master_ran_it_and_as_mujoco_steps_it() {
+    assert_eq!(replay::MOTOR_NAMES, MOTOR_NAMES, "the log's motor order");
+    let log = replay::Log::read(&workspace_root()).unwrap_or_else(|e| {
+        panic!("{e}; make the log with `{}`", replay::REGENERATE);
+    });
+    let h = replay::step_s();
+
+    // The FMU as the master drove it: Case I's parameters (per_motor_command off, as there),
+    // the planar inputs set before each step and held over it.
+    let f = Fmu::new("case1");
+    for (name, v) in &log.parameters {
+        let x = match v {
+            Value::Bool(b) => f64::from(u8::from(*b)),
+            v => v
+                .as_f64()
+                .unwrap_or_else(|| panic!("Plant.{name} = {v}: not a number")),
+        };
+        f.set(name, x);
+    }
+    f.init().unwrap_or_else(|m| panic!("{m}"));
+    assert_eq!(f.get("per_motor_command"), 0.0, "Case I drives the pairs");
+    let (qpos0, _) = state(&f);
+    let mut ours = Vec::new();
+    let (mut flights, mut landings, mut airborne) = (0, 0, false);
+    for (k, cmd) in log.commands.iter().enumerate() {
+        for (name, x) in replay::COLUMNS.iter().zip(cmd) {
+            f.set(name, *x);
+        }
+        let t = replay::time_s(k);
+        assert_eq!(f.step(t, h), fmi2OK, "t = {t}: {:?}", f.sink.messages());
+        if k < 200 {
+            assert!(
+                LEG_NAMES
+                    .iter()
+                    .all(|l| f.get(&format!("contact_{l}")) != 0.0),
+                "Case I stands for its first 0.2 s (t = {t})"
+            );
+        }
+        let contact = any_contact(&f);
+        flights += usize::from(!airborne && !contact);
+        landings += usize::from(airborne && contact);
+        airborne = !contact;
+        ours.push(state(&f));
+    }
+    // The start jump and two periodic ones, the first two landed (the log ends in the third
+    // flight), and the robot up.
+    assert!(
+        flights >= 3 && landings >= 2,
+        "{flights} flights, {landings} landings"
+    );
+    assert_eq!(f.get("fallen"), 0.0, "fallen");
+
+    // The replay is the master's run, bit for bit at every step.
+    let flat: Vec<Vec<f64>> = ours
+        .iter()
+        .map(|(p, v)| [&p[..], &v[..]].concat())
+        .collect();
+    let hashes = replay::block_hashes(&flat);
+    assert_eq!(hashes.len(), log.state_hashes.len(), "state blocks");
+    for (b, (got, master)) in hashes.iter().zip(&log.state_hashes).enumerate() {
+        let ms = replay::BLOCK_STEPS;
+        assert_eq!(
+            got,
+            master,
+            "the FMU's state in ({}, {}] ms is not the master's Case I run's: the replay does \
+             not drive the Plant as the master did, or the log is stale (`{}`)",
+            b * ms,
+            (b + 1) * ms,
+            replay::REGENERATE
+        );
+    }
+
+    let Some(python) = python() else {
+        eprintln!("SKIPPED the Python half: the MuJoCo oracle needs A1_PYTHON (Python with mujoco==3.17.0)");
+        return;
+    };
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (plant, mjb) = mjb(case1_config(&log.parameters), dir.path());
+    let substeps = plant.steps_for(h).expect("a step on the MuJoCo grid");
+    let spec = json!({
+        "qpos0": qpos0,
+        "substeps": substeps,
+        "planar": {
+            "columns": replay::COLUMNS,
+            "abduction_kp": f.get("abduction_kp"),
+            "abduction_kd": f.get("abduction_kd"),
+            "commands": log.commands,
+        },
+    });
+    let (qpos, qvel) = mujoco_in_python(&python, &mjb, &spec);
+    assert_identical(&ours, &qpos, &qvel);
+    eprintln!(
+        "Case I: the FMU is the master's run and bit-identical to MuJoCo {} over {} ms \
+         ({flights} flights, {landings} landings)",
+        fmu_plant_3d::mujoco_version(),
+        log.commands.len()
     );
 }
