@@ -12,20 +12,24 @@
 //!   the animation advances when played (the robot's drawn x read from the DOM at two
 //!   instants), and a screenshot that is not blank. Chromium comes from `cargo xtask test`
 //!   (Debian's `chromium`, installed like the Python venv); where it cannot be found the test
-//!   says it skipped, except in CI, where it fails.
+//!   says it skipped, except in CI, where it fails;
+//! - the 3D section of a 3D run (`scenarios/3d/case1.toml`, its first 3 s, on A1Plant3D):
+//!   the top view, the lateral drift and the yaw and roll plots are on the page, agree with
+//!   summary.json, and in Chromium are laid out, visible, drawn (every line of positive
+//!   length) and not blank in a screenshot.
 
 use std::io::Read as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use fmi_master::{execute, load, Overrides, RunOptions, VarRef};
-use tests::{jumping_fmus, workspace_root};
+use fmi_master::{execute, load, Overrides, Rational, RunOptions, VarRef};
+use serde_json::Value;
+use tests::{fmu, jumping_fmus, workspace_root};
 
 /// Runs `scenario` (relative to the workspace) with the packaged FMUs into a fresh folder
 /// under the system's temporary folder and writes its report; returns the folder.
 fn run_with_report(scenario: &str, set: &[(&str, &str, &str)], tag: &str) -> PathBuf {
-    let path = workspace_root().join(scenario);
     let overrides = Overrides {
         stop_time: None,
         replace: jumping_fmus(),
@@ -42,7 +46,13 @@ fn run_with_report(scenario: &str, set: &[(&str, &str, &str)], tag: &str) -> Pat
             })
             .collect(),
     };
-    let loaded = load(&path, &overrides, orchestrator::TASKS)
+    run_overrides_with_report(scenario, &overrides, tag)
+}
+
+/// As [`run_with_report`], with the command line's `overrides`.
+fn run_overrides_with_report(scenario: &str, overrides: &Overrides, tag: &str) -> PathBuf {
+    let path = workspace_root().join(scenario);
+    let loaded = load(&path, overrides, orchestrator::TASKS)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let out = std::env::temp_dir().join(format!("a1-report-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
@@ -527,6 +537,20 @@ fn the_report_renders_and_plays_in_headless_chromium() {
 
 /// Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium writes) to luminance.
 fn png_luma(png: &[u8]) -> (usize, usize, Vec<u8>) {
+    let (w, h, rgb) = png_rgb(png);
+    let luma = rgb
+        .iter()
+        .map(|px| {
+            let l =
+                (299 * u32::from(px[0]) + 587 * u32::from(px[1]) + 114 * u32::from(px[2])) / 1000;
+            l as u8
+        })
+        .collect();
+    (w, h, luma)
+}
+
+/// Decodes an 8-bit, non-interlaced RGB or RGBA PNG to its pixels' RGB, row by row.
+fn png_rgb(png: &[u8]) -> (usize, usize, Vec<[u8; 3]>) {
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "not a PNG");
     let (mut w, mut h, mut channels) = (0usize, 0usize, 0usize);
     let mut idat = Vec::new();
@@ -559,7 +583,7 @@ fn png_luma(png: &[u8]) -> (usize, usize, Vec<u8>) {
     let stride = w * channels;
     assert_eq!(raw.len(), h * (stride + 1));
     let mut prev = vec![0u8; stride];
-    let mut luma = Vec::with_capacity(w * h);
+    let mut rgb = Vec::with_capacity(w * h);
     for y in 0..h {
         let filter = raw[y * (stride + 1)];
         let mut line = raw[y * (stride + 1) + 1..(y + 1) * (stride + 1)].to_vec();
@@ -591,13 +615,11 @@ fn png_luma(png: &[u8]) -> (usize, usize, Vec<u8>) {
             line[i] = line[i].wrapping_add(p);
         }
         for px in line.chunks(channels) {
-            let l =
-                (299 * u32::from(px[0]) + 587 * u32::from(px[1]) + 114 * u32::from(px[2])) / 1000;
-            luma.push(l as u8);
+            rgb.push([px[0], px[1], px[2]]);
         }
         prev = line;
     }
-    (w, h, luma)
+    (w, h, rgb)
 }
 
 #[test]
@@ -674,4 +696,299 @@ init_x = 0.0
     }
     assert_eq!(written, failed.len());
     let _ = std::fs::remove_dir_all(&out);
+}
+
+/// The 3D section's elements: (id, the series each time plot draws).
+const SECTION_3D: [(&str, &[&str]); 3] = [
+    ("top-view", &[]),
+    (
+        "lateral-drift",
+        &[
+            "Plant.base_y",
+            "Plant.foot_FR_y",
+            "Plant.foot_FL_y",
+            "Plant.foot_RR_y",
+            "Plant.foot_RL_y",
+        ],
+    ),
+    ("yaw-roll", &["Plant.base_yaw", "Plant.base_roll"]),
+];
+
+/// 3D Case I (`scenarios/3d/case1.toml`, A1Plant3D as the plant) for its first 3 s:
+/// standing, the start jump and two periodic jumps, so the top view has touchdowns on three
+/// stones. Run once for the tests of this file that need it.
+fn case1_3d() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let overrides = Overrides {
+            stop_time: Some(Rational::integer(3)),
+            replace: [
+                ("Plant", "A1Plant3D"),
+                ("Tracker", "A1JumpTracker"),
+                ("MPC", "A1JumpMPC"),
+            ]
+            .iter()
+            .map(|(c, m)| (c.to_string(), fmu(m)))
+            .collect(),
+            set: Vec::new(),
+        };
+        run_overrides_with_report("scenarios/3d/case1.toml", &overrides, "case1-3d")
+    })
+}
+
+/// summary.json's 3D touchdowns that the top view can draw (finite x and y), as
+/// `(foot, jump, x, y)`.
+fn drawable_touchdowns(dir: &Path) -> Vec<(String, u64, f64, f64)> {
+    let summary: Value = serde_json::from_str(&read(&dir.join("summary.json"))).unwrap();
+    assert!(summary["three_d"].is_object(), "a 3D run's summary");
+    summary["touchdowns"]
+        .as_array()
+        .expect("summary.json: touchdowns")
+        .iter()
+        .filter_map(|t| {
+            let (x, y) = (t["x_m"].as_f64()?, t["y_m"].as_f64()?);
+            (x.is_finite() && y.is_finite()).then(|| {
+                (
+                    t["foot"].as_str().unwrap().to_string(),
+                    t["jump"].as_u64().unwrap(),
+                    x,
+                    y,
+                )
+            })
+        })
+        .collect()
+}
+
+#[test]
+fn a_3d_run_has_its_3d_section_with_the_top_view_drift_and_angles() {
+    let dir = case1_3d();
+    let html = read(&dir.join("report.html"));
+    let at = html
+        .find("<section id=\"three-d\">")
+        .expect("the 3D section");
+    let section = &html[at..at + html[at..].find("</section>").expect("closed")];
+    let top = plot(section, "top-view");
+    // Case I's eleven stones, the trunk's path and every touchdown of summary.json.
+    assert_eq!(top.matches("class=\"top-stone\"").count(), 11);
+    assert_eq!(top.matches("class=\"trunk-path\"").count(), 1);
+    // Three landings (start jump, two periodic) of four feet each.
+    let touchdowns = drawable_touchdowns(dir);
+    assert!(touchdowns.len() >= 12, "{touchdowns:?}");
+    // Each drawn where summary.json has it (the legend's dots carry no data-foot).
+    let drawn: Vec<(String, u64, f64, f64)> = top
+        .match_indices("<circle class=\"touchdown")
+        .filter_map(|(i, _)| {
+            let c = &top[i..];
+            Some((
+                attr(c, "data-foot")?.to_string(),
+                attr(c, "data-jump")?.parse().unwrap(),
+                attr(c, "data-x")?.parse().unwrap(),
+                attr(c, "data-y")?.parse().unwrap(),
+            ))
+        })
+        .collect();
+    assert_eq!(drawn, touchdowns, "touchdowns drawn");
+    let (header, rows) = fmi_master::read_csv(&dir.join("results.csv")).unwrap();
+    for (id, names) in SECTION_3D.iter().skip(1) {
+        let svg = plot(section, id);
+        for name in *names {
+            // Drawn from the CSV: its first sample is the column's first value.
+            let c = header.iter().position(|h| h == name).unwrap();
+            let drawn = series(svg, name);
+            assert!(drawn.len() > 100, "{id} {name}: {} samples", drawn.len());
+            let first: f64 = rows[0][c].parse().unwrap();
+            assert_eq!(drawn[0].1.to_bits(), first.to_bits(), "{id} {name}");
+        }
+    }
+}
+
+/// What the page's layout says of the 3D section's elements, measured in Chromium by a
+/// script appended to a copy of the page (after the page's own scripts, once it has loaded),
+/// which writes its findings into the DOM as JSON for `--dump-dom`: each element's box in
+/// page coordinates, whether it is rendered (`checkVisibility`: no `display: none`,
+/// `visibility: hidden` or zero opacity on it or an ancestor), how many of its marks have a
+/// non-empty bounding box, and the drawn length of each series and of the trunk's path.
+const PROBE_3D: &str = r#"
+window.addEventListener("load", () => {
+  const out = {};
+  for (const id of ["top-view", "lateral-drift", "yaw-roll"]) {
+    const el = document.getElementById(id);
+    if (!el) { out[id] = null; continue; }
+    const r = el.getBoundingClientRect();
+    const marks = [...el.querySelectorAll("path, polyline, rect, circle, line")];
+    out[id] = {
+      left: r.left + window.scrollX, top: r.top + window.scrollY,
+      width: r.width, height: r.height,
+      visible: el.checkVisibility({ opacityProperty: true, visibilityProperty: true }),
+      marks: marks.filter((e) => { const b = e.getBBox(); return b.width > 0 || b.height > 0; }).length,
+      series: Object.fromEntries([...el.querySelectorAll("path[data-name]")]
+        .map((p) => [p.dataset.name, p.getTotalLength()])),
+      stones: el.querySelectorAll("rect.top-stone").length,
+      touchdowns: el.querySelectorAll("circle.touchdown[data-foot]").length,
+      trunk: [...el.querySelectorAll("polyline.trunk-path")].map((p) => p.getTotalLength()),
+    };
+  }
+  const pre = document.createElement("pre");
+  pre.id = "probe-3d";
+  pre.textContent = JSON.stringify(out);
+  document.body.appendChild(pre);
+});
+"#;
+
+/// Chromium's window for the 3D checks: wide as the other screenshot, tall enough that the
+/// 3D section (below the evaluation and the animation) is in it without scrolling.
+const WINDOW_3D: (usize, usize) = (1400, 2800);
+
+/// Over a rectangle `(x0, y0, x1, y1)` of a `w`-wide image: the variance of the luminance,
+/// the fraction of dark (luminance < 128) pixels and the number of coloured ones (channels
+/// more than 60 apart). A white or flat area has variance 0 and neither; text, axes and the
+/// grid give the first two; only the data lines and markers (and their legend keys), drawn
+/// in the series' colours (the rest of a plot is grey), give the third.
+fn contrast(
+    rgb: &[[u8; 3]],
+    w: usize,
+    (x0, y0, x1, y1): (usize, usize, usize, usize),
+) -> (f64, f64, usize) {
+    let px: Vec<[u8; 3]> = (y0..y1)
+        .flat_map(|y| rgb[y * w + x0..y * w + x1].iter().copied())
+        .collect();
+    let n = px.len() as f64;
+    assert!(n > 0.0, "an empty rectangle");
+    let luma: Vec<f64> = px
+        .iter()
+        .map(|p| 0.299 * f64::from(p[0]) + 0.587 * f64::from(p[1]) + 0.114 * f64::from(p[2]))
+        .collect();
+    let mean = luma.iter().sum::<f64>() / n;
+    let var = luma.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
+    let dark = luma.iter().filter(|&&v| v < 128.0).count() as f64 / n;
+    let coloured = px
+        .iter()
+        .filter(|p| p.iter().max().unwrap_or(&0) - p.iter().min().unwrap_or(&0) > 60)
+        .count();
+    (var, dark, coloured)
+}
+
+#[test]
+fn the_3d_section_renders_in_headless_chromium() {
+    let Some(chrome) = chromium() else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "chromium is missing, and CI must run the browser test: `cargo xtask test` installs it (apt-get install chromium)"
+        );
+        eprintln!("SKIPPED the 3D browser test: no chromium (Debian: apt-get install chromium; `cargo xtask test` installs it where it can)");
+        return;
+    };
+    let dir = case1_3d();
+    let html = read(&dir.join("report.html"));
+    let body = html.rfind("</body>").expect("</body>");
+    let copy = tempfile::tempdir().unwrap();
+    let page = copy.path().join("report-3d.html");
+    std::fs::write(
+        &page,
+        format!(
+            "{}<script>{PROBE_3D}</script>{}",
+            &html[..body],
+            &html[body..]
+        ),
+    )
+    .unwrap();
+    let url = format!("file://{}", page.display());
+    let window = format!("--window-size={},{}", WINDOW_3D.0, WINDOW_3D.1);
+    let (dom, err) = headless(
+        &chrome,
+        &url,
+        &["--virtual-time-budget=1000", &window, "--dump-dom"],
+    );
+    let errors = script_errors(&dom, &err);
+    assert!(errors.is_empty(), "script errors: {errors:?}");
+    let key = "<pre id=\"probe-3d\">";
+    let at = dom.find(key).expect("the probe ran") + key.len();
+    // JSON as text content: the DOM escapes only &, < and >, which the probe never writes.
+    let probe: Value = serde_json::from_str(&dom[at..at + dom[at..].find("</pre>").unwrap()])
+        .unwrap_or_else(|e| panic!("the probe's JSON: {e}"));
+
+    let shot = copy.path().join("report-3d.png");
+    headless(
+        &chrome,
+        &url,
+        &[&format!("--screenshot={}", shot.display()), &window],
+    );
+    let (w, h, rgb) = png_rgb(&std::fs::read(&shot).unwrap());
+    assert_eq!((w, h), WINDOW_3D, "screenshot size");
+
+    let touchdowns = drawable_touchdowns(dir);
+    for (id, names) in SECTION_3D {
+        let p = &probe[id];
+        assert!(p.is_object(), "#{id} is not in the page: {probe}");
+        assert_eq!(p["visible"], true, "#{id} is not rendered: {p}");
+        let num = |k: &str| p[k].as_f64().unwrap_or_else(|| panic!("#{id}: {k} in {p}"));
+        let (left, top, width, height) = (num("left"), num("top"), num("width"), num("height"));
+        // Laid out at a readable size (the figures are 1040 and 720 px wide, 200 px and more
+        // high), within the window, so within the screenshot.
+        assert!(
+            width >= 500.0 && height >= 150.0,
+            "#{id}: {width} x {height} px"
+        );
+        assert!(
+            left >= 0.0 && top >= 0.0,
+            "#{id} at ({left}, {top}) px is off the page"
+        );
+        assert!(
+            left + width <= WINDOW_3D.0 as f64 && top + height <= WINDOW_3D.1 as f64,
+            "#{id} ends at ({}, {}) px, outside the {WINDOW_3D:?} window: make it taller",
+            left + width,
+            top + height
+        );
+        // Marks with extent: background, frame, grid, and the data.
+        assert!(num("marks") >= 10.0, "#{id}: {} drawn marks", p["marks"]);
+        let series = p["series"].as_object().expect("series");
+        let mut drawn: Vec<&str> = series.keys().map(String::as_str).collect();
+        let mut expected = names.to_vec();
+        drawn.sort_unstable();
+        expected.sort_unstable();
+        assert_eq!(drawn, expected, "#{id}: series");
+        for name in names {
+            let length = series.get(*name).and_then(Value::as_f64);
+            // A drawn line of a run's signal: far longer than one px.
+            assert!(
+                length.is_some_and(|l| l > 50.0),
+                "#{id}: {name} drawn {length:?} px long"
+            );
+        }
+        if id == "top-view" {
+            assert_eq!(p["stones"], 11, "#{id}: stones");
+            assert_eq!(p["touchdowns"], touchdowns.len(), "#{id}: touchdowns");
+            let trunk = p["trunk"][0].as_f64().unwrap_or(0.0);
+            // 2.9 m of trunk travel at about 107 px/m (the 8.3 m course in 960 px) is 310 px;
+            // a third of it at least.
+            assert!(trunk > 100.0, "#{id}: trunk path {trunk} px");
+        }
+        // Pixels: the element's box in the screenshot is neither blank nor bare axes.
+        let rect = (
+            left.ceil() as usize,
+            top.ceil() as usize,
+            (left + width).floor() as usize,
+            (top + height).floor() as usize,
+        );
+        let (var, dark, coloured) = contrast(&rgb, w, rect);
+        // Coloured pixels, measured with the data hidden and shown: a touchdown dot (r = 3.5
+        // px) has about 30, as has its legend key; a series' line across a 720 px plot about
+        // 1000 to 1400, while its legend key and the limit lines come to about 150 a series.
+        // So at least 20 a dot and 300 a series: the data are painted, not just their keys.
+        let least = if id == "top-view" {
+            // The touchdowns and the legend's four keys.
+            20 * (touchdowns.len() + 4)
+        } else {
+            300 * names.len()
+        };
+        assert!(
+            var > 100.0 && dark > 0.002 && coloured >= least,
+            "#{id} blank in the screenshot, or its data not painted? variance {var}, dark \
+             {dark}, {coloured} coloured pixels (at least {least})"
+        );
+        eprintln!(
+            "#{id}: {width} x {height} px at ({left}, {top}); variance {var:.0}, dark {dark:.4}, \
+             {coloured} coloured pixels"
+        );
+    }
 }
