@@ -326,13 +326,35 @@ fn the_fmu_replays_case1_as_the_master_ran_it_and_as_mujoco_steps_it() {
         airborne = !contact;
         ours.push(state(&f));
     }
-    // The start jump and two periodic ones, the first two landed (the log ends in the third
-    // flight), and the robot up.
+    // The start jump and two periodic ones, each landed (then the log ends in a third
+    // periodic flight), and the robot up.
     assert!(
-        flights >= 3 && landings >= 2,
+        flights >= 3 && landings >= 3,
         "{flights} flights, {landings} landings"
     );
     assert_eq!(f.get("fallen"), 0.0, "fallen");
+
+    // MuJoCo in Python first, so that a stale log (the hashes below) cannot hide a mismatch.
+    let python = python();
+    if let Some(python) = &python {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let (plant, mjb) = mjb(case1_config(&log.parameters), dir.path());
+        let substeps = plant.steps_for(h).expect("a step on the MuJoCo grid");
+        let spec = json!({
+            "qpos0": qpos0,
+            "substeps": substeps,
+            "planar": {
+                "columns": replay::COLUMNS,
+                "abduction_kp": f.get("abduction_kp"),
+                "abduction_kd": f.get("abduction_kd"),
+                "commands": log.commands,
+            },
+        });
+        let (qpos, qvel) = mujoco_in_python(python, &mjb, &spec);
+        assert_identical(&ours, &qpos, &qvel);
+    } else {
+        eprintln!("SKIPPED the Python half: the MuJoCo oracle needs A1_PYTHON (Python with mujoco==3.17.0)");
+    }
 
     // The replay is the master's run, bit for bit at every step.
     let flat: Vec<Vec<f64>> = ours
@@ -353,30 +375,16 @@ fn the_fmu_replays_case1_as_the_master_ran_it_and_as_mujoco_steps_it() {
             replay::REGENERATE
         );
     }
-
-    let Some(python) = python() else {
-        eprintln!("SKIPPED the Python half: the MuJoCo oracle needs A1_PYTHON (Python with mujoco==3.17.0)");
-        return;
-    };
-    let dir = tempfile::tempdir().expect("tempdir");
-    let (plant, mjb) = mjb(case1_config(&log.parameters), dir.path());
-    let substeps = plant.steps_for(h).expect("a step on the MuJoCo grid");
-    let spec = json!({
-        "qpos0": qpos0,
-        "substeps": substeps,
-        "planar": {
-            "columns": replay::COLUMNS,
-            "abduction_kp": f.get("abduction_kp"),
-            "abduction_kd": f.get("abduction_kd"),
-            "commands": log.commands,
-        },
-    });
-    let (qpos, qvel) = mujoco_in_python(&python, &mjb, &spec);
-    assert_identical(&ours, &qpos, &qvel);
     eprintln!(
-        "Case I: the FMU is the master's run and bit-identical to MuJoCo {} over {} ms \
-         ({flights} flights, {landings} landings)",
-        fmu_plant_3d::mujoco_version(),
+        "Case I: the FMU is the master's run{} over {} ms ({flights} flights, {landings} \
+         landings)",
+        match python {
+            Some(_) => format!(
+                " and bit-identical to MuJoCo {}",
+                fmu_plant_3d::mujoco_version()
+            ),
+            None => String::new(),
+        },
         log.commands.len()
     );
 }
