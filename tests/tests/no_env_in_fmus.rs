@@ -172,7 +172,7 @@ fn blank_comments_and_strings(text: &str) -> String {
         {
             let hashes = raw_string_hashes(&chars[i + 1..]).unwrap_or(0);
             let opening = 2 + hashes;
-            out.extend(std::iter::repeat(' ').take(opening));
+            out.extend(std::iter::repeat_n(' ', opening));
             i += opening;
             while i < chars.len() {
                 if chars[i] == '"'
@@ -183,7 +183,7 @@ fn blank_comments_and_strings(text: &str) -> String {
                         .count()
                         == hashes
                 {
-                    out.extend(std::iter::repeat(' ').take(1 + hashes));
+                    out.extend(std::iter::repeat_n(' ', 1 + hashes));
                     i += 1 + hashes;
                     break;
                 }
@@ -223,7 +223,7 @@ fn blank_comments_and_strings(text: &str) -> String {
             };
             match len {
                 Some(n) => {
-                    out.extend(std::iter::repeat(' ').take(n));
+                    out.extend(std::iter::repeat_n(' ', n));
                     i += n;
                 }
                 None => {
