@@ -265,7 +265,7 @@ fn blank_code_spans(line: &str) -> String {
             }
             match close {
                 Some(j) => {
-                    out.extend(std::iter::repeat(' ').take(j + run - i));
+                    out.extend(std::iter::repeat_n(' ', j + run - i));
                     i = j + run;
                 }
                 None => {
