@@ -33,7 +33,7 @@ const USAGE: &str = "usage: cargo xtask <fmus|venv|mujoco|test|run|bridge|help>
   test   run the whole test suite (what CI runs)
   run    build everything and run the main job
   bridge Case I through A1Bridge.fmu and a1-emulator over loopback in real time
-         [--loss P] [--latency S] [--jitter S] [--cut-at S] [--seed N] [--stop-time T]";
+         [--physics planar|mujoco] [--loss P] [--latency S] [--jitter S] [--cut-at S] [--seed N] [--stop-time T]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
