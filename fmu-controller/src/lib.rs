@@ -23,6 +23,8 @@
 //!   the scheduler (and the MPC) to the low-friction library (a departure);
 //! * [`tracker`]: the 1 kHz law, (11) for stance legs, joint PD for swing
 //!   legs, the Cartesian PD for landing legs;
+//! * [`lateral`]: on a 3D robot, per-motor commands with lateral, roll and yaw laws on top of
+//!   the sagittal ones (a departure: the paper is sagittal);
 //! * [`gait_mpc`]: the MPC posed on the gait reference (what the MPC FMU runs);
 //! * [`clock`]: the controllers' own sample clocks inside a co-simulation.
 //!
@@ -125,6 +127,7 @@ pub mod feedforward;
 pub mod gait_mpc;
 pub mod horizon;
 pub mod impedance;
+pub mod lateral;
 pub mod pd;
 pub mod qp;
 pub mod reference;
