@@ -6,7 +6,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="A1JumpTracker"
-  guid="{04c70607-8e49-4153-93de-cc11970e70d8}"
+  guid="{8d0653ac-1e69-4e66-9cc0-2a0cbf0b42f7}"
   description="Tracking controller of the A1 jumping controller: jump state machine and gait scheduler over the gait library (start, periodic, stop; D_step from the stone map), reference playback, feed-forward (10)-(11) with the joint PD (12), Cartesian swing PD, motor saturation; carries the gait library in resources/"
   generationTool="fmi2::export (Rust)"
   variableNamingConvention="structured"
@@ -910,6 +910,16 @@
     <ScalarVariable name="slip_memory" valueReference="171" causality="parameter" variability="fixed"
                     description="Slip detector: time constant with which a foot's slide is forgotten, so that a slow creep through a long push does not add up to slip_distance">
       <Real unit="s" start="0.2" min="0.001"/>
+    </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="jump_distance_bias" valueReference="172" causality="parameter" variability="fixed"
+                    description="Added to every aimed jump distance D_step (3b) while the landing feet still aim at their stone targets (the landing shift takes it up), so that only the trunk's flight is planned longer: for a plant whose push-off falls short of the gait's (soft feet, joint friction and rotor inertia the gait library was not planned with); 0 on the planar plant">
+      <Real unit="m" start="0.0" min="-0.1" max="0.1"/>
+    </ScalarVariable>
+    <!-- 174 -->
+    <ScalarVariable name="stance_torque_waits_for_contact" valueReference="173" causality="parameter" variability="fixed"
+                    description="A landing leg whose reference is already in stance but whose foot is not down yet keeps the gait's last flight torque instead of the stance torque tau_d, which is meant for a loaded leg and, on a leg in the air, drives the foot into the stone (false: tau_d as scheduled)">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
 

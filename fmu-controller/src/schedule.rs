@@ -25,8 +25,9 @@
 //! centre at the interpolated gait's last knot (≈ `D − 0.02 m`; a fixed point
 //! iteration, linear within a library bracket). The robot thus aims every
 //! jump at the next target from where it really is, so landing errors do not
-//! accumulate. A `D` outside the library's range is clamped (flagged), never
-//! extrapolated. The stop gait's `D` is that of the jump that arrived (the stop
+//! accumulate (with [`SchedulerConfig::distance_bias_m`] the solution plus that bias,
+//! for a plant that jumps short of the gait). A `D` outside the library's range is clamped
+//! (flagged), never extrapolated. The stop gait's `D` is that of the jump that arrived (the stop
 //! gait starts from the periodic gait's state of the same `D`).
 //!
 //! The decision is taken at touchdown, i.e. before the new reference is
@@ -215,6 +216,13 @@ pub struct SchedulerConfig {
     /// a stop, and the robot starts again from standing there (m; 0: never; see the module
     /// docs, "Recovering from a short landing").
     pub recover_short_m: f64,
+    /// Added to every aimed `D_step` (m; 0: the distance that lands the reference front foot on
+    /// the target, as before). The landing feet still aim at the stone targets (the tracker's
+    /// landing shift takes the bias up), so only the trunk's flight is planned longer: for a
+    /// plant whose push-off falls short of the gait's (soft feet, joint friction and rotor
+    /// inertia the gait library was not planned with), on which the trunk would otherwise
+    /// arrive behind its feet, the legs reaching forward to the targets.
+    pub distance_bias_m: f64,
 }
 
 impl Default for SchedulerConfig {
@@ -233,6 +241,7 @@ impl Default for SchedulerConfig {
             fall_drop_m: FALL_DROP_M,
             recentre_stop: true,
             recover_short_m: RECOVER_SHORT_M,
+            distance_bias_m: 0.0,
         }
     }
 }
@@ -575,7 +584,7 @@ impl Scheduler {
         for _ in 0..MAX_PLACEMENT_PASSES {
             let origin = front_m - playback.first_knot().foot_m[0];
             let end = playback.last_knot().foot_m[0].x - playback.distance_m();
-            let raw = target - origin.x - end;
+            let raw = target - origin.x - end + self.config.distance_bias_m;
             clamped = !(lo..=hi).contains(&raw);
             let next = raw.clamp(lo, hi);
             let converged = (next - d).abs() <= 1e-12;

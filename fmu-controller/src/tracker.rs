@@ -46,6 +46,18 @@
 //!   so no stone height is assumed) the rear foot of a landing comes down at least 22 cm
 //!   past the take-off stone's front edge, where its trailing knee would otherwise land.
 //!
+//! * **Stance torque waits for contact** (a departure,
+//!   [`TrackerConfig::stance_torque_waits_for_contact`], off by default): the window of the rear
+//!   leg's first stance knot opens half a knot (5 ms) before the planned rear touchdown, and
+//!   the re-timing holds the reference there while it waits for a late one; its `τ_d` is the
+//!   torque of a leg about to take the landing (the rear knees' jumps from 5 to 29 N m). On a
+//!   leg still in the air it extends the knee at some 20 rad/s and drives the foot into the
+//!   stone at 5 m/s instead of the 3–4 m/s the trunk's descent and rotation give it. On a rigid
+//!   stone that costs nothing; on soft feet, which sink the further the faster they arrive
+//!   (the 3D plant's: 4–5 cm), the shin beside the foot reaches the stone top. With the flag
+//!   the landing leg keeps the last flight knot's torque (plus its Cartesian PD) until its foot
+//!   is measured down.
+//!
 //! * **Trunk impedance** (a departure, [`crate::impedance`]): between the MPC's 30 Hz
 //!   solves the legs in stance and contact also push the trunk towards its reference
 //!   height (upward only) and pitch, at 1 kHz, through the same `−J_jᵀ f` as (10).
@@ -59,7 +71,7 @@ use nalgebra::Vector2;
 use crate::feedforward::{contact_point, joint_torques_for_reaction, mpc_compensation};
 use crate::impedance::{trunk_forces, TrunkError, TrunkImpedance};
 use crate::pd::{joint_pd, motor_commands, swing_pd, CartesianGains, JointGains, MotorCommands};
-use crate::reference::JointReference;
+use crate::reference::{GaitPlayback, JointReference};
 use crate::schedule::{GaitCommand, ScheduleError, ScheduleInput, ScheduleState, Scheduler};
 use crate::slip::{SlipDetector, SlipSample};
 use crate::srb::LegForces;
@@ -159,6 +171,10 @@ pub struct TrackerConfig {
     /// Step down (m, take-off foothold minus landing foothold, both measured) from which
     /// [`TrackerConfig::rear_knee_clearance_m`] applies.
     pub rear_knee_step_down_m: f64,
+    /// The rear leg of a landing keeps the gait's last flight torque until its foot is down,
+    /// instead of the stance torque `τ_d` its reference already plays (false: `τ_d` as
+    /// scheduled, as before). See the module docs, "Stance torque waits for contact".
+    pub stance_torque_waits_for_contact: bool,
     /// The 1 kHz trunk impedance on the legs in contact ([`crate::impedance`]; `None`: the
     /// MPC's held correction alone, as in the paper).
     pub trunk_impedance: Option<TrunkImpedance>,
@@ -184,6 +200,7 @@ impl Default for TrackerConfig {
             // compressed landing without moving landings that step down less.
             rear_knee_clearance_m: 0.22,
             rear_knee_step_down_m: 0.07,
+            stance_torque_waits_for_contact: false,
             trunk_impedance: Some(TrunkImpedance::default()),
             slip: SlipDetector::default(),
         }
@@ -592,6 +609,14 @@ impl Tracker {
         Some(prev.x_end_m() + c)
     }
 
+    /// The gait's torque in the last knot window before its rear touchdown
+    /// ([`TrackerConfig::stance_torque_waits_for_contact`]); `None` if the gait has no rear
+    /// landing.
+    fn rear_flight_torque(&self, p: &GaitPlayback) -> Option<JointVec> {
+        let t_rl = p.rear_landing_s()?;
+        Some(p.joint_reference((t_rl - p.dt_s()).max(0.0)).tau_n_m)
+    }
+
     /// Where the reference joint angles put `leg`'s foot on the measured trunk (world).
     fn posture_foot(&self, leg: Leg, q: &QVec, qd: &QVec, r: &JointReference) -> FootState {
         let mut qh = *q;
@@ -787,8 +812,14 @@ impl Tracker {
                         _ => self.landing_target(s, t, leg, q, qd, &r),
                     };
                     let c = swing_pd(&self.model, q, qd, leg, p_d, v_d, &g.cartesian);
-                    tau[h] = r.tau_n_m[h] + c[0];
-                    tau[k] = r.tau_n_m[k] + c[1];
+                    let tau_d = match (self.config.stance_torque_waits_for_contact, leg) {
+                        (true, Leg::Rear) if r.stance[l] && !input.contact[l] => {
+                            self.rear_flight_torque(p).unwrap_or(r.tau_n_m)
+                        }
+                        _ => r.tau_n_m,
+                    };
+                    tau[h] = tau_d[h] + c[0];
+                    tau[k] = tau_d[k] + c[1];
                     pd.feedforward_n_m[h] = tau[h];
                     pd.feedforward_n_m[k] = tau[k];
                     targets[l] = Some(p_d);

@@ -280,6 +280,7 @@ fn landing_parameters_out_of_range_are_refused_naming_the_parameter() {
         ("slip_load", -1.0),
         ("slip_max_friction", f64::NAN),
         ("slip_memory", 0.0),
+        ("jump_distance_bias", 0.2),
     ] {
         let (fmu, mut inst) = tracker_in_initialization();
         let text = match inst.set_real(&[vr(&fmu, name)], &[bad]) {

@@ -92,6 +92,7 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
         fall_drop_m: p.fall_drop,
         recentre_stop: p.recentre_stop,
         recover_short_m: p.recover_short,
+        distance_bias_m: p.jump_distance_bias,
     };
     let mut scheduler = Scheduler::new(
         Arc::clone(&libraries.main),
@@ -149,6 +150,12 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
         ),
         ("slip_distance", p.slip_distance, [0.0, 0.5], " m"),
         ("slip_settle", p.slip_settle, [0.0, 1.0], " s"),
+        (
+            "jump_distance_bias",
+            p.jump_distance_bias,
+            [-0.1, 0.1],
+            " m",
+        ),
     ];
     if let Some((name, v, [lo, hi], unit)) = bounded
         .iter()
@@ -196,6 +203,7 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
             rear_landing_edge_margin_m: p.rear_landing_edge_margin,
             rear_knee_clearance_m: p.rear_knee_clearance,
             rear_knee_step_down_m: p.rear_knee_step_down,
+            stance_torque_waits_for_contact: p.stance_torque_waits_for_contact,
             slip: SlipDetector {
                 distance_m: p.slip_distance,
                 settle_s: p.slip_settle,
