@@ -6,7 +6,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="A1JumpTracker"
-  guid="{8d0653ac-1e69-4e66-9cc0-2a0cbf0b42f7}"
+  guid="{868cf4c6-51ee-4906-811b-9fc84495effa}"
   description="Tracking controller of the A1 jumping controller: jump state machine and gait scheduler over the gait library (start, periodic, stop; D_step from the stone map), reference playback, feed-forward (10)-(11) with the joint PD (12), Cartesian swing PD, motor saturation; carries the gait library in resources/"
   generationTool="fmi2::export (Rust)"
   variableNamingConvention="structured"
@@ -921,6 +921,476 @@
                     description="A landing leg whose reference is already in stance but whose foot is not down yet keeps the gait's last flight torque instead of the stance torque tau_d, which is meant for a loaded leg and, on a leg in the air, drives the foot into the stone (false: tau_d as scheduled)">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="lateral_control" valueReference="174" causality="parameter" variability="fixed"
+                    description="The per-motor outputs (tau_FR_abduction, ...) carry the lateral, roll and yaw laws (fmu_controller::lateral: a corrective wrench on the stance feet from the measured base_y, base_roll, base_yaw and their rates, the abduction holding each foot under its hip); false: each pair&apos;s command to both its motors and the abduction motors held at 0 by abduction_kp, abduction_kd, as the 3D plant maps the planar outputs">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="abduction_kp" valueReference="175" causality="parameter" variability="fixed"
+                    description="Abduction joint PD stiffness of the per-motor outputs, per motor">
+      <Real unit="N.m/rad" start="40.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="abduction_kd" valueReference="176" causality="parameter" variability="fixed"
+                    description="Abduction joint PD damping of the per-motor outputs, per motor">
+      <Real unit="N.m.s/rad" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="lateral_kp" valueReference="177" causality="parameter" variability="fixed"
+                    description="Lateral law: stiffness of the lateral force on the stance feet towards lateral_y_ref">
+      <Real unit="N/m" start="150.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="lateral_kd" valueReference="178" causality="parameter" variability="fixed"
+                    description="Lateral law: damping of the lateral force on base_vy">
+      <Real unit="N.s/m" start="80.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 180 -->
+    <ScalarVariable name="roll_kp" valueReference="179" causality="parameter" variability="fixed"
+                    description="Roll law: stiffness of the roll moment from differential normal forces of the left and right stance feet">
+      <Real unit="N.m/rad" start="30.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="roll_kd" valueReference="180" causality="parameter" variability="fixed"
+                    description="Roll law: damping on base_roll_rate">
+      <Real unit="N.m.s/rad" start="5.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="yaw_kp" valueReference="181" causality="parameter" variability="fixed"
+                    description="Yaw law: stiffness of the yaw moment from differential fore-aft forces of the left and right stance feet (the course runs along x: yaw 0)">
+      <Real unit="N.m/rad" start="30.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="yaw_kd" valueReference="182" causality="parameter" variability="fixed"
+                    description="Yaw law: damping on base_yaw_rate">
+      <Real unit="N.m.s/rad" start="6.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- 184 -->
+    <ScalarVariable name="lateral_max_tangential" valueReference="183" causality="parameter" variability="fixed"
+                    description="Largest fore-aft or lateral force the laws add to a stance foot, as a fraction of its normal load">
+      <Real start="0.3333333333333333" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- 185 -->
+    <ScalarVariable name="lateral_max_normal" valueReference="184" causality="parameter" variability="fixed"
+                    description="Largest normal force the roll law adds to or takes from a stance foot, as a fraction of its normal load">
+      <Real start="0.5" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- 186 -->
+    <ScalarVariable name="lateral_y_ref" valueReference="185" causality="parameter" variability="fixed"
+                    description="Lateral reference of the trunk: the stones&apos; centre line">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 187 -->
+    <ScalarVariable name="base_y" valueReference="186" causality="input" variability="continuous"
+                    description="Trunk lateral position (world y, to the left), e.g. the 3D plant&apos;s base_y; 0 when not connected">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 188 -->
+    <ScalarVariable name="base_vy" valueReference="187" causality="input" variability="continuous"
+                    description="Trunk lateral velocity">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 189 -->
+    <ScalarVariable name="base_roll" valueReference="188" causality="input" variability="continuous"
+                    description="Trunk roll (ZYX), positive with the left side up">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 190 -->
+    <ScalarVariable name="base_yaw" valueReference="189" causality="input" variability="continuous"
+                    description="Trunk yaw (ZYX), positive with the nose to the left">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 191 -->
+    <ScalarVariable name="base_roll_rate" valueReference="190" causality="input" variability="continuous"
+                    description="Trunk roll rate">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 192 -->
+    <ScalarVariable name="base_yaw_rate" valueReference="191" causality="input" variability="continuous"
+                    description="Trunk yaw rate">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 193 -->
+    <ScalarVariable name="q_FR_abduction" valueReference="192" causality="input" variability="continuous"
+                    description="Joint angle of motor FR_abduction (the 3D plant&apos;s q_FR_abduction), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 194 -->
+    <ScalarVariable name="q_FR_thigh" valueReference="193" causality="input" variability="continuous"
+                    description="Joint angle of motor FR_thigh (the 3D plant&apos;s q_FR_thigh), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 195 -->
+    <ScalarVariable name="q_FR_calf" valueReference="194" causality="input" variability="continuous"
+                    description="Joint angle of motor FR_calf (the 3D plant&apos;s q_FR_calf), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 196 -->
+    <ScalarVariable name="q_FL_abduction" valueReference="195" causality="input" variability="continuous"
+                    description="Joint angle of motor FL_abduction (the 3D plant&apos;s q_FL_abduction), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 197 -->
+    <ScalarVariable name="q_FL_thigh" valueReference="196" causality="input" variability="continuous"
+                    description="Joint angle of motor FL_thigh (the 3D plant&apos;s q_FL_thigh), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 198 -->
+    <ScalarVariable name="q_FL_calf" valueReference="197" causality="input" variability="continuous"
+                    description="Joint angle of motor FL_calf (the 3D plant&apos;s q_FL_calf), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 199 -->
+    <ScalarVariable name="q_RR_abduction" valueReference="198" causality="input" variability="continuous"
+                    description="Joint angle of motor RR_abduction (the 3D plant&apos;s q_RR_abduction), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 200 -->
+    <ScalarVariable name="q_RR_thigh" valueReference="199" causality="input" variability="continuous"
+                    description="Joint angle of motor RR_thigh (the 3D plant&apos;s q_RR_thigh), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 201 -->
+    <ScalarVariable name="q_RR_calf" valueReference="200" causality="input" variability="continuous"
+                    description="Joint angle of motor RR_calf (the 3D plant&apos;s q_RR_calf), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 202 -->
+    <ScalarVariable name="q_RL_abduction" valueReference="201" causality="input" variability="continuous"
+                    description="Joint angle of motor RL_abduction (the 3D plant&apos;s q_RL_abduction), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 203 -->
+    <ScalarVariable name="q_RL_thigh" valueReference="202" causality="input" variability="continuous"
+                    description="Joint angle of motor RL_thigh (the 3D plant&apos;s q_RL_thigh), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 204 -->
+    <ScalarVariable name="q_RL_calf" valueReference="203" causality="input" variability="continuous"
+                    description="Joint angle of motor RL_calf (the 3D plant&apos;s q_RL_calf), for the per-motor outputs">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 205 -->
+    <ScalarVariable name="contact_FR" valueReference="204" causality="input" variability="discrete"
+                    description="Foot FR on the ground (the 3D plant&apos;s contact_FR), for the per-motor outputs">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 206 -->
+    <ScalarVariable name="contact_FL" valueReference="205" causality="input" variability="discrete"
+                    description="Foot FL on the ground (the 3D plant&apos;s contact_FL), for the per-motor outputs">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 207 -->
+    <ScalarVariable name="contact_RR" valueReference="206" causality="input" variability="discrete"
+                    description="Foot RR on the ground (the 3D plant&apos;s contact_RR), for the per-motor outputs">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 208 -->
+    <ScalarVariable name="contact_RL" valueReference="207" causality="input" variability="discrete"
+                    description="Foot RL on the ground (the 3D plant&apos;s contact_RL), for the per-motor outputs">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 209 -->
+    <ScalarVariable name="tau_FR_abduction" valueReference="208" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor FR_abduction, saturated at +-33.5 N.m (the 3D plant&apos;s tau_FR_abduction with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 210 -->
+    <ScalarVariable name="q_des_FR_abduction" valueReference="209" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor FR_abduction">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 211 -->
+    <ScalarVariable name="dq_des_FR_abduction" valueReference="210" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor FR_abduction">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 212 -->
+    <ScalarVariable name="kp_FR_abduction" valueReference="211" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor FR_abduction">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 213 -->
+    <ScalarVariable name="kd_FR_abduction" valueReference="212" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor FR_abduction">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 214 -->
+    <ScalarVariable name="tau_FR_thigh" valueReference="213" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor FR_thigh, saturated at +-33.5 N.m (the 3D plant&apos;s tau_FR_thigh with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 215 -->
+    <ScalarVariable name="q_des_FR_thigh" valueReference="214" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor FR_thigh">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 216 -->
+    <ScalarVariable name="dq_des_FR_thigh" valueReference="215" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor FR_thigh">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 217 -->
+    <ScalarVariable name="kp_FR_thigh" valueReference="216" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor FR_thigh">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 218 -->
+    <ScalarVariable name="kd_FR_thigh" valueReference="217" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor FR_thigh">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 219 -->
+    <ScalarVariable name="tau_FR_calf" valueReference="218" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor FR_calf, saturated at +-33.5 N.m (the 3D plant&apos;s tau_FR_calf with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 220 -->
+    <ScalarVariable name="q_des_FR_calf" valueReference="219" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor FR_calf">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 221 -->
+    <ScalarVariable name="dq_des_FR_calf" valueReference="220" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor FR_calf">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 222 -->
+    <ScalarVariable name="kp_FR_calf" valueReference="221" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor FR_calf">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 223 -->
+    <ScalarVariable name="kd_FR_calf" valueReference="222" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor FR_calf">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 224 -->
+    <ScalarVariable name="tau_FL_abduction" valueReference="223" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor FL_abduction, saturated at +-33.5 N.m (the 3D plant&apos;s tau_FL_abduction with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 225 -->
+    <ScalarVariable name="q_des_FL_abduction" valueReference="224" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor FL_abduction">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 226 -->
+    <ScalarVariable name="dq_des_FL_abduction" valueReference="225" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor FL_abduction">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 227 -->
+    <ScalarVariable name="kp_FL_abduction" valueReference="226" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor FL_abduction">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 228 -->
+    <ScalarVariable name="kd_FL_abduction" valueReference="227" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor FL_abduction">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 229 -->
+    <ScalarVariable name="tau_FL_thigh" valueReference="228" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor FL_thigh, saturated at +-33.5 N.m (the 3D plant&apos;s tau_FL_thigh with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 230 -->
+    <ScalarVariable name="q_des_FL_thigh" valueReference="229" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor FL_thigh">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 231 -->
+    <ScalarVariable name="dq_des_FL_thigh" valueReference="230" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor FL_thigh">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 232 -->
+    <ScalarVariable name="kp_FL_thigh" valueReference="231" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor FL_thigh">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 233 -->
+    <ScalarVariable name="kd_FL_thigh" valueReference="232" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor FL_thigh">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 234 -->
+    <ScalarVariable name="tau_FL_calf" valueReference="233" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor FL_calf, saturated at +-33.5 N.m (the 3D plant&apos;s tau_FL_calf with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 235 -->
+    <ScalarVariable name="q_des_FL_calf" valueReference="234" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor FL_calf">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 236 -->
+    <ScalarVariable name="dq_des_FL_calf" valueReference="235" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor FL_calf">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 237 -->
+    <ScalarVariable name="kp_FL_calf" valueReference="236" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor FL_calf">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 238 -->
+    <ScalarVariable name="kd_FL_calf" valueReference="237" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor FL_calf">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 239 -->
+    <ScalarVariable name="tau_RR_abduction" valueReference="238" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor RR_abduction, saturated at +-33.5 N.m (the 3D plant&apos;s tau_RR_abduction with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 240 -->
+    <ScalarVariable name="q_des_RR_abduction" valueReference="239" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor RR_abduction">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 241 -->
+    <ScalarVariable name="dq_des_RR_abduction" valueReference="240" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor RR_abduction">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 242 -->
+    <ScalarVariable name="kp_RR_abduction" valueReference="241" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor RR_abduction">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 243 -->
+    <ScalarVariable name="kd_RR_abduction" valueReference="242" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor RR_abduction">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 244 -->
+    <ScalarVariable name="tau_RR_thigh" valueReference="243" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor RR_thigh, saturated at +-33.5 N.m (the 3D plant&apos;s tau_RR_thigh with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 245 -->
+    <ScalarVariable name="q_des_RR_thigh" valueReference="244" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor RR_thigh">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 246 -->
+    <ScalarVariable name="dq_des_RR_thigh" valueReference="245" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor RR_thigh">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 247 -->
+    <ScalarVariable name="kp_RR_thigh" valueReference="246" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor RR_thigh">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 248 -->
+    <ScalarVariable name="kd_RR_thigh" valueReference="247" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor RR_thigh">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 249 -->
+    <ScalarVariable name="tau_RR_calf" valueReference="248" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor RR_calf, saturated at +-33.5 N.m (the 3D plant&apos;s tau_RR_calf with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 250 -->
+    <ScalarVariable name="q_des_RR_calf" valueReference="249" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor RR_calf">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 251 -->
+    <ScalarVariable name="dq_des_RR_calf" valueReference="250" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor RR_calf">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 252 -->
+    <ScalarVariable name="kp_RR_calf" valueReference="251" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor RR_calf">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 253 -->
+    <ScalarVariable name="kd_RR_calf" valueReference="252" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor RR_calf">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 254 -->
+    <ScalarVariable name="tau_RL_abduction" valueReference="253" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor RL_abduction, saturated at +-33.5 N.m (the 3D plant&apos;s tau_RL_abduction with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 255 -->
+    <ScalarVariable name="q_des_RL_abduction" valueReference="254" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor RL_abduction">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 256 -->
+    <ScalarVariable name="dq_des_RL_abduction" valueReference="255" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor RL_abduction">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 257 -->
+    <ScalarVariable name="kp_RL_abduction" valueReference="256" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor RL_abduction">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 258 -->
+    <ScalarVariable name="kd_RL_abduction" valueReference="257" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor RL_abduction">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 259 -->
+    <ScalarVariable name="tau_RL_thigh" valueReference="258" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor RL_thigh, saturated at +-33.5 N.m (the 3D plant&apos;s tau_RL_thigh with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 260 -->
+    <ScalarVariable name="q_des_RL_thigh" valueReference="259" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor RL_thigh">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 261 -->
+    <ScalarVariable name="dq_des_RL_thigh" valueReference="260" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor RL_thigh">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 262 -->
+    <ScalarVariable name="kp_RL_thigh" valueReference="261" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor RL_thigh">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 263 -->
+    <ScalarVariable name="kd_RL_thigh" valueReference="262" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor RL_thigh">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 264 -->
+    <ScalarVariable name="tau_RL_calf" valueReference="263" causality="output" variability="continuous" initial="calculated"
+                    description="Feed-forward torque of motor RL_calf, saturated at +-33.5 N.m (the 3D plant&apos;s tau_RL_calf with per_motor_command)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 265 -->
+    <ScalarVariable name="q_des_RL_calf" valueReference="264" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint q_d of motor RL_calf">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 266 -->
+    <ScalarVariable name="dq_des_RL_calf" valueReference="265" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD setpoint dq_d of motor RL_calf">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 267 -->
+    <ScalarVariable name="kp_RL_calf" valueReference="266" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD stiffness of motor RL_calf">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- 268 -->
+    <ScalarVariable name="kd_RL_calf" valueReference="267" causality="output" variability="continuous" initial="calculated"
+                    description="Joint PD damping of motor RL_calf">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -965,6 +1435,67 @@
       <Unknown index="146" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="147" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="170" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <!-- The per-motor commands also depend on the 3D inputs. -->
+      <Unknown index="209" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="210" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="211" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="212" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="213" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="214" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="215" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="216" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="217" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="218" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="219" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="220" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="221" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="222" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="223" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="224" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="225" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="226" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="227" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="228" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="229" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="230" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="231" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="232" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="233" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="234" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="235" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="236" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="237" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="238" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="239" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="240" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="241" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="242" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="243" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="244" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="245" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="246" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="247" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="248" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="249" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="250" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="251" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="252" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="253" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="254" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="255" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="256" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="257" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="258" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="259" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="260" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="261" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="262" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="263" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="264" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="265" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="266" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="267" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="268" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
     </Outputs>
     <InitialUnknowns>
       <!-- At initialization the outputs depend on the same inputs (and on the parameters). -->
@@ -1006,6 +1537,66 @@
       <Unknown index="146" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="147" dependencies="86 87 88 92 93 94 95 100 101"/>
       <Unknown index="170" dependencies="86 87 88 92 93 94 95 100 101"/>
+      <Unknown index="209" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="210" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="211" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="212" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="213" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="214" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="215" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="216" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="217" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="218" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="219" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="220" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="221" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="222" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="223" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="224" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="225" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="226" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="227" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="228" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="229" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="230" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="231" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="232" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="233" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="234" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="235" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="236" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="237" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="238" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="239" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="240" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="241" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="242" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="243" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="244" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="245" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="246" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="247" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="248" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="249" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="250" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="251" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="252" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="253" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="254" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="255" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="256" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="257" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="258" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="259" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="260" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="261" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="262" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="263" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="264" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="265" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="266" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="267" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
+      <Unknown index="268" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -439,6 +439,11 @@ impl Tracker {
         &self.config
     }
 
+    /// The nominal sagittal model the law computes with.
+    pub fn model(&self) -> &PlanarModel {
+        &self.model
+    }
+
     fn schedule_input(&self, q: &QVec, contact: [bool; 2]) -> ScheduleInput {
         ScheduleInput {
             foot_m: foot_centres(&self.model, q),

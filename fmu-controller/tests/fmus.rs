@@ -236,6 +236,12 @@ fn the_schedule_outputs_do_not_depend_on_the_mpc_forces() {
         if out.starts_with("gait_") || out == "jump_distance" {
             assert!(!on_forces, "{out} must not depend on the MPC forces");
         }
+        // The per-motor commands (`tau_FR_abduction`, ...) also read the 3D state.
+        if ["_FR_", "_FL_", "_RR_", "_RL_"].iter().any(|l| out.contains(l)) {
+            for d in ["base_yaw", "base_roll_rate", "q_RL_calf", "contact_FL"] {
+                assert!(deps.iter().any(|x| x == d), "{out} depends on {d}");
+            }
+        }
     }
     let mpc = Fmu::open(fmu_path("A1JumpMPC")).expect("opens");
     let md = mpc.model_description();
@@ -281,6 +287,10 @@ fn landing_parameters_out_of_range_are_refused_naming_the_parameter() {
         ("slip_max_friction", f64::NAN),
         ("slip_memory", 0.0),
         ("jump_distance_bias", 0.2),
+        ("lateral_max_tangential", 1.5),
+        ("lateral_max_normal", -0.1),
+        ("yaw_kp", -1.0),
+        ("abduction_kd", f64::NAN),
     ] {
         let (fmu, mut inst) = tracker_in_initialization();
         let text = match inst.set_real(&[vr(&fmu, name)], &[bad]) {

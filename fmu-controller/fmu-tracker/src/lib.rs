@@ -27,6 +27,14 @@
 //!   every later one, to that library for the rest of the run ([`fmu_controller::slip`]);
 //!   `gait_low_friction` tells the MPC, which plays the same library with its low-friction
 //!   cone.
+//! * Per-motor outputs: besides the planar pair commands (`tau_front_hip`, ...; both motors of
+//!   a pair alike) the twelve motors' commands (`tau_FR_abduction`, `q_des_...`, `dq_des_...`,
+//!   `kp_...`, `kd_...`, the 3D plant's per-motor inputs). With `lateral_control` off they are
+//!   the pair commands with the abduction motors held at 0 (`a1_model::motors::from_planar`,
+//!   the 3D plant's own mapping of the planar inputs); on, they add the lateral, roll and yaw
+//!   laws ([`fmu_controller::lateral`]) from the 3D inputs (`base_y`, `base_roll`, `base_yaw`
+//!   and rates, the twelve joint angles, the four feet's contacts), which the planar outputs and
+//!   the schedule never read.
 //! * FMU states hold the schedule by value (the gait segment as kind, distance and origin; its
 //!   interpolated reference is rebuilt deterministically from the library).
 
@@ -34,12 +42,14 @@ use std::cell::RefCell;
 use std::sync::Arc;
 
 use a1_model::model::LEGS_PER_SAGITTAL_LEG;
+use a1_model::motors::{from_planar, MotorCommand, PlanarCommand, MOTORS};
 use a1_model::{A1Params, JointVec, PlanarModel, QVec};
 use fmi2::export::{
     Decode, DecodeError, Decoder, Encoder, Experiment, InstantiateContext, Logger, Model, StepError,
 };
 use fmu_controller::clock::SampleClock;
 use fmu_controller::impedance::TrunkImpedance;
+use fmu_controller::lateral::{self, Body3d, Lateral3dInput, LateralGains, LEGS};
 use fmu_controller::pd::{CartesianGains, JointGains};
 use fmu_controller::schedule::{
     kind_from_code, kind_to_code, Failure, ScheduleState, Scheduler, SchedulerConfig, Segment,
@@ -47,7 +57,9 @@ use fmu_controller::schedule::{
 use fmu_controller::slip::{SlipDetector, SlipMonitor};
 use fmu_controller::srb::LegForces;
 use fmu_controller::stones::{KnownStone, StoneMap};
-use fmu_controller::tracker::{Sensed, Tracker, TrackerConfig, TrackerGains, TrackerInput};
+use fmu_controller::tracker::{
+    LegMode, Sensed, Tracker, TrackerConfig, TrackerGains, TrackerInput,
+};
 use gaits::library::Library;
 use nalgebra::Vector2;
 
@@ -156,6 +168,13 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
             [-0.1, 0.1],
             " m",
         ),
+        (
+            "lateral_max_tangential",
+            p.lateral_max_tangential,
+            [0.0, 1.0],
+            "",
+        ),
+        ("lateral_max_normal", p.lateral_max_normal, [0.0, 1.0], ""),
     ];
     if let Some((name, v, [lo, hi], unit)) = bounded
         .iter()
@@ -175,6 +194,14 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
         ("trunk_kp_pitch", p.trunk_kp_pitch),
         ("trunk_kd_pitch", p.trunk_kd_pitch),
         ("trunk_max_pitch_force", p.trunk_max_pitch_force),
+        ("abduction_kp", p.abduction_kp),
+        ("abduction_kd", p.abduction_kd),
+        ("lateral_kp", p.lateral_kp),
+        ("lateral_kd", p.lateral_kd),
+        ("roll_kp", p.roll_kp),
+        ("roll_kd", p.roll_kd),
+        ("yaw_kp", p.yaw_kp),
+        ("yaw_kd", p.yaw_kd),
     ];
     if let Some((name, v)) = non_negative
         .iter()
@@ -214,6 +241,51 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
             ..TrackerConfig::default()
         },
     ))
+}
+
+/// The lateral, roll and yaw laws' gains of these parameters (checked by [`tracker`]).
+fn lateral_gains(p: &Parameters) -> LateralGains {
+    LateralGains {
+        kp_y_n_per_m: p.lateral_kp,
+        kd_y_n_s_per_m: p.lateral_kd,
+        kp_roll_n_m_per_rad: p.roll_kp,
+        kd_roll_n_m_s_per_rad: p.roll_kd,
+        kp_yaw_n_m_per_rad: p.yaw_kp,
+        kd_yaw_n_m_s_per_rad: p.yaw_kd,
+        max_tangential_ratio: p.lateral_max_tangential,
+        max_normal_ratio: p.lateral_max_normal,
+        abduction_kp_n_m_per_rad: p.abduction_kp,
+        abduction_kd_n_m_s_per_rad: p.abduction_kd,
+    }
+}
+
+/// Fields per motor of the per-motor outputs, in their value-reference order.
+const MOTOR_FIELDS: usize = 5;
+
+/// `(motor, field)` of a per-motor output (`tau_FR_abduction`, `q_des_FR_abduction`, ...:
+/// consecutive value references, motors in the SDK's order, fields `tau, q_des, dq_des, kp,
+/// kd`; the test `per_motor_outputs_are_named_in_motor_order` checks the XML).
+fn motor_output(r: u32) -> Option<(usize, usize)> {
+    let k = usize::try_from(r.checked_sub(vr::TAU_FR_ABDUCTION)?).ok()?;
+    (k < MOTORS * MOTOR_FIELDS).then_some((k / MOTOR_FIELDS, k % MOTOR_FIELDS))
+}
+
+/// One field of a motor command, in [`MOTOR_FIELDS`] order.
+fn motor_field(m: &MotorCommand, field: usize) -> f64 {
+    match field {
+        0 => m.tau_n_m,
+        1 => m.q_des_rad,
+        2 => m.dq_des_rad_s,
+        3 => m.kp_n_m_per_rad,
+        _ => m.kd_n_m_s_per_rad,
+    }
+}
+
+/// Whether `r` is one of the inputs only the per-motor outputs read (the trunk's lateral state,
+/// the twelve joint angles, the four feet's contacts): the schedule and the sagittal law do
+/// not depend on them.
+fn is_3d_input(r: u32) -> bool {
+    (vr::BASE_Y..=vr::CONTACT_RL).contains(&r)
 }
 
 /// Whether `r` is one of the MPC's force inputs, which the schedule does not read.
@@ -262,6 +334,27 @@ impl Inputs {
         [self.contact_front, self.contact_rear]
     }
 
+    /// The twelve joint angles per SDK leg `[abduction, thigh, calf]`.
+    fn leg_angles(&self) -> [lateral::LegAngles; LEGS] {
+        [
+            [self.q_fr_abduction, self.q_fr_thigh, self.q_fr_calf],
+            [self.q_fl_abduction, self.q_fl_thigh, self.q_fl_calf],
+            [self.q_rr_abduction, self.q_rr_thigh, self.q_rr_calf],
+            [self.q_rl_abduction, self.q_rl_thigh, self.q_rl_calf],
+        ]
+    }
+
+    fn body_3d(&self) -> Body3d {
+        Body3d {
+            y_m: self.base_y,
+            vy_m_s: self.base_vy,
+            roll_rad: self.base_roll,
+            yaw_rad: self.base_yaw,
+            roll_rate_rad_s: self.base_roll_rate,
+            yaw_rate_rad_s: self.base_yaw_rate,
+        }
+    }
+
     /// What the schedule reads: the plant's state and the measured torques, per sagittal
     /// pair (the inputs are per motor).
     fn sensed(&self) -> Sensed {
@@ -288,6 +381,8 @@ struct Outputs {
     saturated: bool,
     leg_mode: [i32; 2],
     schedule: ScheduleOutputs,
+    /// The twelve per-motor commands (`tau_FR_abduction`, ...).
+    motors: [MotorCommand; MOTORS],
 }
 
 /// The outputs that depend on the plant state only.
@@ -535,12 +630,43 @@ impl A1JumpTrackerFmu {
                         ],
                     )
                 };
+                let planar = PlanarCommand {
+                    tau_n_m: tau.motor_torque_n_m.into(),
+                    q_des_rad: pd[0],
+                    dq_des_rad_s: pd[1],
+                    kp_n_m_per_rad: pd[2],
+                    kd_n_m_s_per_rad: pd[3],
+                };
+                let p = &self.params;
+                let mut motors = from_planar(&planar, p.abduction_kp, p.abduction_kd);
+                if p.lateral_control {
+                    let input = Lateral3dInput {
+                        body: i.body_3d(),
+                        sagittal: [i.base_x, i.base_z, i.base_pitch],
+                        q: i.leg_angles(),
+                        contact: [i.contact_fr, i.contact_fl, i.contact_rr, i.contact_rl],
+                        pair_stance: out.leg_mode.map(|m| m == LegMode::Stance),
+                        pair_normal_n: [i.f_front_z, i.f_rear_z],
+                        y_ref_m: p.lateral_y_ref,
+                    };
+                    motors = self
+                        .with_tracker(|t, _| {
+                            Ok(lateral::per_motor(
+                                &lateral_gains(p),
+                                t.model(),
+                                &input,
+                                &motors,
+                            ))
+                        })?
+                        .motors;
+                }
                 Outputs {
                     tau: tau.motor_torque_n_m.into(),
                     pd,
                     saturated: tau.saturated.iter().any(|s| *s),
                     leg_mode: [out.leg_mode[0].code(), out.leg_mode[1].code()],
                     schedule: s.outputs,
+                    motors,
                 }
             }
             None => self.held,
@@ -655,6 +781,9 @@ impl Model for A1JumpTrackerFmu {
         if let Some((row, j)) = pd_index(r) {
             return Ok(self.outputs()?.pd[row][j]);
         }
+        if let Some((m, field)) = motor_output(r) {
+            return Ok(motor_field(&self.outputs()?.motors[m], field));
+        }
         match r {
             vr::TAU_FRONT_HIP | vr::TAU_FRONT_KNEE | vr::TAU_REAR_HIP | vr::TAU_REAR_KNEE => {
                 let o = self.outputs()?;
@@ -682,8 +811,9 @@ impl Model for A1JumpTrackerFmu {
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
         if let Some(slot) = self.inputs.real_mut(r) {
             *slot = v;
-            if is_mpc_input(r) {
-                // The schedule does not read the MPC's forces: only the law is stale.
+            if is_mpc_input(r) || is_3d_input(r) {
+                // The schedule does not read the MPC's forces or the 3D inputs: only the law is
+                // stale.
                 *self.law.get_mut() = None;
             } else {
                 self.invalidate_all();
@@ -744,7 +874,11 @@ impl Model for A1JumpTrackerFmu {
     fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
         if let Some(slot) = self.inputs.boolean_mut(r) {
             *slot = v;
-            self.invalidate_all();
+            if is_3d_input(r) {
+                *self.law.get_mut() = None;
+            } else {
+                self.invalidate_all();
+            }
         } else if let Some(slot) = self.params.boolean_mut(r) {
             *slot = v;
             self.invalidate_parameters();
@@ -827,6 +961,11 @@ impl Model for A1JumpTrackerFmu {
         out.i32(s.failure_code);
         out.bool(s.clamped);
         out.bool(s.low_friction);
+        for m in &o.motors {
+            for field in 0..MOTOR_FIELDS {
+                out.f64(motor_field(m, field));
+            }
+        }
     }
 
     fn deserialize(&mut self, d: &mut Decoder<'_>) -> Result<(), DecodeError> {
@@ -926,6 +1065,15 @@ impl Model for A1JumpTrackerFmu {
         s.failure_code = d.i32()?;
         s.clamped = d.bool()?;
         s.low_friction = d.bool()?;
+        for m in o.motors.iter_mut() {
+            *m = MotorCommand {
+                tau_n_m: d.f64()?,
+                q_des_rad: d.f64()?,
+                dq_des_rad_s: d.f64()?,
+                kp_n_m_per_rad: d.f64()?,
+                kd_n_m_s_per_rad: d.f64()?,
+            };
+        }
         let mut clock = SampleClock::new(period, start_time);
         if has_last {
             clock.mark(last);
@@ -984,5 +1132,36 @@ mod tests {
         assert_eq!(Parameters::decode(&mut d), Ok(p));
         assert_eq!(Inputs::decode(&mut d), Ok(i));
         assert!(d.finish().is_ok());
+    }
+
+    #[test]
+    fn per_motor_outputs_are_named_in_motor_order() {
+        // `motor_output` assumes consecutive references in the SDK's motor order; the names
+        // must be the 3D plant's per-motor inputs.
+        let fields = ["tau", "q_des", "dq_des", "kp", "kd"];
+        let mut n = 0;
+        for v in VARIABLES {
+            if let Some((m, f)) = motor_output(v.vr) {
+                let name = format!("{}_{}", fields[f], a1_model::motors::MOTOR_NAMES[m]);
+                assert_eq!(v.name, name);
+                assert_eq!(v.causality, fmi2::vars::Causality::Output);
+                n += 1;
+            }
+        }
+        assert_eq!(n, MOTORS * MOTOR_FIELDS);
+    }
+
+    #[test]
+    fn the_3d_inputs_are_the_block_the_schedule_ignores() {
+        let names: Vec<&str> = VARIABLES
+            .iter()
+            .filter(|v| is_3d_input(v.vr))
+            .map(|v| v.name)
+            .collect();
+        assert_eq!(names.len(), 6 + 12 + 4, "{names:?}");
+        assert!(names
+            .iter()
+            .all(|n| n.starts_with("base_") || n.starts_with("q_") || n.starts_with("contact_")));
+        assert!(!names.contains(&"base_x") && !names.contains(&"contact_front"));
     }
 }
