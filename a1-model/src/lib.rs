@@ -47,6 +47,7 @@ pub mod linalg;
 pub mod menagerie;
 pub mod model;
 pub mod motors;
+pub mod noise;
 pub mod params;
 pub mod planar;
 pub mod terrain;

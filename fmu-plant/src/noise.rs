@@ -1,27 +1,10 @@
 //! Sensor noise of the plant's outputs: what a real robot's joint encoders and IMU add to the
 //! state a controller reads.
 //!
-//! The noise is a pure function of `(seed, internal step, channel)`: a counter-based generator
-//! (SplitMix64's finalizer as the hash, Box–Muller for the normal draw) rather than a stream
-//! generator, so the plant keeps no generator state. Rolling the FMU back with
-//! fmi2SetFMUstate and stepping again reproduces the same noise bit for bit, and the same
-//! seed gives the same run on every master. All standard deviations default to 0: no noise,
-//! outputs bit-identical to a plant without this module.
+//! The draw is [`a1_model::noise`]'s, a pure function of `(seed, internal step, channel)`
+//! shared with the 3D plant; this module numbers A1Plant's noisy output channels.
 
-/// Standard deviations of the additive, white, Gaussian output noise, and its seed.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct SensorNoise {
-    /// Seed of the noise sequence.
-    pub seed: u64,
-    /// Joint-encoder angle noise on `q_*` (rad).
-    pub joint_angle_std_rad: f64,
-    /// Joint-rate noise on `dq_*` (rad/s).
-    pub joint_rate_std_rad_s: f64,
-    /// Gyroscope noise on the IMU pitch rate (rad/s).
-    pub gyro_std_rad_s: f64,
-    /// Accelerometer noise on each IMU specific-force axis (m/s²).
-    pub accel_std_m_s2: f64,
-}
+pub use a1_model::noise::SensorNoise;
 
 /// The output channels that carry noise, each with its own draw.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,37 +33,9 @@ impl Channel {
 /// Channels per internal step (the stride of the counter).
 const CHANNELS: u64 = 16;
 
-impl SensorNoise {
-    /// Whether any noise is configured.
-    pub fn is_on(&self) -> bool {
-        [
-            self.joint_angle_std_rad,
-            self.joint_rate_std_rad_s,
-            self.gyro_std_rad_s,
-            self.accel_std_m_s2,
-        ]
-        .iter()
-        .any(|&s| s != 0.0)
-    }
-
-    /// A standard normal draw for `channel` at internal step `step`.
-    pub(crate) fn normal(&self, step: u64, channel: Channel) -> f64 {
-        let counter = step.wrapping_mul(CHANNELS).wrapping_add(channel.index());
-        let a = mix(self.seed ^ mix(counter.wrapping_mul(2)));
-        let b = mix(self.seed ^ mix(counter.wrapping_mul(2).wrapping_add(1)));
-        // Uniforms in (0, 1] and [0, 1) from the top 53 bits.
-        let u1 = ((a >> 11) as f64 + 1.0) / (1u64 << 53) as f64;
-        let u2 = (b >> 11) as f64 / (1u64 << 53) as f64;
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
-}
-
-/// SplitMix64's output function: a bijective 64-bit mix with full avalanche.
-fn mix(x: u64) -> u64 {
-    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
+/// A standard normal draw for `channel` at internal step `step`.
+pub(crate) fn normal(noise: &SensorNoise, step: u64, channel: Channel) -> f64 {
+    noise.normal(step, CHANNELS, channel.index())
 }
 
 #[cfg(test)]
@@ -96,8 +51,8 @@ mod tests {
         let m = 200_000u64;
         let (mut s1, mut s2, mut cross) = (0.0, 0.0, 0.0);
         for k in 0..m {
-            let a = n.normal(k, Channel::JointAngle(0));
-            let b = n.normal(k, Channel::JointRate(0));
+            let a = normal(&n, k, Channel::JointAngle(0));
+            let b = normal(&n, k, Channel::JointRate(0));
             s1 += a;
             s2 += a * a;
             cross += a * b;
@@ -120,10 +75,16 @@ mod tests {
         };
         let m = SensorNoise { seed: 2, ..n };
         assert_eq!(
-            n.normal(123, Channel::Gyro).to_bits(),
-            n.normal(123, Channel::Gyro).to_bits()
+            normal(&n, 123, Channel::Gyro).to_bits(),
+            normal(&n, 123, Channel::Gyro).to_bits()
         );
-        assert_ne!(n.normal(123, Channel::Gyro), m.normal(123, Channel::Gyro));
-        assert_ne!(n.normal(123, Channel::Gyro), n.normal(124, Channel::Gyro));
+        assert_ne!(
+            normal(&n, 123, Channel::Gyro),
+            normal(&m, 123, Channel::Gyro)
+        );
+        assert_ne!(
+            normal(&n, 123, Channel::Gyro),
+            normal(&n, 124, Channel::Gyro)
+        );
     }
 }

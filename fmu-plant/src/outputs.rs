@@ -3,7 +3,7 @@
 use a1_model::{idx, Leg, PlanarModel, Poses, Twists, NJ};
 use nalgebra::Vector2;
 
-use crate::noise::{Channel, SensorNoise};
+use crate::noise::{normal, Channel, SensorNoise};
 use crate::plant::Plant;
 
 /// IMU-like signals of the trunk.
@@ -167,14 +167,14 @@ fn add_noise(o: &mut PlantOutputs, noise: &SensorNoise, step: u64) {
     for k in 0..NJ {
         let c = k as u8;
         o.joint_angles_rad[k] +=
-            noise.joint_angle_std_rad * noise.normal(step, Channel::JointAngle(c));
+            noise.joint_angle_std_rad * normal(noise, step, Channel::JointAngle(c));
         o.joint_rates_rad_s[k] +=
-            noise.joint_rate_std_rad_s * noise.normal(step, Channel::JointRate(c));
+            noise.joint_rate_std_rad_s * normal(noise, step, Channel::JointRate(c));
     }
-    o.imu.pitch_rate_rad_s += noise.gyro_std_rad_s * noise.normal(step, Channel::Gyro);
+    o.imu.pitch_rate_rad_s += noise.gyro_std_rad_s * normal(noise, step, Channel::Gyro);
     for a in 0..2 {
         o.imu.accel_body_m_s2[a] +=
-            noise.accel_std_m_s2 * noise.normal(step, Channel::Accel(a as u8));
+            noise.accel_std_m_s2 * normal(noise, step, Channel::Accel(a as u8));
     }
 }
 

@@ -256,7 +256,7 @@ fn outputs(plant: &Plant3d, r: &Refs) -> Outputs {
         if std == 0.0 {
             0.0
         } else {
-            std * noise.normal(step, c)
+            std * crate::noise::normal(noise, step, c)
         }
     };
     let s = t.sagittal();
