@@ -6,7 +6,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="A1JumpTracker"
-  guid="{868cf4c6-51ee-4906-811b-9fc84495effa}"
+  guid="{26ec2767-adf7-4e38-8fad-095e9624a246}"
   description="Tracking controller of the A1 jumping controller: jump state machine and gait scheduler over the gait library (start, periodic, stop; D_step from the stone map), reference playback, feed-forward (10)-(11) with the joint PD (12), Cartesian swing PD, motor saturation; carries the gait library in resources/"
   generationTool="fmi2::export (Rust)"
   variableNamingConvention="structured"
@@ -1390,6 +1390,11 @@
     <ScalarVariable name="kd_RL_calf" valueReference="267" causality="output" variability="continuous" initial="calculated"
                     description="Joint PD damping of motor RL_calf">
       <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- 269 -->
+    <ScalarVariable name="rear_landing_reach" valueReference="268" causality="parameter" variability="fixed"
+                    description="From the front touchdown until the rear foot is down, the rear foot of a landing is aimed this far below where the reference posture puts it, so that it comes down earlier, before the trunk's nose-up turn after the front landing has sped its hip up (0: the posture)">
+      <Real unit="m" start="0.0" min="0.0" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
 

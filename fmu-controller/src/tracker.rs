@@ -58,6 +58,15 @@
 //!   the landing leg keeps the last flight knot's torque (plus its Cartesian PD) until its foot
 //!   is measured down.
 //!
+//! * **Rear landing reach** (a departure, [`TrackerConfig::rear_landing_reach_m`], 0 by
+//!   default): from the front touchdown until the rear foot is down, the rear foot is aimed
+//!   that far below where the reference posture puts it, so that it comes down earlier. After
+//!   a front landing with the trunk pitched further nose down than planned (the 3D plant's
+//!   jumps: 0.4–0.5 rad instead of 0.26) the front legs turn it nose up at 7–9 rad/s, and a
+//!   rear hip that waits for the planned touchdown comes down at 3 m/s; a rear foot that
+//!   reaches the stone some 20 ms earlier lands slower (about 3.8 instead of 4.3–5 m/s) and
+//!   sinks less into soft feet. The rear floor over the stone's near edge still holds it up.
+//!
 //! * **Trunk impedance** (a departure, [`crate::impedance`]): between the MPC's 30 Hz
 //!   solves the legs in stance and contact also push the trunk towards its reference
 //!   height (upward only) and pitch, at 1 kHz, through the same `−J_jᵀ f` as (10).
@@ -175,6 +184,10 @@ pub struct TrackerConfig {
     /// instead of the stance torque `τ_d` its reference already plays (false: `τ_d` as
     /// scheduled, as before). See the module docs, "Stance torque waits for contact".
     pub stance_torque_waits_for_contact: bool,
+    /// How far (m) below the posture's foot height the rear foot of a landing is aimed from
+    /// the front touchdown on (0: the posture, as before). See the module docs, "Rear landing
+    /// reach".
+    pub rear_landing_reach_m: f64,
     /// The 1 kHz trunk impedance on the legs in contact ([`crate::impedance`]; `None`: the
     /// MPC's held correction alone, as in the paper).
     pub trunk_impedance: Option<TrunkImpedance>,
@@ -201,6 +214,7 @@ impl Default for TrackerConfig {
             rear_knee_clearance_m: 0.22,
             rear_knee_step_down_m: 0.07,
             stance_torque_waits_for_contact: false,
+            rear_landing_reach_m: 0.0,
             trunk_impedance: Some(TrunkImpedance::default()),
             slip: SlipDetector::default(),
         }
@@ -563,6 +577,12 @@ impl Tracker {
         // floor.
         let hold = self.posture_foot(leg, q, qd, r);
         let (mut z_d, mut vz_d) = (hold.position.y, hold.velocity.y);
+        // Rear landing reach: only in the landing of this segment, after the front touchdown.
+        if let (Leg::Rear, Some(t_rl)) = (leg, p.rear_landing_s()) {
+            if t < t_rl || !seg.rear_down {
+                z_d -= self.config.rear_landing_reach_m;
+            }
+        }
         let floor = match leg {
             Leg::Front => self.front_floor(s, t, x_d, vx_d),
             Leg::Rear => self.rear_floor(s, t, x_d, vx_d),

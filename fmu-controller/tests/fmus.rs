@@ -237,7 +237,10 @@ fn the_schedule_outputs_do_not_depend_on_the_mpc_forces() {
             assert!(!on_forces, "{out} must not depend on the MPC forces");
         }
         // The per-motor commands (`tau_FR_abduction`, ...) also read the 3D state.
-        if ["_FR_", "_FL_", "_RR_", "_RL_"].iter().any(|l| out.contains(l)) {
+        if ["_FR_", "_FL_", "_RR_", "_RL_"]
+            .iter()
+            .any(|l| out.contains(l))
+        {
             for d in ["base_yaw", "base_roll_rate", "q_RL_calf", "contact_FL"] {
                 assert!(deps.iter().any(|x| x == d), "{out} depends on {d}");
             }
@@ -287,6 +290,7 @@ fn landing_parameters_out_of_range_are_refused_naming_the_parameter() {
         ("slip_max_friction", f64::NAN),
         ("slip_memory", 0.0),
         ("jump_distance_bias", 0.2),
+        ("rear_landing_reach", 0.2),
         ("lateral_max_tangential", 1.5),
         ("lateral_max_normal", -0.1),
         ("yaw_kp", -1.0),

@@ -190,3 +190,49 @@ fn a_landing_rear_leg_in_the_air_keeps_its_flight_torque() {
     let b = torques_at(&sch, &early, true, false);
     assert_eq!(a.joint_torque_n_m, b.joint_torque_n_m);
 }
+
+#[test]
+fn the_rear_landing_reach_aims_the_rear_foot_below_its_posture() {
+    let (sch, s, course) = landed_on_stone_1(SchedulerConfig::default());
+    let t_rl = s.segment.playback.rear_landing_s().expect("a rear landing");
+    // 10 ms before the planned rear touchdown, past the rear floor over the near edge.
+    let x = course.front_target(1);
+    let front_only = feet(x, x - 0.366, [true, false]);
+    let s = run_until(&sch, s, &front_only, |s| {
+        s.gait_time_s(MS) >= t_rl - 10.0 * MS - 1e-9
+    });
+    let aim = |reach: f64, rear_down: bool| {
+        let tracker = Tracker::new(
+            sch.clone(),
+            TrackerConfig {
+                rear_landing_reach_m: reach,
+                ..TrackerConfig::default()
+            },
+        );
+        let t = s.gait_time_s(MS);
+        let knot = s.segment.playback.knot_at(t);
+        let mut q: QVec = knot.q;
+        q[idx::X] += s.segment.origin_m.x;
+        q[idx::Z] += s.segment.origin_m.y;
+        let out = tracker.law(
+            &s,
+            &TrackerInput {
+                q,
+                qd: knot.v,
+                contact: [true, rear_down],
+                mpc_force_n: LegForces::zeros(),
+                mpc_reference_force_n: LegForces::zeros(),
+            },
+        );
+        (out.leg_mode[1], out.foot_target_m[1])
+    };
+    let (mode, posture) = aim(0.0, false);
+    assert_eq!(mode, LegMode::Landing);
+    let (_, reaching) = aim(0.04, false);
+    let (posture, reaching) = (posture.expect("aimed"), reaching.expect("aimed"));
+    assert!(
+        (posture.y - reaching.y - 0.04).abs() < 1e-12,
+        "{posture} / {reaching}"
+    );
+    assert_eq!(posture.x, reaching.x);
+}

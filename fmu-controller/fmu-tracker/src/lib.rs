@@ -231,6 +231,7 @@ fn tracker(p: &Parameters, libraries: &Libraries) -> Result<Tracker, String> {
             rear_knee_clearance_m: p.rear_knee_clearance,
             rear_knee_step_down_m: p.rear_knee_step_down,
             stance_torque_waits_for_contact: p.stance_torque_waits_for_contact,
+            rear_landing_reach_m: p.rear_landing_reach,
             slip: SlipDetector {
                 distance_m: p.slip_distance,
                 settle_s: p.slip_settle,
