@@ -416,35 +416,98 @@ mod scenarios_3d {
         }
     }
 
-    /// The 3D system is the planar one with A1Plant3D for the plant: nothing else differs
-    /// but the names, the comments and the FMU paths (one folder deeper).
+    /// The `(start element, start connector, end element, end connector)` of every
+    /// `<ssd:Connection>` of an SSD, and its components' `(name, source)`.
+    fn ssd_graph(text: &str) -> (Vec<[String; 4]>, Vec<(String, String)>) {
+        let attr = |tag: &str, name: &str| {
+            let key = format!("{name}=\"");
+            tag.find(&key).map(|i| {
+                let rest = &tag[i + key.len()..];
+                rest[..rest.find('"').unwrap_or(rest.len())].to_string()
+            })
+        };
+        let tags = |element: &str| {
+            text.split(&format!("<ssd:{element} "))
+                .skip(1)
+                .map(|t| t[..t.find('>').unwrap_or(t.len())].to_string())
+                .collect::<Vec<_>>()
+        };
+        let connections = tags("Connection")
+            .iter()
+            .map(|t| {
+                [
+                    "startElement",
+                    "startConnector",
+                    "endElement",
+                    "endConnector",
+                ]
+                .map(|k| attr(t, k).unwrap_or_default())
+            })
+            .collect();
+        let components = tags("Component")
+            .iter()
+            .map(|t| {
+                (
+                    attr(t, "name").unwrap_or_default(),
+                    attr(t, "source").unwrap_or_default(),
+                )
+            })
+            .collect();
+        (connections, components)
+    }
+
+    /// The 3D system is the planar one with A1Plant3D for the plant, plus what only a 3D plant
+    /// has: the tracker's per-motor commands to the plant's per-motor inputs, and the plant's
+    /// 3D state to the tracker's inputs of the same names. Every planar connection is kept
+    /// (the plant ignores its pair commands once `per_motor_command` is set).
     #[test]
-    fn the_3d_system_is_the_planar_one_with_the_3d_plant() {
+    fn the_3d_system_is_the_planar_one_with_the_3d_plant_and_its_3d_signals() {
         let root = scenarios();
         let read = |p: &str| std::fs::read_to_string(root.join(p)).unwrap();
         let planar = read("a1_jumping/SystemStructure.ssd");
         let three_d = read("3d/a1_jumping_3d/SystemStructure.ssd");
-        /// The text without its comments.
-        fn bare(s: &str) -> String {
-            let mut out = String::new();
-            let mut rest = s;
-            while let Some(a) = rest.find("<!--") {
-                out.push_str(&rest[..a]);
-                let b = rest[a..].find("-->").map_or(rest.len(), |b| a + b + 3);
-                rest = &rest[b..];
-            }
-            out.push_str(rest);
-            out
+        let (pc, pcomp) = ssd_graph(&planar);
+        let (dc, dcomp) = ssd_graph(&three_d);
+        let expected: Vec<(String, String)> = pcomp
+            .iter()
+            .map(|(n, s)| {
+                let s = s.replace("A1Plant.fmu", "A1Plant3D.fmu");
+                (
+                    n.clone(),
+                    s.replace("../../target/fmu/", "../../../target/fmu/"),
+                )
+            })
+            .collect();
+        assert_eq!(dcomp, expected);
+        for c in &pc {
+            assert!(
+                dc.contains(c),
+                "the 3D system lacks the planar connection {c:?}"
+            );
         }
-        let expected = bare(&planar)
-            .replace("name=\"a1_jumping\"", "name=\"a1_jumping_3d\"")
-            .replace(
-                "description=\"A1 continuous jumping on stepping stones: plant, tracker and MPC\"",
-                "description=\"A1 continuous jumping on stepping stones: the 3D plant, the planar tracker and MPC\"",
-            )
-            .replace("source=\"../../target/fmu/A1Plant.fmu\"", "source=\"../../../target/fmu/A1Plant3D.fmu\"")
-            .replace("source=\"../../target/fmu/", "source=\"../../../target/fmu/");
-        assert_eq!(bare(&three_d), expected);
-        assert!(three_d.contains("A1Plant3D.fmu") && three_d.contains("A1JumpTracker.fmu"));
+        let per_motor = |name: &str| {
+            ["tau_", "q_des_", "dq_des_", "kp_", "kd_"].iter().any(|p| {
+                name.strip_prefix(p)
+                    .is_some_and(|m| a1_model::motors::MOTOR_NAMES.contains(&m))
+            })
+        };
+        let mut commands = 0;
+        for c in dc.iter().filter(|c| !pc.contains(c)) {
+            match (c[0].as_str(), c[2].as_str()) {
+                ("Tracker", "Plant") => {
+                    assert!(per_motor(&c[1]) && c[1] == c[3], "unexpected command {c:?}");
+                    commands += 1;
+                }
+                ("Plant", "Tracker") => assert_eq!(c[1], c[3], "{c:?}"),
+                _ => panic!("a 3D-only connection between other components: {c:?}"),
+            }
+        }
+        assert_eq!(commands, 60, "every motor's five command signals");
+        assert!(
+            three_d.contains(
+                "<ssv:Parameter name=\"per_motor_command\"><ssv:Boolean value=\"true\"/>"
+            ),
+            "the plant must take the per-motor commands"
+        );
     }
 }
