@@ -396,7 +396,16 @@ mod scenarios_3d {
                     .map(|c| (c.from.clone(), c.to.clone(), c.delay, c.latency))
                     .collect::<Vec<_>>()
             };
-            assert_eq!(conns(&d), conns(&p), "{three_d}");
+            // The planar scenario's connections, then the same latency on the 60 per-motor
+            // commands the 3D plant takes.
+            let mut expected = conns(&p);
+            if let Some(latency) = expected.first().map(|c| c.3) {
+                for m in crate::sweep::per_motor_command_connections() {
+                    let end = |c: &str| (c.to_string(), m.clone());
+                    expected.push((end("Tracker"), end("Plant"), false, latency));
+                }
+            }
+            assert_eq!(conns(&d), expected, "{three_d}");
             assert_eq!(d.stop_time, p.stop_time, "{three_d}");
             assert!(d.components.is_empty(), "{three_d}");
             let system = root.join("3d/a1_jumping_3d").canonicalize().unwrap();

@@ -189,6 +189,19 @@ impl SweepOutcome {
     }
 }
 
+/// The per-motor command connections of the 3D system (the tracker's outputs and A1Plant3D's
+/// inputs of the same names): each of the 12 motors' torque, setpoints and gains.
+pub fn per_motor_command_connections() -> Vec<String> {
+    ["tau", "q_des", "dq_des", "kp", "kd"]
+        .iter()
+        .flat_map(|s| {
+            a1_model::motors::MOTOR_NAMES
+                .iter()
+                .map(move |m| format!("{s}_{m}"))
+        })
+        .collect()
+}
+
 /// The scenario text of one course; `plant_3d`: the plant has the 3D signals, whose trunk
 /// y, yaw and roll the thin log then keeps too.
 fn scenario_text(spec: &SweepSpec, c: &CourseDraw, plant_3d: bool) -> Result<String, SweepError> {
@@ -271,7 +284,14 @@ fn scenario_text(spec: &SweepSpec, c: &CourseDraw, plant_3d: bool) -> Result<Str
         .map(|l| (l / draw::LATENCY_GRID_S).round() as u64)
         .unwrap_or(0);
     if latency_ms > 0 {
-        for motor in MOTOR_COMMAND_CONNECTIONS {
+        // A 3D plant takes the tracker's per-motor commands (its pair inputs are ignored
+        // then): the latency goes on those too.
+        let per_motor = plant_3d.then(per_motor_command_connections);
+        for motor in MOTOR_COMMAND_CONNECTIONS
+            .iter()
+            .map(|m| m.to_string())
+            .chain(per_motor.into_iter().flatten())
+        {
             let _ = writeln!(
                 t,
                 "\n[[connections]]\nfrom = \"Tracker.{motor}\"\nto = \"Plant.{motor}\"\nlatency = \"{latency_ms}/1000\""
