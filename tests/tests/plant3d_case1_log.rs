@@ -11,8 +11,9 @@
 //!
 //! and commit both files with the change that explains them.
 //!
-//! The run is the CLI's `orchestrator run scenarios/3d/case1.toml --stop-time 2.5` with the
-//! scenario's `[log]` replaced (the library calls the binary makes): the Plant's command
+//! The run is the CLI's `orchestrator run scenarios/3d/case1.toml --stop-time 2.5 --set
+//! Plant.per_motor_command=false` (the plant on the tracker's pair commands, which the log
+//! holds, rather than on its per-motor ones) with the scenario's `[log]` replaced (the library calls the binary makes): the Plant's command
 //! inputs and the Tracker's outputs feeding them (held equal here, bit for bit: the
 //! connections have no latency), and the Plant's exact state outputs (Case I has no sensor
 //! noise), whose hashes let the oracle check that its replay is this run.
@@ -21,7 +22,7 @@ mod plant3d_replay;
 
 use std::path::PathBuf;
 
-use fmi_master::{execute, load, LogSpec, Origin, Overrides, Rational, RunOptions};
+use fmi_master::{execute, load, LogSpec, Origin, Overrides, Rational, RunOptions, VarRef};
 use plant3d_replay::{self as replay, Log, Row, COLUMNS};
 use serde_json::Value;
 use tests::{fmu, workspace_root};
@@ -42,7 +43,16 @@ fn record() -> Log {
         .iter()
         .map(|(c, m)| (c.to_string(), fmu(m)))
         .collect(),
-        set: Vec::new(),
+        // The 3D system drives the plant with the tracker's per-motor commands; the log
+        // holds the 20 pair commands, so the plant takes those here (the tracker's lateral
+        // law, whose output only the per-motor commands carry, then acts on nothing).
+        set: vec![(
+            VarRef {
+                component: "Plant".into(),
+                variable: "per_motor_command".into(),
+            },
+            "false".into(),
+        )],
     };
     let mut loaded = load(&scenario, &overrides, orchestrator::TASKS)
         .unwrap_or_else(|e| panic!("{}: {e}", scenario.display()));

@@ -255,6 +255,9 @@ fn case1_config(parameters: &[(String, Value)]) -> Plant3dConfig {
                     .unwrap_or_else(|| panic!("Plant.{name} = {v}: not a Boolean"));
             }
             "init_x" => init_x = number(name, v),
+            // The FMU's choice of command inputs, no part of the physics (the log's run sets
+            // it to false after the system's true; the FMU below takes both in order).
+            "per_motor_command" => {}
             _ => panic!(
                 "the Case I log sets Plant.{name}, which this oracle does not map onto \
                  Plant3dConfig: add it to case1_config"
