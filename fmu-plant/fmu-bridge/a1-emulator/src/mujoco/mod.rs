@@ -92,7 +92,7 @@ impl Mujoco {
         if std == 0.0 {
             0.0
         } else {
-            std * self.noise.normal(self.plant.steps(), c)
+            std * fmu_plant_3d::noise::normal(&self.noise, self.plant.steps(), c)
         }
     }
 }
