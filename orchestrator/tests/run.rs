@@ -501,7 +501,23 @@ fn the_shipped_scenarios_load_and_validate_reports_what_is_missing() {
         }
         if spec.components.iter().all(|c| c.fmu.is_file()) {
             assert_eq!(o.status.code(), Some(0), "{out}{}", text(&o.stderr));
-            assert!(out.contains("valid (0 warnings)"), "{out}");
+            // The one warning a planar system has: the tracker's inputs for a 3D plant's state
+            // (trunk y, roll, yaw, the 12 joints, the four feet), which only the 3D system
+            // connects, keep their start values.
+            let warnings: Vec<&str> = out.lines().filter(|l| l.starts_with("warning:")).collect();
+            assert!(
+                warnings
+                    .iter()
+                    .all(|w| w.contains("inputs of Tracker are not connected")
+                        && w.contains("base_y Real(0.0)")
+                        && w.contains("q_RL_calf Real(0.0)")),
+                "{out}"
+            );
+            assert!(warnings.len() <= 1, "{out}");
+            assert!(
+                out.contains(&format!("valid ({} warnings)", warnings.len())),
+                "{out}"
+            );
         } else {
             assert!(out.contains("expected parameters"), "{out}");
         }
