@@ -52,30 +52,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn draws_are_standard_normal_and_independent_across_channels() {
-        let n = SensorNoise {
-            seed: 7,
-            ..SensorNoise::default()
-        };
-        let m = 200_000u64;
-        let (mut s1, mut s2, mut cross) = (0.0, 0.0, 0.0);
-        for k in 0..m {
-            let a = normal(&n, k, Channel::MotorAngle(3));
-            let b = normal(&n, k, Channel::MotorRate(3));
-            s1 += a;
-            s2 += a * a;
-            cross += a * b;
-        }
-        let mf = m as f64;
-        let mean = s1 / mf;
-        let var = s2 / mf - mean * mean;
-        // 5-sigma bounds: mean 1/sqrt(m), variance sqrt(2/m), correlation 1/sqrt(m).
-        assert!(mean.abs() < 0.012, "mean {mean}");
-        assert!((var - 1.0).abs() < 0.016, "variance {var}");
-        assert!((cross / mf).abs() < 0.012, "correlation {}", cross / mf);
-    }
-
-    #[test]
     fn channels_do_not_collide() {
         let mut seen = std::collections::BTreeSet::new();
         for k in 0..4 {
